@@ -1,0 +1,1 @@
+"""Perception: from a screenshot to a structured `Screen`."""

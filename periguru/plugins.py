@@ -1,0 +1,266 @@
+"""The plugin manager and the registry of stage implementations, by stage and name."""
+from __future__ import annotations
+
+import dataclasses
+import importlib
+import importlib.metadata
+import inspect
+import os
+import sys
+import types
+import typing
+from dataclasses import dataclass
+from functools import lru_cache
+from typing import Any, Optional
+
+import pluggy
+
+from . import hookspecs
+from .errors import PluginError
+from .stages import PROTOCOLS, STAGES
+
+ENTRY_POINT_GROUP = "periguru"
+LOAD_PLUGINS_VARIABLE = "PERIGURU_LOAD_PLUGINS"
+CORE_PACKAGE = "periguru"
+
+HOOK_OF_STAGE = {
+    "camera": "register_cameras", "rectifier": "register_rectifiers",
+    "detector": "register_detectors", "ocr": "register_ocrs",
+    "icon_labeller": "register_icon_labellers", "clusterer": "register_clusterers",
+    "sorter": "register_sorters", "formatter": "register_formatters",
+    "retriever": "register_retrievers", "llm": "register_llms", "actuator": "register_actuators",
+}
+
+DEFAULT_PLUGINS = (
+    "periguru.cameras.screenshot",
+    "periguru.rectifiers.identity",
+    "periguru.perception.uied",
+    "periguru.perception.rapidocr_reader",
+    "periguru.perception.tesseract_reader",
+    "periguru.perception.paddleocr_reader",
+    "periguru.perception.icon_labels",
+    "periguru.perception.dbscan_lists",
+    "periguru.perception.sorters",
+    "periguru.formatters.document",
+    "periguru.formatters.labels",
+    "periguru.formatters.grid",
+    "periguru.retrievers.none",
+    "periguru.retrievers.knn",
+    "periguru.llms.heuristic",
+    "periguru.llms.oracle",
+    "periguru.llms.replay",
+    "periguru.actuators.direct",
+)
+
+# Names first-party plugin distributions provide, so that an unknown name can say what to install.
+PROVIDED_ELSEWHERE = {
+    ("detector", "yolov5"): "periguru-yolov5 (pip install ./plugins/yolov5)",
+    ("icon_labeller", "classifier"): "periguru-icons (pip install ./plugins/icons)",
+    ("icon_labeller", "vlm"): "periguru-litellm (pip install ./plugins/litellm)",
+    ("llm", "litellm"): "periguru-litellm (pip install ./plugins/litellm)",
+    ("llm", "local"): "periguru-llamacpp (pip install ./plugins/llamacpp)",
+    ("camera", "mujoco"): "periguru-mujoco (pip install ./plugins/mujoco)",
+    ("actuator", "mujoco"): "periguru-mujoco (pip install ./plugins/mujoco)",
+    ("actuator", "dofbot"): "periguru-dofbot (pip install ./plugins/dofbot)",
+    ("actuator", "adb"): "periguru-adb (pip install ./plugins/adb)",
+    ("camera", "adb"): "periguru-adb (pip install ./plugins/adb)",
+    ("camera", "webcam"): "periguru-webcam (pip install ./plugins/webcam)",
+}
+
+
+@dataclass(frozen=True)
+class Registration:
+    stage: str
+    name: str
+    cls: type
+    package: str
+
+
+def _distribution_of(module_name: str) -> str:
+    root = module_name.split(".")[0]
+    names = importlib.metadata.packages_distributions().get(root, [])
+    return names[0] if names else root
+
+
+class Registry:
+    """Every registered implementation of every stage, with the package that registered it."""
+
+    def __init__(self, manager: pluggy.PluginManager, packages: dict[object, str]):
+        self.entries: dict[str, dict[str, Registration]] = {stage: {} for stage in STAGES}
+        for stage in STAGES:
+            hook = getattr(manager.hook, HOOK_OF_STAGE[stage])
+            for impl in hook.get_hookimpls():
+                package = packages.get(impl.plugin, CORE_PACKAGE)
+                impl.function(register=self._registrar(stage, package))
+
+    def _registrar(self, stage: str, package: str):
+        def register(name: str, cls: type) -> None:
+            if not isinstance(name, str) or not name:
+                raise PluginError(f"{package} registered a {stage} without a name")
+            if name in self.entries[stage]:
+                other = self.entries[stage][name].package
+                raise PluginError(f"two plugins register the {stage} {name!r}: {other} and {package}; "
+                                  f"uninstall one of them or rename the plugin")
+            method = _method_of(stage)
+            if not callable(getattr(cls, method, None)):
+                raise PluginError(f"{package} registered {stage} {name!r} as {cls!r}, "
+                                  f"which has no {method}() method")
+            self.entries[stage][name] = Registration(stage, name, cls, package)
+        return register
+
+    def names(self, stage: str) -> list[str]:
+        return sorted(self.entries[stage])
+
+    def get(self, stage: str, name: str) -> Registration:
+        if stage not in self.entries:
+            raise PluginError(f"there is no stage {stage!r}; the stages are {', '.join(STAGES)}")
+        try:
+            return self.entries[stage][name]
+        except KeyError:
+            pass
+        installed = ", ".join(f"{r.name} ({r.package})" for r in self.entries[stage].values()) or "none"
+        hint = PROVIDED_ELSEWHERE.get((stage, name))
+        advice = f"; {name!r} is provided by {hint}" if hint else ""
+        raise PluginError(f"unknown {stage} {name!r}. Installed {stage} plugins: {installed}{advice}")
+
+    def create(self, stage: str, config: typing.Mapping, session=None):
+        """Build a stage from its config node: `name` picks the plugin, the rest are its parameters."""
+        from omegaconf import OmegaConf
+
+        if config is None or "name" not in config:
+            raise PluginError(f"the {stage} config needs a name, e.g. {stage}.name={self.names(stage)[:1]}")
+        registration = self.get(stage, str(config["name"]))
+        params = {k: v for k, v in (OmegaConf.to_container(config, resolve=True)
+                                     if OmegaConf.is_config(config) else dict(config)).items()
+                  if k != "name"}
+        kwargs = validate_params(registration, params)
+        if "session" in inspect.signature(registration.cls).parameters:
+            kwargs["session"] = session
+        try:
+            return registration.cls(**kwargs)
+        except PluginError:
+            raise
+        except (ValueError, TypeError, FileNotFoundError, ImportError) as exc:
+            raise PluginError(f"{stage} {registration.name!r} ({registration.package}) could not start: {exc}") from exc
+
+
+def _method_of(stage: str) -> str:
+    protocol = PROTOCOLS[stage]
+    return next(n for n, v in vars(protocol).items() if callable(v) and not n.startswith("_"))
+
+
+def _omegaconf_type(annotation):
+    if annotation is inspect.Parameter.empty:
+        return Any
+    origin = typing.get_origin(annotation)
+    if origin in (typing.Union, types.UnionType):
+        args = [a for a in typing.get_args(annotation) if a is not type(None)]
+        if len(args) == 1:
+            return Optional[_omegaconf_type(args[0])]
+        return Any
+    if origin in (list, tuple):
+        args = typing.get_args(annotation)
+        return list[_omegaconf_type(args[0])] if args and args[0] is not Ellipsis else list[Any]
+    if origin is dict:
+        return dict[str, Any]
+    if annotation in (int, float, str, bool) or origin is typing.Literal:
+        return annotation if origin is None else str
+    return Any
+
+
+@lru_cache(maxsize=None)
+def config_schema(cls: type) -> type:
+    """A dataclass made from the constructor's keyword parameters: the plugin's typed config."""
+    signature = inspect.signature(cls)
+    try:
+        hints = typing.get_type_hints(cls.__init__)
+    except Exception:
+        hints = {}
+    fields = []
+    for param in signature.parameters.values():
+        if param.name == "session" or param.kind in (param.VAR_POSITIONAL, param.VAR_KEYWORD):
+            continue
+        kind = _omegaconf_type(hints.get(param.name, param.annotation))
+        if param.default is inspect.Parameter.empty:
+            fields.append((param.name, kind))
+        elif isinstance(param.default, (list, dict, tuple)):
+            value = param.default
+            factory = (lambda v=value: list(v)) if isinstance(value, (list, tuple)) else (lambda v=value: dict(v))
+            fields.append((param.name, kind, dataclasses.field(default_factory=factory)))
+        else:
+            fields.append((param.name, kind, param.default))
+    fields.sort(key=lambda f: len(f) > 2)
+    return dataclasses.make_dataclass(f"{cls.__name__}Config", fields)
+
+
+def validate_params(registration: Registration, params: dict) -> dict:
+    from omegaconf import OmegaConf
+    from omegaconf.errors import OmegaConfBaseException
+
+    schema = config_schema(registration.cls)
+    known = [f.name for f in dataclasses.fields(schema)]
+    where = f"{registration.stage} {registration.name!r} ({registration.package})"
+    unknown = [k for k in params if k not in known]
+    if unknown:
+        listing = ", ".join(known) or "none"
+        raise PluginError(f"{where} has no parameter {', '.join(map(repr, unknown))}; its parameters: {listing}")
+    try:
+        merged = OmegaConf.merge(OmegaConf.structured(schema), params)
+        values = OmegaConf.to_container(merged, resolve=True, throw_on_missing=True)
+    except OmegaConfBaseException as exc:
+        message = str(exc).splitlines()[0]
+        raise PluginError(f"{where}: bad parameter: {message}") from None
+    return values
+
+
+def _wanted_packages() -> set[str] | None:
+    value = os.environ.get(LOAD_PLUGINS_VARIABLE)
+    if value is None:
+        return None
+    return {name.strip().lower().replace("_", "-") for name in value.split(",") if name.strip()}
+
+
+@lru_cache(maxsize=1)
+def _manager_and_packages() -> tuple[pluggy.PluginManager, dict]:
+    manager = pluggy.PluginManager("periguru")
+    manager.add_hookspecs(hookspecs)
+    packages: dict[object, str] = {}
+    for module_name in DEFAULT_PLUGINS:
+        try:
+            module = importlib.import_module(module_name)
+        except ModuleNotFoundError as exc:
+            if exc.name and module_name.startswith(exc.name):
+                continue
+            raise
+        manager.register(module, name=module_name)
+        packages[module] = CORE_PACKAGE
+    wanted = _wanted_packages()
+    for entry_point in importlib.metadata.entry_points(group=ENTRY_POINT_GROUP):
+        package = entry_point.dist.name if entry_point.dist else entry_point.module
+        if wanted is not None and package.lower().replace("_", "-") not in wanted:
+            continue
+        if manager.get_plugin(entry_point.name) is not None:
+            continue
+        try:
+            plugin = entry_point.load()
+        except Exception as exc:  # a broken third-party package must not take the tool down
+            print(f"periguru: skipped plugin {entry_point.name!r} from {package}: {exc}", file=sys.stderr)
+            continue
+        manager.register(plugin, name=entry_point.name)
+        packages[plugin] = package
+    return manager, packages
+
+
+def get_plugin_manager() -> pluggy.PluginManager:
+    return _manager_and_packages()[0]
+
+
+@lru_cache(maxsize=1)
+def get_registry() -> Registry:
+    return Registry(*_manager_and_packages())
+
+
+def reset_plugins() -> None:
+    """Forget loaded plugins (after installing one in the same process, or in tests)."""
+    _manager_and_packages.cache_clear()
+    get_registry.cache_clear()
