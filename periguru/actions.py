@@ -135,8 +135,8 @@ _QUOTES = {'"': '"', "'": "'", "“": "”", "‘": "’", "`": "`"}
 _TARGET_KEYS = {"id", "element", "element_id", "elementid", "target", "index", "idx", "widget", "n"}
 _TEXT_KEYS = {"text", "input", "content", "value", "string", "s", "input_str", "msg"}
 _DIRECTION_KEYS = {"direction", "dir", "to", "towards"}
-_AREA_KEYS = {"area", "subarea", "sub_area", "region", "position"}
-_CELL_KEYS = {"cell", "grid", "area_index", "grid_cell"}
+_AREA_KEYS = {"subarea", "sub_area", "region", "position"}
+_CELL_KEYS = {"cell", "grid", "area", "area_index", "grid_cell"}
 
 
 def _strip_fences(text: str) -> str:

@@ -209,7 +209,8 @@ def validate_params(registration: Registration, params: dict) -> dict:
         values = OmegaConf.to_container(merged, resolve=True, throw_on_missing=True)
     except OmegaConfBaseException as exc:
         message = str(exc).splitlines()[0]
-        raise PluginError(f"{where}: bad parameter: {message}") from None
+        key = getattr(exc, "full_key", "") or "?"
+        raise PluginError(f"{where}: bad value for parameter {key!r}: {message}") from None
     return values
 
 

@@ -1,0 +1,2 @@
+name: labels
+leaves_only: true

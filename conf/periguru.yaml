@@ -1,0 +1,42 @@
+# PeriGuru's embedded defaults: everything runs offline on the simulated phone.
+# Pick another implementation of a stage with `+STAGE=NAME` (its group file, e.g. +llm=gpt-4o) or
+# `STAGE.name=NAME`; `periguru plugins` lists what is installed.
+defaults:
+  - _self_
+
+task:
+  id: news.open_top_story
+  instruction: null
+phone:
+  theme: light
+  width: 1080
+  height: 2340
+  seed: 0
+seed: 0
+agent:
+  max_steps: 10
+  max_failures: 5
+  use_image: false
+  feedback: true
+  keep_screens: true
+
+camera: {name: screenshot}
+rectifier: {name: identity}
+detector: {name: uied}
+ocr: {name: rapidocr}
+icon_labeller: {name: none}
+clusterer: {name: dbscan}
+sorter: {name: xycut}
+formatter: {name: document}
+retriever: {name: none}
+llm: {name: heuristic}
+actuator: {name: direct}
+
+hydra:
+  run:
+    dir: outputs/${now:%Y-%m-%d}/${now:%H-%M-%S}
+  sweep:
+    dir: multirun/${now:%Y-%m-%d}/${now:%H-%M-%S}
+    subdir: ${hydra.job.num}
+  job:
+    chdir: false

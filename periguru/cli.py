@@ -1,0 +1,71 @@
+"""`periguru`: run one task end to end (a Hydra app); `periguru plugins` lists what is installed."""
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+from .errors import PeriguruError
+from .plugins import get_plugin_manager, get_registry
+from .stages import STAGES
+
+
+def plugins_command(argv: list[str]) -> int:
+    registry = get_registry()
+    listing = {stage: [{"name": r.name, "package": r.package}
+                       for r in sorted(registry.entries[stage].values(), key=lambda r: r.name)]
+               for stage in STAGES}
+    if "--json" in argv:
+        print(json.dumps(listing, indent=1))
+        return 0
+    for stage in STAGES:
+        print(stage)
+        for entry in listing[stage] or [{"name": "(none installed)", "package": ""}]:
+            print(f"  {entry['name']:<16} {entry['package']}")
+    return 0
+
+
+def store_schemas() -> None:
+    """One typed schema per registered plugin in Hydra's ConfigStore, plus whatever plugins add."""
+    from hydra.core.config_store import ConfigStore
+
+    from .plugins import config_schema
+
+    store = ConfigStore.instance()
+    for stage, entries in get_registry().entries.items():
+        for registration in entries.values():
+            store.store(group=f"schema/{stage}", name=registration.name,
+                        node=config_schema(registration.cls), provider=registration.package)
+    get_plugin_manager().hook.register_configs(config_store=store)
+
+
+def fail(message: str) -> None:
+    print(f"periguru: error: {message}", file=sys.stderr)
+    sys.exit(2)
+
+
+def run(cfg) -> None:
+    from hydra.core.hydra_config import HydraConfig
+
+    from .runner import run_task
+
+    try:
+        run_task(cfg, Path(HydraConfig.get().runtime.output_dir))
+    except PeriguruError as error:
+        fail(str(error))
+
+
+def main() -> None:
+    if sys.argv[1:2] == ["plugins"]:
+        sys.exit(plugins_command(sys.argv[2:]))
+    import hydra
+
+    try:
+        store_schemas()
+    except PeriguruError as error:
+        fail(str(error))
+    hydra.main(config_path="pkg://periguru.conf", config_name="periguru", version_base="1.3")(run)()
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,1 @@
+"""Formatters: how a perceived screen is written into the prompt."""
