@@ -49,6 +49,7 @@ DEFAULT_PLUGINS = (
     "periguru.llms.heuristic",
     "periguru.llms.oracle",
     "periguru.llms.replay",
+    "periguru.llms.scripted",
     "periguru.actuators.direct",
 )
 

@@ -1,0 +1,34 @@
+# periguru-bench: every task of the chosen suites under one configuration (the stages come from
+# periguru.yaml). `periguru-bench experiment=table1 +llm=oracle` runs the paper's Table I sweep.
+# Rerunning the same command resumes: finished tasks are skipped (delete the folder to start over).
+defaults:
+  - periguru
+  - _self_
+  - experiment: null
+
+bench:
+  name: default
+  suites: [single, multi, generated]
+  apps: []
+  limit: 0
+  progress: true
+
+agent:
+  keep_screens: true
+
+hydra:
+  run:
+    dir: bench/${bench.name}/${hydra.job.override_dirname}
+  sweep:
+    dir: bench/${bench.name}
+    subdir: ${hydra.job.override_dirname}
+  job:
+    chdir: false
+    config:
+      override_dirname:
+        kv_sep: "="
+        item_sep: ","
+        exclude_keys: [experiment, bench.name, bench.progress, hydra.launcher.n_jobs]
+  callbacks:
+    sweep_report:
+      _target_: periguru.bench.callback.SweepReport

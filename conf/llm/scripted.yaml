@@ -1,0 +1,3 @@
+name: scripted
+replies: []
+then: "Function: Finish()"

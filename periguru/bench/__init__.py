@@ -1,0 +1,1 @@
+"""`periguru-bench`: task suites under a configuration, the paper's Table I, reports."""

@@ -1,0 +1,41 @@
+"""`periguru-bench`: the task suites under a configuration (a Hydra app over the same conf/)."""
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+from ..cli import fail, store_schemas
+from ..errors import PeriguruError
+
+
+def run(cfg) -> dict:
+    from hydra.core.hydra_config import HydraConfig
+
+    from .report import write_sweep_report
+    from .runner import run_benchmark
+
+    out_dir = Path(HydraConfig.get().runtime.output_dir)
+    try:
+        summary = run_benchmark(cfg, out_dir, progress=bool(cfg.bench.progress))
+    except PeriguruError as error:
+        fail(str(error))
+    table = write_sweep_report(out_dir)
+    print(table.read_text(), flush=True)
+    print(f"Wall time {summary['wall_s_this_run']:.1f} s for this run; report: {out_dir / 'index.html'}")
+    print(json.dumps({k: v for k, v in summary.items() if k != "stage_ms_p50"}), flush=True)
+    return summary
+
+
+def main() -> None:
+    import hydra
+
+    try:
+        store_schemas()
+    except PeriguruError as error:
+        fail(str(error))
+    hydra.main(config_path="pkg://periguru.conf", config_name="bench", version_base="1.3")(run)()
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,67 @@
+"""Pictures of a sweep: success rate per configuration (as the paper's Fig. 5) and latency per stage."""
+from __future__ import annotations
+
+from pathlib import Path
+
+
+def _label(row: dict) -> str:
+    parts = [row["prompt"], row["llm"], "img" if row["image"] == "yes" else "no img"]
+    extras = [f"{k}={row[k]}" for k in ("detector", "lists", "order", "example") if row.get(k)]
+    return "\n".join([" · ".join(parts), " ".join(extras)])
+
+
+def plot_success(rows: list[dict], path: Path) -> Path | None:
+    if not rows:
+        return None
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    splits = [("plan_sr_multi", "multi-step"), ("plan_sr_single", "single-step"),
+              ("plan_sr_generated", "generated")]
+    x = np.arange(len(rows))
+    width = 0.26
+    figure, axis = plt.subplots(figsize=(max(6, 1.9 * len(rows) + 2), 4.6))
+    for i, (key, name) in enumerate(splits):
+        values = [row[key] if row[key] is not None else 0 for row in rows]
+        bars = axis.bar(x + (i - 1) * width, values, width, label=name)
+        axis.bar_label(bars, labels=[f"{v:.2f}" if row[key] is not None else "" for v, row in zip(values, rows)],
+                       fontsize=7, padding=2)
+    axis.set_xticks(x, [_label(r) for r in rows], fontsize=7)
+    axis.set_ylim(0, 1.08)
+    axis.set_ylabel("Plan success rate")
+    axis.set_title("Success rate per configuration")
+    axis.legend(fontsize=8, loc="upper left")
+    figure.tight_layout()
+    figure.savefig(path, dpi=120)
+    plt.close(figure)
+    return path
+
+
+def plot_latency(summaries: list[tuple[Path, dict]], rows: list[dict], path: Path) -> Path | None:
+    if not summaries:
+        return None
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    stages = sorted({k for _, s in summaries for k in s.get("stage_ms_p50", {})
+                     if "." in k or k in ("camera", "formatter", "llm", "actuator", "retriever")})
+    stages = [s for s in stages if s != "perception"]
+    figure, axis = plt.subplots(figsize=(max(6, 1.9 * len(rows) + 2), 4.6))
+    bottoms = [0.0] * len(summaries)
+    for stage in stages:
+        values = [s.get("stage_ms_p50", {}).get(stage, 0.0) for _, s in summaries]
+        axis.bar(range(len(summaries)), values, bottom=bottoms, label=stage.replace("perception.", ""))
+        bottoms = [b + v for b, v in zip(bottoms, values)]
+    axis.set_xticks(range(len(rows)), [_label(r) for r in rows], fontsize=7)
+    axis.set_ylabel("median ms per step")
+    axis.set_title("Latency per stage")
+    axis.legend(fontsize=7, ncol=2)
+    figure.tight_layout()
+    figure.savefig(path, dpi=120)
+    plt.close(figure)
+    return path

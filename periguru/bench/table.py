@@ -1,0 +1,76 @@
+"""The results table of a sweep: one row per configuration, the paper's numbers beside ours."""
+from __future__ import annotations
+
+import csv
+import json
+from pathlib import Path
+
+from .paper import paper_row
+
+COLUMNS = ["framework", "prompt", "llm", "image", "detector", "lists", "order", "example", "feedback",
+           "plan_sr_multi", "plan_sr_single", "plan_sr_generated", "exec_sr_multi", "exec_sr_single",
+           "avg_steps", "tasks", "paper_plan_sr_multi", "paper_plan_sr_single", "paper_plan_sr_rico",
+           "paper_avg_steps", "folder"]
+
+
+def load_summaries(sweep_dir: Path) -> list[tuple[Path, dict]]:
+    found = []
+    for path in sorted(Path(sweep_dir).rglob("summary.json")):
+        try:
+            found.append((path.parent, json.loads(path.read_text())))
+        except json.JSONDecodeError:
+            continue
+    return found
+
+
+def _fmt(value, digits=3):
+    if value is None:
+        return "—"
+    if isinstance(value, float):
+        return f"{value:.{digits}f}"
+    return str(value)
+
+
+def row_of(folder: Path, summary: dict, root: Path) -> dict:
+    config = summary.get("config", {})
+    plan = config.get("mode", "plan") == "plan"
+    paper = paper_row(config.get("formatter", ""), config.get("model", ""), bool(config.get("image")))
+    return {
+        "framework": "AppAgent-style" if config.get("formatter") == "grid" else "PeriGuru",
+        "prompt": config.get("formatter", ""), "llm": config.get("model", config.get("llm", "")),
+        "image": "yes" if config.get("image") else "no", "detector": config.get("detector", ""),
+        "lists": config.get("clusterer", ""), "order": config.get("sorter", ""),
+        "example": config.get("retriever", ""), "feedback": "yes" if config.get("feedback", True) else "no",
+        "plan_sr_multi": summary.get("sr_multi") if plan else None,
+        "plan_sr_single": summary.get("sr_single") if plan else None,
+        "plan_sr_generated": summary.get("sr_generated") if plan else None,
+        "exec_sr_multi": None if plan else summary.get("sr_multi"),
+        "exec_sr_single": None if plan else summary.get("sr_single"),
+        "avg_steps": summary.get("avg_steps_multi"), "tasks": summary.get("tasks", 0),
+        "paper_plan_sr_multi": paper[4] if paper else None, "paper_plan_sr_single": paper[5] if paper else None,
+        "paper_plan_sr_rico": paper[6] if paper else None, "paper_avg_steps": paper[9] if paper else None,
+        "folder": str(folder.relative_to(root)) if folder != root else ".",
+    }
+
+
+def write_table(sweep_dir: Path) -> tuple[Path, Path, list[dict]]:
+    root = Path(sweep_dir)
+    rows = [row_of(folder, summary, root) for folder, summary in load_summaries(root)]
+    csv_path, md_path = root / "results.csv", root / "results.md"
+    with csv_path.open("w", newline="") as handle:
+        writer = csv.DictWriter(handle, fieldnames=COLUMNS)
+        writer.writeheader()
+        for row in rows:
+            writer.writerow({k: "" if v is None else v for k, v in row.items()})
+    shown = [c for c in COLUMNS if c != "folder"]
+    lines = ["| " + " | ".join(shown) + " |", "|" + "---|" * len(shown)]
+    for row in rows:
+        cells = [_fmt(row[c], 2 if c.endswith("steps") else 3) for c in shown]
+        cells = ["not run" if c.startswith("exec") and row[c] is None else v for c, v in zip(shown, cells)]
+        lines.append("| " + " | ".join(cells) + " |")
+    lines.append("")
+    lines.append("Plan SR: planned actions executed in software on the simulated phone (camera `screenshot`, "
+                 "actuator `direct`). Execution SR needs the simulated arm (camera and actuator `mujoco`). "
+                 "Paper columns: PeriGuru paper, Table I (their apps and tasks, not ours).")
+    md_path.write_text("\n".join(lines) + "\n")
+    return md_path, csv_path, rows
