@@ -1,0 +1,30 @@
+"""Bad input gets a message that says what was wrong — never a traceback."""
+
+
+def test_an_unknown_plugin_lists_the_installed_ones(periguru):
+    result = periguru("detector.name=nope")
+    assert result.returncode == 2
+    assert "unknown detector 'nope'" in result.stderr and "uied (periguru)" in result.stderr
+    assert "Traceback" not in result.stderr
+
+
+def test_a_plugin_of_another_package_names_that_package(periguru):
+    result = periguru("detector.name=yolov5")
+    assert result.returncode == 2 and "periguru-yolov5" in result.stderr
+
+
+def test_a_misspelt_parameter_names_the_key_and_the_plugin(periguru):
+    result = periguru("+formatter=grid", "+formatter.colums=4")
+    assert result.returncode == 2
+    assert "'colums'" in result.stderr and "grid" in result.stderr and "columns" in result.stderr
+    assert "Traceback" not in result.stderr
+
+
+def test_a_wrong_type_names_the_key(periguru):
+    result = periguru("+formatter=grid", "formatter.columns=many")
+    assert result.returncode == 2 and "columns" in result.stderr and "Traceback" not in result.stderr
+
+
+def test_an_unknown_task_says_so(periguru):
+    result = periguru("task.id=no.such_task")
+    assert result.returncode == 2 and "no.such_task" in result.stderr and "Traceback" not in result.stderr
