@@ -55,16 +55,21 @@ def run(cfg) -> None:
         fail(str(error))
 
 
-def main() -> None:
-    if sys.argv[1:2] == ["plugins"]:
-        sys.exit(plugins_command(sys.argv[2:]))
+def run_hydra_app(config_name: str, task_function) -> None:
+    """Start a Hydra app over the packaged conf/, with every plugin's typed schema stored first."""
     import hydra
 
     try:
         store_schemas()
     except PeriguruError as error:
         fail(str(error))
-    hydra.main(config_path="pkg://periguru.conf", config_name="periguru", version_base="1.3")(run)()
+    hydra.main(config_path="pkg://periguru.conf", config_name=config_name, version_base="1.3")(task_function)()
+
+
+def main() -> None:
+    if sys.argv[1:2] == ["plugins"]:
+        sys.exit(plugins_command(sys.argv[2:]))
+    run_hydra_app("periguru", run)
 
 
 if __name__ == "__main__":

@@ -5,7 +5,7 @@ import json
 import sys
 from pathlib import Path
 
-from ..cli import fail, store_schemas
+from ..cli import fail, run_hydra_app
 from ..errors import PeriguruError
 
 
@@ -28,13 +28,7 @@ def run(cfg) -> dict:
 
 
 def main() -> None:
-    import hydra
-
-    try:
-        store_schemas()
-    except PeriguruError as error:
-        fail(str(error))
-    hydra.main(config_path="pkg://periguru.conf", config_name="bench", version_base="1.3")(run)()
+    run_hydra_app("bench", run)
 
 
 if __name__ == "__main__":
