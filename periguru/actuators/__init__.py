@@ -1,0 +1,1 @@
+"""Actuators: turn an action into touches on a phone (simulated or real)."""

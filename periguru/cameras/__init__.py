@@ -1,0 +1,1 @@
+"""Cameras: where the picture of the phone comes from."""

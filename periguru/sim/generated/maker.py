@@ -1,0 +1,107 @@
+"""The task maker: for each task, a fresh procedural screen, a theme, and one thing to do on it.
+
+Task kinds are dealt round-robin so that the suite covers icons, ordinals, text entry, scrolling,
+long presses, pop-ups, tabs, drawers and toggles evenly. A candidate is kept only when its reference
+solution, replayed as touches on its own theme, solves it (and its predicate is false at the start);
+scrolls are added in front of a step whose target starts below the fold.
+"""
+from __future__ import annotations
+
+import random
+from dataclasses import dataclass
+from typing import Optional
+
+from ...errors import PeriguruError
+from ..spec_loader import build_app
+from ..tasks import Task, build_task
+from ..themes import theme_names
+from .builder import Candidate
+from .screens import generate_screen
+
+KINDS = ("icon", "ordinal", "toggle", "text", "named", "tabs", "long_press", "trailing", "popup", "scroll",
+         "drawer", "bottom_nav", "fab", "button", "chips", "drawer_item")
+MAX_SCREENS_PER_TASK = 60
+MAX_REVEAL_SCROLLS = 6
+
+
+@dataclass
+class GeneratedTask(Task):
+    """A task on a generated one-screen app, shown in its own theme unless a caller picks another."""
+    theme: str = "light"
+
+    def new_phone(self, theme: Optional[str] = None, size=(1080, 2340), seed: int = 0):
+        return super().new_phone(theme=theme or self.theme, size=size, seed=seed)
+
+
+def _resolved_scroll(number: int):
+    from ..replay import ResolvedStep
+    return ResolvedStep(number, "scroll", None, direction="down")
+
+
+def _reveal_scrolls(task: Task, selector: dict) -> Optional[int]:
+    """How many swipes down bring the selector's node fully into the body, or None."""
+    from ..replay import perform
+    from ..selectors import select
+    phone = task.new_phone()
+    for scrolls in range(MAX_REVEAL_SCROLLS + 1):
+        node = select(phone.hierarchy(), selector)
+        body = phone.layout().body
+        if node is not None and node.bounds.y1 < body.y1 - 2 and node.bounds.y0 > body.y0 + 2:
+            return scrolls
+        perform(phone, _resolved_scroll(scrolls + 1))
+    return None
+
+
+def _solves(task: Task) -> bool:
+    from ..replay import replay
+    phone = task.new_phone()
+    if task.is_solved(phone):
+        return False
+    try:
+        return replay(task, phone)
+    except PeriguruError:
+        return False
+
+
+def _task(app, candidate: Candidate, index: int, theme: str, steps: list) -> GeneratedTask:
+    raw = {"id": f"{app.id}.{candidate.kind}", "instruction": candidate.instruction,
+           "kind": "single" if len(steps) == 1 else "multi", "suite": "generated",
+           "tags": sorted(set(candidate.tags) | {"generated"}),
+           "success": candidate.success, "solution": steps}
+    base = build_task(raw, app, f"<generated task {index}>", 0)
+    fields = {name: getattr(base, name) for name in Task.__dataclass_fields__}
+    fields["spec"] = app
+    return GeneratedTask(**fields, theme=theme)
+
+
+def make_task(index: int, seed: int = 0) -> GeneratedTask:
+    """Task number `index` of the generated suite for `seed` (the same numbers give the same task)."""
+    rng = random.Random(f"periguru-generated:{seed}:{index}")
+    kind = KINDS[index % len(KINDS)]
+    themes = theme_names()
+    for attempt in range(MAX_SCREENS_PER_TASK):
+        app_id = f"gen{index:03d}"
+        theme = rng.choice(themes)
+        raw_app, candidates = generate_screen(rng, app_id, dark="dark" in theme.split("-"))
+        options = [c for c in candidates if c.kind == kind]
+        if not options:
+            continue
+        app = build_app(raw_app, f"<generated app {app_id}>")
+        for candidate in rng.sample(options, len(options)):
+            steps = list(candidate.solution)
+            if candidate.reveal is not None:
+                probe = _task(app, candidate, index, theme, steps)
+                scrolls = _reveal_scrolls(probe, candidate.reveal)
+                if scrolls is None:
+                    continue
+                steps = [{"scroll": "down"}] * scrolls + steps
+                if scrolls == 0:
+                    continue
+            task = _task(app, candidate, index, theme, steps)
+            if _solves(task):
+                return task
+    raise PeriguruError(f"could not generate task {index} ({kind}) in {MAX_SCREENS_PER_TASK} screens")
+
+
+def make_tasks(count: int = 64, seed: int = 0) -> list[GeneratedTask]:
+    return [make_task(i, seed) for i in range(count)]
