@@ -39,14 +39,11 @@ def _resolved_scroll(number: int):
 
 
 def _reveal_scrolls(task: Task, selector: dict) -> Optional[int]:
-    """How many swipes down bring the selector's node fully into the body, or None."""
-    from ..replay import perform
-    from ..selectors import select
+    """How many swipes down bring the selector's node fully into view, or None."""
+    from ..replay import perform, reached
     phone = task.new_phone()
     for scrolls in range(MAX_REVEAL_SCROLLS + 1):
-        node = select(phone.hierarchy(), selector)
-        body = phone.layout().body
-        if node is not None and node.bounds.y1 < body.y1 - 2 and node.bounds.y0 > body.y0 + 2:
+        if reached(phone, selector):
             return scrolls
         perform(phone, _resolved_scroll(scrolls + 1))
     return None
@@ -94,9 +91,11 @@ def make_task(index: int, seed: int = 0) -> GeneratedTask:
                 scrolls = _reveal_scrolls(probe, candidate.reveal)
                 if scrolls is None:
                     continue
-                steps = [{"scroll": "down"}] * scrolls + steps
                 if scrolls == 0:
                     continue
+                # the last swipe names its target, so that other sizes and densities scroll on to it
+                steps = [{"scroll": "down"}] * (scrolls - 1) + [
+                    {"scroll": {"direction": "down", "until": candidate.reveal}}] + steps
             task = _task(app, candidate, index, theme, steps)
             if _solves(task):
                 return task

@@ -67,7 +67,7 @@ tasks:
     success: "find(cart, 'b05') != None and find(cart, 'b05').qty == 2"
     solution:
       - tap: {list: categories, has_text: Electronics}
-      - scroll: down
+      - scroll: {direction: down, until: {list: products, has_text: "AA Rechargeable Batteries, 4-pack"}}
       - tap: {list: products, has_text: "AA Rechargeable Batteries, 4-pack"}
       - tap: {desc: Increase quantity}
       - tap: {id: add_to_cart}
