@@ -25,12 +25,21 @@ def plugins_command(argv: list[str]) -> int:
     return 0
 
 
+def register_search_path() -> None:
+    """Hydra finds plugins by scanning `hydra_plugins`, which misses editable installs: say it outright."""
+    from hydra.core.plugins import Plugins
+    from hydra_plugins.periguru_searchpath.periguru_searchpath import PeriguruSearchPathPlugin
+
+    Plugins.instance().register(PeriguruSearchPathPlugin)
+
+
 def store_schemas() -> None:
     """One typed schema per registered plugin in Hydra's ConfigStore, plus whatever plugins add."""
     from hydra.core.config_store import ConfigStore
 
     from .plugins import config_schema
 
+    register_search_path()
     store = ConfigStore.instance()
     for stage, entries in get_registry().entries.items():
         for registration in entries.values():

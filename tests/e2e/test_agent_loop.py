@@ -44,14 +44,15 @@ def test_ctrl_c_loses_no_finished_step(tmp_path):
     run_dir = tmp_path / "run"
     process = subprocess.Popen(
         [sys.executable, "-m", "periguru.cli", f"hydra.run.dir={run_dir}", "llm.name=scripted",
-         '+llm.then=Scroll("down")', "agent.max_steps=60"], cwd=tmp_path,
+         "+llm.then='Scroll(\"down\")'", "agent.max_steps=60"], cwd=tmp_path,
         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     steps_file = run_dir / "steps.jsonl"
     deadline = time.time() + 240
-    while time.time() < deadline:
+    while time.time() < deadline and process.poll() is None:
         if steps_file.exists() and len(steps_file.read_text().splitlines()) >= 2:
             break
         time.sleep(0.2)
+    assert process.poll() is None, process.communicate()[1][-3000:]
     process.send_signal(signal.SIGINT)
     process.communicate(timeout=120)
     steps = read_steps(run_dir)

@@ -1,0 +1,3 @@
+name: json
+indent: 0
+with_boxes: false
