@@ -5,7 +5,7 @@ import subprocess
 import sys
 import time
 
-from conftest import read_steps
+from e2e_helpers import read_steps
 
 
 def test_the_default_run_solves_its_task_and_writes_every_step(periguru):
@@ -63,7 +63,7 @@ def test_ctrl_c_loses_no_finished_step(tmp_path):
 
 
 def test_a_sweep_runs_one_job_per_value(tmp_path):
-    from conftest import run_periguru
+    from e2e_helpers import run_periguru
 
     result = run_periguru("-m", f"hydra.sweep.dir={tmp_path / 'sweep'}", "+formatter=document,labels",
                           "llm.name=scripted", cwd=tmp_path)

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import read_steps, run_periguru
+from e2e_helpers import read_steps, run_periguru
 
 EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "periguru-json-formatter"
 
