@@ -8,7 +8,7 @@ task:
   id: news.open_top_story
   instruction: null
 phone:
-  theme: light
+  theme: null      # null: the task's own theme, else light
   width: 1080
   height: 2340
   seed: 0

@@ -23,7 +23,7 @@ def open_task(cfg: DictConfig):
 
     phone_cfg = cfg.get("phone", {})
     task = get_task(str(task_cfg.id))
-    phone = task.new_phone(theme=phone_cfg.get("theme", "light"),
+    phone = task.new_phone(theme=phone_cfg.get("theme"),
                            size=(int(phone_cfg.get("width", 1080)), int(phone_cfg.get("height", 2340))),
                            seed=int(phone_cfg.get("seed", 0)))
     return task, phone

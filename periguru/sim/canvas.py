@@ -10,6 +10,7 @@ from dataclasses import dataclass, field
 from typing import Callable, Optional
 
 from ..geometry import Box
+from .icons import icon_char
 from .node import Node
 
 RGB = tuple[int, int, int]
@@ -146,6 +147,7 @@ class Canvas:
             self.ops.append(op)
 
     def icon(self, box: Box, name: str, color: RGB) -> None:
+        icon_char(name)          # an unknown name (from a template) fails here, while the screen is laid out
         self.add(IconOp(box, name, color))
 
     def image(self, box: Box, image: str, shape: str = "rect", radius: float = 0.0) -> None:

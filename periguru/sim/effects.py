@@ -41,7 +41,7 @@ def _run(state: PhoneState, effect: Effect, context: dict) -> None:
     elif kind == "switch":
         state.switch(arg)
     elif kind == "back":
-        state.back()
+        state.leave()
     elif kind == "home":
         state.home()
     elif kind == "open":
@@ -53,8 +53,7 @@ def _run(state: PhoneState, effect: Effect, context: dict) -> None:
             modal_context = {**state.modal[1], **modal_context}
         state.modal = (arg, modal_context)
     elif kind == "close":
-        state.modal = None
-        state.blur()
+        state.close_modal()
     elif kind == "drawer":
         state.drawer = arg == "open"
         state.blur()

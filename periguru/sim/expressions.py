@@ -124,16 +124,35 @@ class Expr:
     file: str = ""
     line: int = 0
     code: Any = field(default=None, repr=False, compare=False)
+    names: tuple = field(default=(), repr=False, compare=False)   # the variables it reads
 
     def evaluate(self, namespace: dict):
         scope = {"__builtins__": {}, "_get": _get, **FUNCTIONS, **namespace}
         try:
             return eval(self.code, scope)  # noqa: S307 - the tree was checked by _check
         except Exception as exc:  # any failure inside the expression is the spec's fault
-            raise SpecError(f"cannot evaluate `{self.source}`: {type(exc).__name__}: {exc}",
-                            self.file, self.line) from None
+            raise SpecError(f"cannot evaluate `{self.source}`: {type(exc).__name__}: {exc}"
+                            f"{_values_of(self.names, namespace)}", self.file, self.line) from None
 
     render = evaluate
+
+
+def _values_of(names: tuple, namespace: dict, limit: int = 60) -> str:
+    """` (where a = 1, b = None)`: what the variables of a failed expression held."""
+    shown = []
+    for name in names[:4]:
+        if name in namespace:
+            text = repr(namespace[name])
+            shown.append(f"{name} = {text if len(text) <= limit else text[:limit - 1] + '…'}")
+    return f" (where {', '.join(shown)})" if shown else ""
+
+
+def _read_names(tree: ast.AST) -> tuple:
+    local = {n.id for c in ast.walk(tree) if isinstance(c, ast.comprehension)
+             for n in ast.walk(c.target) if isinstance(n, ast.Name)}
+    names = [n.id for n in ast.walk(tree) if isinstance(n, ast.Name) and isinstance(n.ctx, ast.Load)
+             and n.id not in local and n.id not in FUNCTIONS]
+    return tuple(dict.fromkeys(names))
 
 
 def compile_expr(source, file: str = "", line: int = 0, known: frozenset | None = None) -> Expr:
@@ -148,8 +167,9 @@ def compile_expr(source, file: str = "", line: int = 0, known: frozenset | None 
         raise SpecError(f"`{source}` is not a valid expression: {exc.msg}", file, line) from None
     except ValueError as exc:
         raise SpecError(f"in `{source}`: {exc}", file, line) from None
+    names = _read_names(tree)
     tree = ast.fix_missing_locations(_Rewrite().visit(tree))
-    return Expr(source, file, line, compile(tree, f"{file}:{line}", "eval"))
+    return Expr(source, file, line, compile(tree, f"{file}:{line}", "eval"), names)
 
 
 @dataclass

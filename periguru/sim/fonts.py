@@ -1,4 +1,7 @@
-"""Real fonts (Roboto, DejaVu) at pixel sizes, cached, with cached text measurement."""
+"""Real fonts (Roboto, DejaVu) at pixel sizes, cached, with cached text measurement.
+
+A character the theme's font has no glyph for (★, ✓, → in Roboto) is drawn and measured with DejaVu
+Sans instead: `runs()` splits a text into pieces that each font covers."""
 from __future__ import annotations
 
 from functools import lru_cache
@@ -7,6 +10,7 @@ from pathlib import Path
 from PIL import ImageFont
 
 from ..errors import PeriguruError
+from .font_cmap import covered
 from .icons import icon_font_path
 
 ROBOTO = "/usr/share/fonts/truetype/roboto/unhinted/RobotoTTF"
@@ -23,6 +27,7 @@ FAMILIES = {
                      "bold": f"{DEJAVU}/DejaVuSerif-Bold.ttf"},
 }
 FALLBACK = f"{DEJAVU}/DejaVuSans.ttf"
+FALLBACK_FAMILY = "dejavu"
 
 
 def _path(family: str, weight: str) -> str:
@@ -39,6 +44,33 @@ def font(family: str, weight: str, size_px: int) -> ImageFont.FreeTypeFont:
     return ImageFont.truetype(_path(family, weight), max(4, int(size_px)))
 
 
+def fallback_weight(weight: str) -> str:
+    return "bold" if weight == "bold" else "regular"
+
+
+@lru_cache(maxsize=4096)
+def runs(family: str, weight: str, text: str) -> tuple[tuple[bool, str], ...]:
+    """The text as (uses the fallback font, piece) runs; one (False, text) run when the font has every
+    glyph (or when the fallback has none of the missing ones)."""
+    own = covered(_path(family, weight))
+    if not own or all(ord(ch) in own or ch in " \n\t" for ch in text):
+        return ((False, text),)
+    other = covered(_path(FALLBACK_FAMILY, fallback_weight(weight)))
+    out: list[tuple[bool, str]] = []
+    for ch in text:
+        code = ord(ch)
+        fallback = code not in own and code in other
+        if out and out[-1][0] == fallback:
+            out[-1] = (fallback, out[-1][1] + ch)
+        else:
+            out.append((fallback, ch))
+    return tuple(out)
+
+
+def run_font(family: str, weight: str, size_px: int, fallback: bool) -> ImageFont.FreeTypeFont:
+    return font(FALLBACK_FAMILY, fallback_weight(weight), size_px) if fallback else font(family, weight, size_px)
+
+
 @lru_cache(maxsize=64)
 def icon_font(size_px: int) -> ImageFont.FreeTypeFont:
     return ImageFont.truetype(icon_font_path(), max(4, int(size_px)))
@@ -46,7 +78,10 @@ def icon_font(size_px: int) -> ImageFont.FreeTypeFont:
 
 @lru_cache(maxsize=65536)
 def text_width(family: str, weight: str, size_px: int, text: str) -> float:
-    return font(family, weight, size_px).getlength(text)
+    pieces = runs(family, weight, text)
+    if len(pieces) == 1 and not pieces[0][0]:
+        return font(family, weight, size_px).getlength(text)
+    return sum(run_font(family, weight, size_px, fallback).getlength(piece) for fallback, piece in pieces)
 
 
 def wrap(family: str, weight: str, size_px: int, text: str, width: float, max_lines: int = 0) -> list[str]:

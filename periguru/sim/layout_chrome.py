@@ -10,6 +10,7 @@ from .node import Node
 from .spec import Effect
 
 STATUS_DP, TOOLBAR_DP, LARGE_TOOLBAR_DP, TABS_DP, BOTTOM_NAV_DP, NAV_BAR_DP = 24, 64, 112, 48, 80, 48
+LARGE_SUBTITLE_DP = 24     # a large toolbar grows by this with a subtitle under its headline
 SYSTEM_UI = "com.android.systemui"
 BATTERY_ICONS = ("battery_3_bar", "battery_4_bar", "battery_5_bar", "battery_6_bar", "battery_full")
 
@@ -52,7 +53,10 @@ def toolbar(ctx: LayoutContext, spec: dict | None, y: float, transparent: bool =
         return 0.0
     t = ctx.theme
     style = spec.get("style", "small")
-    h = ctx.px(LARGE_TOOLBAR_DP if style == "large" else TOOLBAR_DP)
+    subtitle = ctx.text_of(spec.get("subtitle"))
+    h = ctx.px(TOOLBAR_DP)
+    if style == "large":
+        h = ctx.px(LARGE_TOOLBAR_DP + (LARGE_SUBTITLE_DP if subtitle else 0))
     box = Box(0, y, ctx.width, y + h)
     if not transparent:
         ctx.canvas.rect(box, t.background)
@@ -86,12 +90,14 @@ def toolbar(ctx: LayoutContext, spec: dict | None, y: float, transparent: bool =
         title = ctx.text_of(spec.get("title"))
         if title:
             if style == "large":
-                m = ctx.measure(title, "headline", ctx.width - ctx.px(32), 1)
-                tb = ctx.draw_text(m, ctx.px(16), y + h - ctx.px(20) - m.height, fg)
+                width = ctx.width - ctx.px(32)
+                m = ctx.measure(title, "headline", width, 1)
+                sm = ctx.measure(subtitle, "body_small", width, 1) if subtitle else None
+                ty = y + h - ctx.px(20) - m.height - (sm.height if sm else 0)
+                tb = ctx.draw_text(m, ctx.px(16), ty, fg)
             else:
                 width = right - left - ctx.px(8)
                 m = ctx.measure(title, "toolbar", width, 1)
-                subtitle = ctx.text_of(spec.get("subtitle"))
                 sm = ctx.measure(subtitle, "caption", width, 1) if subtitle else None
                 block = m.height + (sm.height if sm else 0)
                 ty = row_cy - block / 2
@@ -99,11 +105,16 @@ def toolbar(ctx: LayoutContext, spec: dict | None, y: float, transparent: bool =
                     tb = ctx.draw_text(m, 0, ty, fg, ctx.width, "center")
                 else:
                     tb = ctx.draw_text(m, left, ty, fg)
-                if sm:
-                    sb = ctx.draw_text(sm, tb.x0, ty + m.height, t.muted if not transparent else fg)
-                    ctx.canvas.node(Node("android.widget.TextView", "Text", sb, text=subtitle))
             ctx.canvas.node(Node("android.widget.TextView", "Text", tb, text=title,
                                  resource_id=ctx.resource_id("toolbar_title")))
+            if sm:
+                color = t.muted if not transparent else fg
+                if style == "center":
+                    sb = ctx.draw_text(sm, 0, ty + m.height, color, ctx.width, "center")
+                else:
+                    sb = ctx.draw_text(sm, tb.x0, ty + m.height, color)
+                ctx.canvas.node(Node("android.widget.TextView", "Text", sb, text=subtitle,
+                                     resource_id=ctx.resource_id("toolbar_subtitle")))
     return h
 
 

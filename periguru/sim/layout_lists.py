@@ -3,12 +3,15 @@ from __future__ import annotations
 
 from ..geometry import Box
 from .canvas import Rect, ScrollArea
+from .icons import spoken_name
 from .layout_context import LayoutContext
 from .layout_widgets import handler, icon_button, make_node, page_dots, draw_badge
 from .node import Node
 from .spec import Widget
 
 PAD_DP = 16
+GRID_ICON_BAND_DP = 44  # a grid item's icon (when it has no image) and the space around it
+TRAILING_DP = 40        # from the right padding to the left edge of a trailing button's touch area
 
 
 def items_of(ctx: LayoutContext, widget: Widget, ns: dict) -> list[dict]:
@@ -140,9 +143,13 @@ def _row_item(ctx, widget, ins, x, y, width, style) -> float:
     text_x = x + pad + (lead_w + ctx.px(16) if lead_w else 0)
     right = x + width - pad - (image_w + ctx.px(16) if image_w else 0)
     side_w = 0.0
+    # A trailing button (shown unless there is a badge) and the meta text sit side by side.
+    beside = not media and has_trailing and not badge and bool(meta)
     if not media:
         meta_w = ctx.measure(meta, "caption").width if meta else 0
         side_w = max(meta_w, ctx.px(24) if badge else 0, ctx.px(40) if has_trailing else 0)
+        if beside:
+            side_w = meta_w + ctx.px(TRAILING_DP)
     text_w = max(ctx.px(40), right - text_x - (side_w + ctx.px(12) if side_w else 0))
     tm = ctx.measure(title, "item_title_bold" if media else "item_title", text_w, 2 if media else 1)
     sm = ctx.measure(subtitle, "body_small", text_w, 1 if media else 2) if subtitle else None
@@ -182,7 +189,10 @@ def _row_item(ctx, widget, ins, x, y, width, style) -> float:
         sx = x + width - pad
         if meta:
             m = ctx.measure(meta, "caption")
-            _text_node(ctx, m, sx - m.width, y + ctx.px(14), t.muted, text=meta)
+            if beside:
+                _text_node(ctx, m, sx - ctx.px(TRAILING_DP) - m.width, cy - m.height / 2, t.muted, text=meta)
+            else:
+                _text_node(ctx, m, sx - m.width, y + ctx.px(14), t.muted, text=meta)
         if badge:
             bx = sx - ctx.px(12)
             draw_badge(ctx, badge, bx, cy + (ctx.px(4) if meta else -ctx.px(8)))
@@ -313,6 +323,8 @@ def place_grid(ctx, widget, x, y, width, ns):
                 sm = ctx.measure(_item_text(ctx, item, "subtitle", ins), "label", cell_w - ctx.px(16), 1)
                 measured.append((tm, sm))
             image_h = cell_w * 0.9 if item.get("image") is not None else 0
+            icon_h = ctx.px(GRID_ICON_BAND_DP) if not image_h and item.get("icon") is not None else 0
+            image_h = image_h or icon_h
             text_h = max(tm.height + (sm.height + ctx.px(2) if sm.lines else 0) for tm, sm in measured)
             h = image_h + ctx.px(8) + text_h + ctx.px(12)
             for col, (ins, (tm, sm)) in enumerate(zip(chunk, measured)):
@@ -323,7 +335,14 @@ def place_grid(ctx, widget, x, y, width, ns):
                     continue
                 ctx.canvas.rect(box, t.surface_variant if not t.dark else t.surface, ctx.radius(12))
                 with ctx.canvas.parent(inode):
-                    if image_h:
+                    if icon_h:
+                        name = _item_text(ctx, item, "icon", ins)
+                        if name:
+                            s = ctx.px(32)
+                            ib = Box(cx + ctx.px(8), y + ctx.px(12), cx + ctx.px(8) + s, y + ctx.px(12) + s)
+                            ctx.canvas.icon(ib, name, t.primary)
+                            ctx.canvas.node(Node("android.widget.ImageView", "Icon", ib, content_desc=spoken_name(name)))
+                    elif image_h:
                         ib = Box(cx, y, cx + cell_w, y + image_h)
                         ctx.canvas.image(ib, _item_text(ctx, item, "image", ins), "top_rounded", ctx.radius(12))
                         ctx.canvas.node(Node("android.widget.ImageView", "Image", ib))

@@ -170,7 +170,10 @@ class Painter:
             f = fonts.font(op.family, op.weight, op.size)
             for i, line in enumerate(op.lines):
                 y = op.line_height * i + op.line_height / 2
-                if op.align == "center":
+                pieces = fonts.runs(op.family, op.weight, line)
+                if len(pieces) > 1 or pieces[0][0]:
+                    self._mixed_line(d, op, pieces, f, w, y)
+                elif op.align == "center":
                     d.text(((w - 4) / 2, y), line, font=f, fill=255, anchor="mm")
                 elif op.align == "right":
                     d.text((w - 4, y), line, font=f, fill=255, anchor="rm")
@@ -178,6 +181,19 @@ class Painter:
                     d.text((0, y), line, font=f, fill=255, anchor="lm")
             self.masks.put(key, mask, w * h)
         self._paste(frame, op.color, (round(op.x), round(op.y)), mask, clip, mask.size)
+
+    @staticmethod
+    def _mixed_line(d: ImageDraw.ImageDraw, op: TextOp, pieces, primary, w: int, y: float) -> None:
+        """A line with characters from the fallback font: runs side by side on the primary font's baseline
+        (where its "lm" anchor would put it)."""
+        ascent, descent = primary.getmetrics()
+        baseline = y + (ascent - descent) / 2
+        total = fonts.text_width(op.family, op.weight, op.size, "".join(piece for _, piece in pieces))
+        x = {"center": (w - 4 - total) / 2, "right": w - 4 - total}.get(op.align, 0.0)
+        for fallback, piece in pieces:
+            f = fonts.run_font(op.family, op.weight, op.size, fallback)
+            d.text((x, baseline), piece, font=f, fill=255, anchor="ls")
+            x += f.getlength(piece)
 
     def _icon(self, frame, op: IconOp, clip) -> None:
         x0, y0, x1, y1 = _ibox(op.box)

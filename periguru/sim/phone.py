@@ -18,6 +18,7 @@ from ..geometry import Box
 from ..keyboard_layout import Key, keyboard_height, keyboard_keys
 from .apps import get_app
 from .effects import run_effects
+from .errors import SpecError
 from .gestures import (LONG_PRESS_S, PAGE_DRAG_DP, TAP_SLOP_DP, TouchEvent, classify, fling_distance,
                        long_press_events, swipe_events, tap_events)
 from .layout import BODY_KEY, Layout, layout_screen
@@ -49,6 +50,18 @@ def _check_size(size) -> tuple[int, int]:
     return width, height
 
 
+def _check_start(app: AppSpec, start):
+    if start is None:
+        return None
+    screens = [start] if isinstance(start, str) else start
+    if not isinstance(screens, (list, tuple)) or not screens:
+        raise PeriguruError(f"start is a screen name or a non-empty list of screen names, not {start!r}")
+    for screen in screens:
+        if screen not in app.screens:
+            raise PeriguruError(f"app {app.id!r} has no screen {screen!r}; screens: {', '.join(app.screens)}")
+    return list(screens)
+
+
 class _Track:
     """One finger from down to up."""
 
@@ -61,15 +74,16 @@ class _Track:
 
 class Phone:
     def __init__(self, app, theme: str = "light", size=(1080, 2340), seed: int = 0,
-                 state: Optional[dict] = None, start: Optional[str] = None):
+                 state: Optional[dict] = None, start=None):
+        """`start`: the first screen, or the whole back stack as a list of screen names (bottom first,
+        e.g. ["home", "article"]); default the app's start screen."""
         self.app: AppSpec = get_app(app)
         self.theme_name = theme
         self.theme = parse_theme(theme, self.app.color)
         self.size = _check_size(size)
         self.width, self.height = self.size
         self.seed = int(seed)
-        if start is not None and start not in self.app.screens:
-            raise PeriguruError(f"app {self.app.id!r} has no screen {start!r}; screens: {', '.join(self.app.screens)}")
+        start = _check_start(self.app, start)
         unknown = [k for k in (state or {}) if k not in self.app.state]
         if unknown:
             raise PeriguruError(f"app {self.app.id!r} has no state variable {unknown[0]!r}; "
@@ -107,7 +121,14 @@ class Phone:
 
     def layout(self) -> Layout:
         if self._layout is None:
-            self._layout = layout_screen(self.app, self.theme, self.size, self.seed, self._state, self)
+            try:
+                self._layout = layout_screen(self.app, self.theme, self.size, self.seed, self._state, self)
+            except SpecError as exc:
+                raise SpecError(f"{exc.reason} [drawing screen {self.screen_name!r}]", exc.file, exc.line) from None
+            except PeriguruError as exc:
+                screen = self.app.screens[self.screen_name]
+                raise SpecError(f"cannot draw screen {self.screen_name!r}: {exc}", screen.file or self.app.file,
+                                screen.line) from None
         return self._layout
 
     def screenshot(self) -> np.ndarray:
@@ -320,7 +341,7 @@ class Phone:
         opened = self._state.modal
         run_effects(self._state, effects, context)
         if self._state.modal is opened:
-            self._state.modal = None
+            self._state.close_modal()
         self._changed()
 
     def system(self, button: str) -> None:

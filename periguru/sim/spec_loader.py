@@ -4,6 +4,7 @@ Errors are `SpecError`s that name the file and line (from the YAML node marks).
 """
 from __future__ import annotations
 
+import ast
 import re
 from pathlib import Path
 
@@ -21,6 +22,7 @@ COMMON = {"type": "str", "id": "str", "desc": "tpl", "visible": "expr", "on_tap"
 
 ITEM = {"image": "tpl", "avatar": "tpl", "icon": "icon", "title": "tpl", "subtitle": "tpl",
         "meta": "tpl", "badge": "tpl", "trailing": "icon_button"}
+GRID_ITEM = {k: v for k, v in ITEM.items() if k not in ("avatar", "meta")}
 WIDGETS = {
     "text": {"text": "tpl!", "style": TEXT_STYLES, "color": COLORS, "align": ("left", "center", "right"),
              "max_lines": "int", "bold": "bool"},
@@ -39,7 +41,7 @@ WIDGETS = {
     "card": {"children": "widgets!"},
     "list": {"items": "expr!", "filter": "expr", "limit": "int", "style": ("plain", "media", "card"),
              "orientation": ("vertical", "horizontal"), "divider": "bool", "empty": "tpl", "item": ITEM},
-    "grid": {"items": "expr!", "filter": "expr", "limit": "int", "columns": "int", "empty": "tpl", "item": ITEM},
+    "grid": {"items": "expr!", "filter": "expr", "limit": "int", "columns": "int", "empty": "tpl", "item": GRID_ITEM},
     "chips": {"var": "var", "items": ("list", {"label": "tpl!", "value": "any!"})},
     "carousel": {"items": "expr", "pages": ("list", {"image": "tpl!", "title": "tpl"}),
                  "item": {"image": "tpl", "title": "tpl"}, "var": "var", "height": "num"},
@@ -89,25 +91,34 @@ def _line(container, key, fallback: int = 0) -> int:
     return fallback
 
 
+def _dict_expression(source: str) -> bool:
+    """Whether a string with braces is an expression whose braces are all record (dict) literals."""
+    try:
+        tree = ast.parse(source.strip(), mode="eval")
+    except SyntaxError:
+        return False
+    nodes = list(ast.walk(tree))
+    return any(isinstance(n, ast.Dict) for n in nodes) and not any(isinstance(n, ast.Set) for n in nodes)
+
+
+def compile_value(raw, file: str, line: int, known: frozenset):
+    """An effect's value (docs/app-spec.md, "Effects"): a plain YAML value as is; a string is an
+    expression, or a template when it has `{expr}` parts (braces that are not record literals)."""
+    if not isinstance(raw, str):
+        return Const(raw)
+    if "{" in raw and not _dict_expression(raw):
+        return compile_template(raw, file, line, known)
+    try:
+        return compile_expr(raw, file, line, known)
+    except SpecError as exc:
+        if "{" not in raw and ("unknown name" in exc.reason or "not a valid expression" in exc.reason):
+            raise SpecError(f"{exc.reason} (a text value needs quotes inside the YAML string, "
+                            f"e.g. \"'{raw}'\", or braces, e.g. \"{{item.id}}\")", file, line) from None
+        raise
+
+
 def _value(raw, ctx: _Context, line: int):
-    """An effect's value: a template if it has braces, an expression if it is a string, else a literal."""
-    if isinstance(raw, str):
-        if "{" in raw:
-            try:
-                return compile_template(raw, ctx.file, line, ctx.known)
-            except SpecError as template_error:
-                try:
-                    return compile_expr(raw, ctx.file, line, ctx.known)
-                except SpecError:
-                    raise template_error from None
-        try:
-            return compile_expr(raw, ctx.file, line, ctx.known)
-        except SpecError as exc:
-            if "unknown name" in exc.reason or "not a valid expression" in exc.reason:
-                raise SpecError(f"{exc.reason} (a text value needs quotes inside the YAML string, "
-                                f"e.g. \"'{raw}'\", or braces, e.g. \"{{item.id}}\")", ctx.file, line) from None
-            raise
-    return Const(raw)
+    return compile_value(raw, ctx.file, line, ctx.known)
 
 
 def _var(name, ctx: _Context, line: int) -> str:

@@ -33,12 +33,14 @@ class Focus:
 
 
 class PhoneState:
-    def __init__(self, app: AppSpec, overrides: Optional[dict] = None, start: Optional[str] = None):
+    def __init__(self, app: AppSpec, overrides: Optional[dict] = None, start=None):
+        """`start`: a screen name, or the back stack as a list of screen names (bottom first)."""
         self.app = app
         self.vars = app.initial_state()
         for name, value in (overrides or {}).items():
             self.vars[name] = copy.deepcopy(value)
-        self.stack: list[Entry] = [Entry(start or app.start)]
+        screens = [start] if isinstance(start, str) else list(start or [app.start])
+        self.stack: list[Entry] = [Entry(screen) for screen in screens]
         self.modal: Optional[tuple[str, dict]] = None
         self.drawer = False
         self.keyboard = KeyboardState()
@@ -103,13 +105,26 @@ class PhoneState:
         self.modal, self.drawer = None, False
         self.stack = [Entry(self.app.start)]
 
+    def close_modal(self) -> None:
+        """The modal goes, and with it the keyboard of any of its text fields."""
+        self.modal = None
+        self.blur()
+
+    def leave(self) -> None:
+        """The `back` effect: close the keyboard, the modal and the drawer, then go back one screen
+        (at the bottom of the back stack only the overlays close)."""
+        self.blur()
+        self.modal, self.drawer = None, False
+        if len(self.stack) > 1:
+            self.stack.pop()
+
     def back(self) -> bool:
         """The system Back: keyboard, then modal, then drawer, then one screen. False if nothing to do."""
         if self.keyboard.visible:
             self.blur()
             return True
         if self.modal is not None:
-            self.modal = None
+            self.close_modal()
             return True
         if self.drawer:
             self.drawer = False

@@ -19,7 +19,9 @@ from ..errors import PeriguruError
 from .errors import SpecError, TaskError
 from .expressions import Expr, compile_expr
 from .selectors import check_selector
-from .spec import AppSpec
+from .spec import AppSpec, Effect
+from .spec_loader import compile_value
+from .themes import parse_theme
 from .yaml_loader import SpecList, load_yaml, parse_yaml
 
 BUILTIN_DIR = Path(__file__).parent / "tasks"
@@ -27,8 +29,8 @@ TASKS_PATH_VARIABLE = "PERIGURU_TASKS_PATH"
 KINDS = ("single", "multi")
 TAGS = ("list", "icon", "ordinal", "text", "scroll", "long_press", "back", "popup", "tabs", "drawer",
         "switch", "checkbox", "grid", "carousel", "navigation", "search", "toolbar", "generated")
-TASK_KEYS = ("id", "instruction", "kind", "suite", "optimal_steps", "tags", "start", "state", "success",
-             "solution", "description")
+TASK_KEYS = ("id", "instruction", "kind", "suite", "optimal_steps", "tags", "start", "state", "set", "theme",
+             "success", "solution", "description")
 STEP_KINDS = ("tap", "long_press", "text", "scroll", "back")
 DIRECTIONS = ("up", "down", "left", "right")
 _extra_dirs: list[Path] = []
@@ -56,8 +58,10 @@ class Task:
     success: Expr
     solution: list[Step]
     tags: list[str] = field(default_factory=list)
-    start: Optional[str] = None
+    start: Optional[str | list[str]] = None   # the start screen, or the back stack (bottom first)
     state: dict = field(default_factory=dict)
+    set: dict = field(default_factory=dict)    # state variables computed at the start: name -> Expr / Template
+    theme: Optional[str] = None                # the look new_phone() uses unless the caller picks one
     suite: str = ""
     file: str = ""
     line: int = 0
@@ -69,9 +73,15 @@ class Task:
         from .apps import get_app
         return get_app(self.app)
 
-    def new_phone(self, theme: str = "light", size=(1080, 2340), seed: int = 0):
+    def new_phone(self, theme: Optional[str] = None, size=(1080, 2340), seed: int = 0):
+        """A phone at the task's start: its screen (or back stack), state and `set` values, in `theme`
+        (default: the task's own theme, else light)."""
         from .phone import Phone
-        return Phone(self.app_spec(), theme=theme, size=size, seed=seed, state=self.state, start=self.start)
+        phone = Phone(self.app_spec(), theme=theme or self.theme or "light", size=size, seed=seed,
+                      state=self.state, start=self.start)
+        if self.set:
+            phone.run([Effect("set", self.set, self.file, self.line)])
+        return phone
 
     def is_solved(self, phone) -> bool:
         return bool(self.success.evaluate(phone._state.namespace()))
@@ -83,9 +93,12 @@ class Task:
         return reference_steps(self, phone)
 
     def to_dict(self) -> dict:
-        return {"id": self.id, "app": self.app, "instruction": self.instruction, "kind": self.kind,
+        data = {"id": self.id, "app": self.app, "instruction": self.instruction, "kind": self.kind,
                 "optimal_steps": self.optimal_steps, "tags": list(self.tags), "suite": self.suite,
                 "success": self.success.source}
+        if self.theme:
+            data["theme"] = self.theme
+        return data
 
 
 def add_task_dir(path) -> None:
@@ -169,19 +182,53 @@ def build_task(raw, app: AppSpec, file: str, line: int) -> Task:
     if not isinstance(tags, list) or any(t not in TAGS for t in tags):
         bad = next((t for t in tags if t not in TAGS), tags) if isinstance(tags, list) else tags
         _fail(f"unknown tag {bad!r}; tags: {', '.join(TAGS)}", file, at("tags"))
-    start = raw.get("start")
-    if start is not None and start not in app.screens:
-        _fail(f"app {app.id!r} has no screen {start!r}", file, at("start"))
+    start = _start(raw.get("start"), app, file, at("start"))
     state = raw.get("state") or {}
     if not isinstance(state, dict):
         _fail("state is a mapping of state variables to initial values", file, at("state"))
     for name in state:
         if name not in app.state:
             _fail(f"{name!r} is not a state variable of app {app.id!r}", file, at("state"))
+    computed = _set(raw.get("set"), app, known, file, at("set"))
+    theme = raw.get("theme")
+    if theme is not None:
+        try:
+            parse_theme(theme if isinstance(theme, str) else repr(theme), app.color)
+        except PeriguruError as exc:
+            _fail(str(exc), file, at("theme"))
     suite = raw.get("suite", raw["kind"])
     return Task(id=task_id, app=app.id, instruction=raw["instruction"].strip(), kind=raw["kind"],
                 optimal_steps=optimal, success=success, solution=steps, tags=list(tags), start=start,
-                state=dict(state), suite=str(suite), file=file, line=line)
+                state=dict(state), set=computed, theme=theme, suite=str(suite), file=file, line=line)
+
+
+def _start(start, app: AppSpec, file: str, line: int):
+    """A start screen, or the back stack as a list of screen names, bottom first."""
+    if start is None:
+        return None
+    screens = [start] if isinstance(start, str) else start
+    if not isinstance(screens, list) or not screens:
+        _fail("start is a screen name or a list of screen names (the back stack, bottom first)", file, line)
+    for screen in screens:
+        if not isinstance(screen, str) or screen not in app.screens:
+            _fail(f"app {app.id!r} has no screen {screen!r}; screens: {', '.join(app.screens)}", file, line)
+    return start if isinstance(start, str) else list(screens)
+
+
+def _set(raw, app: AppSpec, known: frozenset, file: str, line: int) -> dict:
+    """`set`: state variables computed at the start, with values like the `set` effect's."""
+    if raw is None:
+        return {}
+    if not isinstance(raw, dict) or not raw:
+        _fail("set is a mapping of state variables to expressions, e.g. {current: \"find(articles, 'a2')\"}",
+              file, line)
+    lines = getattr(raw, "key_lines", {})
+    out = {}
+    for name, value in raw.items():
+        if name not in app.state:
+            _fail(f"{name!r} is not a state variable of app {app.id!r}", file, lines.get(name, line))
+        out[name] = compile_value(value, file, lines.get(name, line), known)
+    return out
 
 
 def build_task_file(raw, file: str, app: AppSpec | None = None) -> list[Task]:

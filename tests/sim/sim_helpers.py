@@ -3,6 +3,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from periguru.keyboard_layout import find_key, plan_typing
 from periguru.sim.node import walk_all
 from periguru.sim.phone import Phone
 from periguru.sim.selectors import select
@@ -28,6 +29,13 @@ def find(phone: Phone, **selector):
 def tap_node(phone: Phone, **selector):
     c = find(phone, **selector).bounds.center
     phone.tap(c.x, c.y)
+
+
+def type_text(phone: Phone, text: str):
+    """Type on the soft keyboard, key by key, as touches."""
+    for code in plan_typing(text, phone.keyboard_page, phone.keyboard_shift):
+        key = find_key(phone.keyboard_keys(), code)
+        phone.tap(key.box.center.x, key.box.center.y)
 
 
 def all_nodes(phone: Phone):

@@ -15,3 +15,14 @@ def test_every_example_task_is_false_at_start_and_solved_by_its_reference(notes_
         phone = task.new_phone(theme="ocean-dark", size=(720, 1600), seed=5)
         assert not task.is_solved(phone), task.id
         assert replay(task, phone), task.id
+
+
+def test_the_task_format_block_loads_and_replays(notes_app):
+    from periguru.sim.tasks import load_task_text
+    from sim_helpers import doc_block
+    task, = load_task_text(doc_block("Task file"), "notes_tasks.yaml", app=notes_app)
+    task.spec = notes_app
+    phone = task.new_phone()
+    assert phone.theme_name == "dark" and phone.state["current"]["id"] == "n2"
+    assert phone.state["pinned"] == [] and phone.screen_name == "home"
+    assert not task.is_solved(phone) and replay(task, phone)

@@ -4,13 +4,7 @@ import pytest
 from periguru.keyboard_layout import find_key, keyboard_keys, plan_typing
 from periguru.sim.phone import Phone
 
-from sim_helpers import find, tap_node
-
-
-def type_keys(phone, text):
-    for code in plan_typing(text, phone.keyboard_page, phone.keyboard_shift):
-        key = find_key(phone.keyboard_keys(), code)
-        phone.tap(key.box.center.x, key.box.center.y)
+from sim_helpers import find, tap_node, type_text as type_keys
 
 
 def test_plan_typing_uses_shift_for_capitals_and_the_symbols_page():

@@ -165,7 +165,7 @@ screens:
     title: New post
     toolbar:
       title: New post
-      nav: {icon: close, desc: Discard, on_tap: [home]}
+      nav: {icon: close, desc: Discard, on_tap: [back]}
     body:
       - type: row
         align: top
@@ -176,7 +176,7 @@ screens:
         justify: between
         children:
           - {type: text, text: "{280 - len(draft)} characters left", style: caption, color: muted}
-          - {type: button, id: post_button, label: Post, enabled: "draft.strip() != ''", on_tap: [{set: {posts: "{[{'id': 'p' + str(len(posts) + 1), 'author': 'me', 'text': draft.strip(), 'time': 'now', 'likes': 0}] + posts}", draft: "''"}}, home, {toast: Your post was sent}]}
+          - {type: button, id: post_button, label: Post, enabled: "draft.strip() != ''", on_tap: [{set: {posts: "[{'id': 'p' + str(len(posts) + 1), 'author': 'me', 'text': draft.strip(), 'time': 'now', 'likes': 0}] + posts", draft: "''"}}, back, {toast: Your post was sent}]}
   search:
     title: Search
     toolbar: {title: Search}

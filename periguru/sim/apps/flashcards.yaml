@@ -77,7 +77,7 @@ modals:
       - {type: text_field, id: new_deck_name, var: new_name, hint: Deck name, style: outlined}
     buttons:
       - {label: Cancel}
-      - {label: Create, style: filled, id: create_deck, on_tap: [{if: "new_name.strip() != ''", then: [{set: {decks: "{decks + [{'id': 'd' + str(len(decks) + 10), 'name': new_name.strip(), 'due': 0, 'color': 'art:' + new_name.strip()}]}"}}, {toast: Deck created}]}]}
+      - {label: Create, style: filled, id: create_deck, on_tap: [{if: "new_name.strip() != ''", then: [{set: {decks: "decks + [{'id': 'd' + str(len(decks) + 10), 'name': new_name.strip(), 'due': 0, 'color': 'art:' + new_name.strip()}]"}}, {toast: Deck created}]}]}
   new_per_day_dialog:
     style: dialog
     title: New cards per day

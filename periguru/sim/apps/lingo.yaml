@@ -99,7 +99,7 @@ modals:
     text: You will lose your progress in this lesson.
     buttons:
       - {label: Keep learning}
-      - {label: Quit, style: danger, on_tap: [home]}
+      - {label: Quit, style: danger, on_tap: [back]}
   locked:
     style: dialog
     title: "{item.title} is locked"

@@ -139,7 +139,7 @@ screens:
         empty: No contacts found
         item: {avatar: "avatar:{item.name}", title: "{item.name}", subtitle: "{item.phone}"}
         on_tap:
-          - {if: "find(chats, item.id) == None", then: [{set: {chats: "{[{'id': item.id, 'name': item.name, 'last': '', 'time': 'now', 'unread': 0}] + chats}"}}]}
+          - {if: "find(chats, item.id) == None", then: [{set: {chats: "[{'id': item.id, 'name': item.name, 'last': '', 'time': 'now', 'unread': 0}] + chats"}}]}
           - {set: {current: "find(chats, item.id)", draft: "''"}}
           - {replace: chat}
   archived:

@@ -105,9 +105,9 @@ modals:
     title: Share story
     text: "{item.title}"
     options:
-      - {icon: link, label: Copy link, on_tap: [{append: {shared: "{ {'article': item.id, 'via': 'link'} }"}}, {toast: Link copied}]}
-      - {icon: email, label: Email, on_tap: [{append: {shared: "{ {'article': item.id, 'via': 'email'} }"}}, {toast: Opening email}]}
-      - {icon: sms, label: Messages, on_tap: [{append: {shared: "{ {'article': item.id, 'via': 'messages'} }"}}, {toast: Opening messages}]}
+      - {icon: link, label: Copy link, on_tap: [{append: {shared: "{'article': item.id, 'via': 'link'}"}}, {toast: Link copied}]}
+      - {icon: email, label: Email, on_tap: [{append: {shared: "{'article': item.id, 'via': 'email'}"}}, {toast: Opening email}]}
+      - {icon: sms, label: Messages, on_tap: [{append: {shared: "{'article': item.id, 'via': 'messages'}"}}, {toast: Opening messages}]}
   report:
     title: Report this story?
     text: Tell us what is wrong and our editors will review it.
@@ -197,9 +197,9 @@ screens:
         title: Share story
         text: "{current.title}"
         options:
-          - {icon: link, label: Copy link, on_tap: [{append: {shared: "{ {'article': current.id, 'via': 'link'} }"}}, {toast: Link copied}]}
-          - {icon: email, label: Email, on_tap: [{append: {shared: "{ {'article': current.id, 'via': 'email'} }"}}, {toast: Opening email}]}
-          - {icon: sms, label: Messages, on_tap: [{append: {shared: "{ {'article': current.id, 'via': 'messages'} }"}}, {toast: Opening messages}]}
+          - {icon: link, label: Copy link, on_tap: [{append: {shared: "{'article': current.id, 'via': 'link'}"}}, {toast: Link copied}]}
+          - {icon: email, label: Email, on_tap: [{append: {shared: "{'article': current.id, 'via': 'email'}"}}, {toast: Opening email}]}
+          - {icon: sms, label: Messages, on_tap: [{append: {shared: "{'article': current.id, 'via': 'messages'}"}}, {toast: Opening messages}]}
     body:
       - {type: image, image: "{current.image}", height: 220}
       - {type: text, text: "{current.title}", style: headline}
@@ -224,9 +224,9 @@ screens:
       - type: row
         children:
           - {type: text_field, id: comment_field, var: comment_draft, hint: Add a comment, flex: 1,
-             on_submit: [{if: "comment_draft.strip()", then: [{append: {comments: "{ {'article': current.id, 'text': comment_draft.strip()} }"}}, {set: {comment_draft: "''"}}]}]}
+             on_submit: [{if: "comment_draft.strip()", then: [{append: {comments: "{'article': current.id, 'text': comment_draft.strip()}"}}, {set: {comment_draft: "''"}}]}]}
           - {type: icon, icon: send, desc: Post comment, id: post_button,
-             on_tap: [{if: "comment_draft.strip()", then: [{append: {comments: "{ {'article': current.id, 'text': comment_draft.strip()} }"}}, {set: {comment_draft: "''"}}, {toast: Comment posted}], else: [{toast: Write something first}]}]}
+             on_tap: [{if: "comment_draft.strip()", then: [{append: {comments: "{'article': current.id, 'text': comment_draft.strip()}"}}, {set: {comment_draft: "''"}}, {toast: Comment posted}], else: [{toast: Write something first}]}]}
 
   search:
     toolbar: {title: Search, nav: back}

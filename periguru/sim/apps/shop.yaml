@@ -97,7 +97,7 @@ modals:
     options:
       - {icon: add_shopping_cart, label: Add to cart,
          on_tap: [{if: "item.id in ids(cart)", then: [{update: {var: cart, where: "row.id == item.id", set: {qty: "row.qty + 1"}}}],
-                   else: [{append: {cart: "{ {'id': item.id, 'qty': 1} }"}}]}, {toast: "{item.name} added to cart"}]}
+                   else: [{append: {cart: "{'id': item.id, 'qty': 1}"}}]}, {toast: "{item.name} added to cart"}]}
       - {icon: "{'favorite' if item.id in favourites else 'favorite_border'}",
          label: "{'Remove from favourites' if item.id in favourites else 'Add to favourites'}",
          on_tap: [{toggle_in: {favourites: "{item.id}"}}]}
@@ -202,7 +202,7 @@ screens:
         on_tap:
           - if: "current.id in ids(cart)"
             then: [{update: {var: cart, where: "row.id == current.id", set: {qty: "row.qty + qty"}}}]
-            else: [{append: {cart: "{ {'id': current.id, 'qty': qty} }"}}]
+            else: [{append: {cart: "{'id': current.id, 'qty': qty}"}}]
           - {toast: "Added {qty} × {current.name}"}
       - {type: divider}
       - {type: text, text: About this item, style: subtitle}
@@ -248,7 +248,7 @@ screens:
         full_width: true
         enabled: "address.strip() != ''"
         on_tap:
-          - append: {orders: "{ {'number': str(1043 + len(orders) - 1), 'date': 'Today', 'total': round(sum(find(products, c.id).price * c.qty for c in cart) * (0.9 if coupon_applied else 1.0), 2), 'address': address.strip(), 'items': cart, 'slot': slot} }"}
+          - append: {orders: "{'number': str(1043 + len(orders) - 1), 'date': 'Today', 'total': round(sum(find(products, c.id).price * c.qty for c in cart) * (0.9 if coupon_applied else 1.0), 2), 'address': address.strip(), 'items': cart, 'slot': slot}"}
           - {set: {cart: "[]", coupon: "''", coupon_applied: false}}
           - {replace: placed}
 

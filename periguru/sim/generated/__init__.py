@@ -10,16 +10,17 @@ paper's 64 RICO tasks), each with its own layout, content and theme, all from a 
 from __future__ import annotations
 
 from ..suites import register_suite
-from .maker import GeneratedTask, make_task, make_tasks
+from ..tasks import Task
+from .maker import make_task, make_tasks
 
 SUITE_SIZE = 64
 SUITE_SEED = 0
 
 
-def generated_suite() -> list[GeneratedTask]:
+def generated_suite() -> list[Task]:
     return make_tasks(SUITE_SIZE, SUITE_SEED)
 
 
 register_suite("generated", generated_suite)
 
-__all__ = ["GeneratedTask", "generated_suite", "make_task", "make_tasks", "SUITE_SIZE", "SUITE_SEED"]
+__all__ = ["generated_suite", "make_task", "make_tasks", "SUITE_SIZE", "SUITE_SEED"]

@@ -8,7 +8,6 @@ scrolls are added in front of a step whose target starts below the fold.
 from __future__ import annotations
 
 import random
-from dataclasses import dataclass
 from typing import Optional
 
 from ...errors import PeriguruError
@@ -22,15 +21,6 @@ KINDS = ("icon", "ordinal", "toggle", "text", "named", "tabs", "long_press", "tr
          "drawer", "bottom_nav", "fab", "button", "chips", "drawer_item")
 MAX_SCREENS_PER_TASK = 60
 MAX_REVEAL_SCROLLS = 6
-
-
-@dataclass
-class GeneratedTask(Task):
-    """A task on a generated one-screen app, shown in its own theme unless a caller picks another."""
-    theme: str = "light"
-
-    def new_phone(self, theme: Optional[str] = None, size=(1080, 2340), seed: int = 0):
-        return super().new_phone(theme=theme or self.theme, size=size, seed=seed)
 
 
 def _resolved_scroll(number: int):
@@ -60,18 +50,18 @@ def _solves(task: Task) -> bool:
         return False
 
 
-def _task(app, candidate: Candidate, index: int, theme: str, steps: list) -> GeneratedTask:
+def _task(app, candidate: Candidate, index: int, theme: str, steps: list) -> Task:
+    """A task on a generated one-screen app, shown in its own theme unless a caller picks another."""
     raw = {"id": f"{app.id}.{candidate.kind}", "instruction": candidate.instruction,
            "kind": "single" if len(steps) == 1 else "multi", "suite": "generated",
-           "tags": sorted(set(candidate.tags) | {"generated"}),
+           "tags": sorted(set(candidate.tags) | {"generated"}), "theme": theme,
            "success": candidate.success, "solution": steps}
-    base = build_task(raw, app, f"<generated task {index}>", 0)
-    fields = {name: getattr(base, name) for name in Task.__dataclass_fields__}
-    fields["spec"] = app
-    return GeneratedTask(**fields, theme=theme)
+    task = build_task(raw, app, f"<generated task {index}>", 0)
+    task.spec = app
+    return task
 
 
-def make_task(index: int, seed: int = 0) -> GeneratedTask:
+def make_task(index: int, seed: int = 0) -> Task:
     """Task number `index` of the generated suite for `seed` (the same numbers give the same task)."""
     rng = random.Random(f"periguru-generated:{seed}:{index}")
     kind = KINDS[index % len(KINDS)]
@@ -102,5 +92,5 @@ def make_task(index: int, seed: int = 0) -> GeneratedTask:
     raise PeriguruError(f"could not generate task {index} ({kind}) in {MAX_SCREENS_PER_TASK} screens")
 
 
-def make_tasks(count: int = 64, seed: int = 0) -> list[GeneratedTask]:
+def make_tasks(count: int = 64, seed: int = 0) -> list[Task]:
     return [make_task(i, seed) for i in range(count)]
