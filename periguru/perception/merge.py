@@ -1,31 +1,153 @@
-"""Combine detected widgets and OCR text lines into one flat list of elements."""
+"""Combine detected widgets and OCR text lines into one flat list of elements.
+
+- an OCR "text" that is a misread icon glyph (a star read as '★', a menu as '三', a magnifier as
+  'Q') gives way to the icon, or becomes one; a number on a small round widget is a badge;
+- widget blobs that are really glyphs of a text line give way to the OCR line;
+- a check box takes the text line to its right as its label;
+- of two boxes that overlap almost entirely (IoU > 0.9), only the better one stays;
+- later (`absorb_labels`, after list grouping) a text inside a button or a field becomes its text.
+"""
 from __future__ import annotations
 
 from ..elements import Element
+from ..geometry import Box
+from .hints import HINTS
+from .icon_boxes import icon_box
 
 TEXT_INSIDE_WIDGET = 0.8
+GLYPH_INSIDE_TEXT = 0.7
 DUPLICATE_IOU = 0.9
+SYMBOL_WIDTH = 0.14  # of the screen's shorter side
+BADGE_SIDE = 0.06    # a count badge is at most this big (of the shorter side), ~24 dp
+TEXT_BEARING = ("TextButton", "EditText", "CheckedTextView")
+
+
+def _reading_join(texts: list[Element]) -> str:
+    lines = sorted(texts, key=lambda t: (round(t.box.center.y / max(t.box.height, 1)), t.box.x0))
+    return " ".join(t.text for t in lines)
+
+
+def _is_glyph_of(widget: Element, text: Element) -> bool:
+    """A letter or a word of the text line, possibly boxed as a (square) icon by the detector."""
+    w, t = widget.box, text.box
+    across = max(0.0, min(w.x1, t.x1) - max(w.x0, t.x0))
+    return (widget.cls not in TEXT_BEARING + HINTS and across >= GLYPH_INSIDE_TEXT * w.width
+            and t.y0 <= w.center.y <= t.y1 and w.height <= 2.6 * t.height)
+
+
+def _covers(widget: Element, text: Element) -> bool:
+    """The text's centre lies in the middle of the widget: what OCR read is the widget's glyph."""
+    if widget.cls not in ("Icon", "Image", "Text", "CheckedTextView"):
+        return False
+    w, c = widget.box, text.box.center
+    return abs(c.x - w.center.x) <= 0.3 * w.width and abs(c.y - w.center.y) <= 0.3 * w.height
+
+
+def _strip_icon_prefix(text: Element, widgets: list[Element]) -> None:
+    """A label's icon read as its first letter ("Q Search stories"): drop that letter."""
+    head, _, rest = text.text.partition(" ")
+    if not rest or len(head) != 1 or head.isdigit():
+        return
+    t = text.box
+    for w in widgets:
+        b = w.box
+        if w.cls == "Icon" and b.height >= 0.8 * t.height and b.y0 < t.center.y < b.y1 \
+                and b.x0 <= t.x0 + 0.2 * t.height < b.x1 < t.x0 + 2 * t.height:
+            text.text, text.box = rest, Box(min(b.x1, t.x1 - 1), t.y0, t.x1, t.y1)
+            return
+
+
+def _icon_misreads(texts: list[Element], widgets: list[Element], size) -> list[Element]:
+    """Return the real texts; a glyph read as a symbol turns its widget, or itself, into an Icon,
+    and a number on a small round widget (a badge) makes that widget a Text."""
+    badge = BADGE_SIDE * min(size)
+    kept = []
+    for text in texts:
+        _strip_icon_prefix(text, widgets)
+        letters = sum(ch.isalnum() and ch < "\u2e80" for ch in text.text)  # CJK here is a misread glyph
+        widget = next((w for w in widgets if _covers(w, text)), None)
+        if text.text.isdigit() and len(text.text) <= 3:
+            if widget is not None and max(widget.box.width, widget.box.height) <= badge:
+                widget.cls, widget.text = "Text", text.text
+                continue
+            kept.append(text)
+        elif letters > 1:
+            kept.append(text)
+        elif widget is not None:
+            widget.cls = "Icon"
+        elif letters == 0:
+            widgets.append(Element(0, "Icon", text.box, score=text.score, source=text.source))
+        else:
+            kept.append(text)
+    return kept
+
+
+def _label_of_check_box(box, texts: list[Element], used: set[int]) -> int | None:
+    """The text line just right of a check box, centred on it: its label."""
+    side = max(box.width, box.height)
+    for i, text in enumerate(texts):
+        t = text.box
+        if i not in used and 0 <= t.x0 - box.x1 <= 0.9 * side and abs(t.center.y - box.center.y) <= 0.3 * side \
+                and t.height <= 2.5 * side:
+            return i
+    return None
+
+
+def _better(a: Element, b: Element) -> Element:
+    """Of two duplicates keep the one that says more, then the more confident one."""
+    return max((a, b), key=lambda e: (e.cls not in HINTS, bool(e.text), e.cls in TEXT_BEARING, e.score,
+                                      e.box.area))
+
+
+def drop_duplicates(elements: list[Element], iou: float = DUPLICATE_IOU) -> list[Element]:
+    kept: list[Element] = []
+    for element in sorted(elements, key=lambda e: -e.box.area):
+        twin = next((k for k in kept if k.box.iou(element.box) > iou), None)
+        if twin is None:
+            kept.append(element)
+        elif _better(element, twin) is element:
+            kept[kept.index(twin)] = element
+    return kept
 
 
 def merge_text_and_widgets(widgets: list[Element], texts: list[Element],
                            size: tuple[int, int]) -> list[Element]:
-    """Text that lies inside a text-bearing widget becomes that widget's text; widgets that are
-    really text (a detector box around a word) give way to the OCR line; the rest stand alone."""
+    widgets = list(widgets)
+    texts = _icon_misreads(texts, widgets, size)
+    used: set[int] = set()
     merged: list[Element] = []
-    used_texts: set[int] = set()
     for widget in widgets:
-        inside = [i for i, t in enumerate(texts) if widget.box.ioa(t.box) >= TEXT_INSIDE_WIDGET]
-        if widget.cls in ("TextButton", "EditText", "CheckedTextView") and inside:
-            ordered = sorted(inside, key=lambda i: (texts[i].box.y0, texts[i].box.x0))
-            widget.text = widget.text or " ".join(texts[i].text for i in ordered)
-            used_texts.update(inside)
-        elif widget.cls == "Text":
+        if any(_is_glyph_of(widget, t) for t in texts):
             continue
+        if widget.cls == "Text" and not widget.text:  # "glyphs" no OCR read: a symbol (⋯, ★★★) if short
+            if widget.box.width > SYMBOL_WIDTH * min(size):
+                continue
+            widget.cls, widget.box = "Icon", icon_box(widget.box).clipped(*size)
+        if widget.cls == "CheckedTextView" and not widget.text:
+            label = _label_of_check_box(widget.box, texts, used)
+            if label is None:
+                widget.cls, widget.box = "Icon", icon_box(widget.box).clipped(*size)
+            else:
+                widget.box, widget.text = widget.box.union(texts[label].box), texts[label].text
+                used.add(label)
         merged.append(widget)
-    for i, text in enumerate(texts):
-        if i in used_texts:
+    merged.extend(t for i, t in enumerate(texts) if i not in used)
+    return drop_duplicates(merged)
+
+
+def absorb_labels(elements: list[Element]) -> list[Element]:
+    """A text inside a button, a field or a check box becomes its text, and an icon inside it
+    part of it (after list grouping, which may have turned a block holding a label into a list
+    item instead)."""
+    parts = [e for e in elements if e.cls in ("Text", "Icon")]
+    used: set[int] = set()
+    for widget in elements:
+        if widget.cls not in TEXT_BEARING:
             continue
-        if any(text.box.iou(m.box) > DUPLICATE_IOU and m.cls == "Text" for m in merged):
-            continue
-        merged.append(text)
-    return merged
+        inside = [p for p in parts if id(p) not in used and p is not widget
+                  and widget.box.ioa(p.box) >= TEXT_INSIDE_WIDGET]
+        texts = [p for p in inside if p.cls == "Text"]
+        if texts and not widget.text:
+            widget.text = _reading_join(texts)
+        used.update(id(p) for p in inside)
+    return [e for e in elements if id(e) not in used]

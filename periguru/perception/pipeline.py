@@ -1,4 +1,10 @@
-"""Runs the perception stages in order and numbers the result in reading order."""
+"""Runs the perception stages in order and numbers the result in reading order.
+
+    detector -> system bars, keyboard -> OCR of the app's part -> merge -> toolbar, tabs, flat
+    text buttons -> icon labeller -> clusterer (lists) -> labels into their buttons -> sorter
+
+The detector runs first: the system bars and a soft keyboard are found from its widgets, so that
+OCR, the costliest stage, reads only the app's part of the screen."""
 from __future__ import annotations
 
 import time
@@ -6,9 +12,16 @@ import time
 import numpy as np
 
 from ..elements import Element
+from ..geometry import Box
 from ..screen import Screen
+from .chrome import app_bar, nav_bar_top, status_bar_bottom, tab_row, within
+from .hints import without_hints
 from .image_checks import checked_image
-from .merge import merge_text_and_widgets
+from .keyboard import find_keyboard, keyboard_element, outside_keyboard
+from .merge import absorb_labels, merge_text_and_widgets
+from .text_buttons import promote_text_buttons
+
+MIN_OCR_HEIGHT = 8
 
 
 class Perception:
@@ -28,15 +41,39 @@ class Perception:
             return result
 
         widgets = timed("detector", self.detector.detect, image)
-        texts = timed("ocr", self.ocr.read, image)
+        top, bottom = status_bar_bottom(widgets, size), nav_bar_top(widgets, size)
+        widgets = within(widgets, top, bottom)
+        keyboard = timed("keyboard", find_keyboard, widgets, size)
+        widgets = outside_keyboard(widgets, keyboard)
+        app_area = Box(0, top, size[0], keyboard.y0 if keyboard else bottom)
+        texts = timed("ocr", read_area, self.ocr, image, app_area)
+        texts = outside_keyboard(within(texts, top, bottom), keyboard)
         elements = timed("merge", merge_text_and_widgets, widgets, texts, size)
+
+        toolbar = app_bar(elements, size, top)
+        body_top = tab_row(elements, size, toolbar.box.y1 if toolbar else top)
+        elements = promote_text_buttons(image, elements, size)
         elements = timed("icon_labeller", self.icon_labeller.label, image, elements)
-        elements = timed("clusterer", self.clusterer.group, elements, size)
+        chrome = [e for e in elements if e.box.center.y < body_top]  # no lists in the bars
+        body = [e for e in elements if e.box.center.y >= body_top]
+        elements = chrome + timed("clusterer", self.clusterer.group, body, size)
+        elements = absorb_labels(without_hints(elements))
+        elements += [bar for bar in (toolbar, keyboard and keyboard_element(keyboard)) if bar is not None]
+
         tree, _ = timed("sorter", self.sorter.arrange, elements, size)
-        order = number_in_reading_order(tree)
-        screen = Screen(image=image, width=size[0], height=size[1], elements=tree, order=order,
-                        timings=timings)
-        return screen
+        return Screen(image=image, width=size[0], height=size[1], elements=tree,
+                      order=number_in_reading_order(tree), timings=timings)
+
+
+def read_area(ocr, image: np.ndarray, area: Box) -> list[Element]:
+    """OCR one band of the screen; boxes come back in the whole screen's pixels."""
+    x0, y0, x1, y1 = (int(v) for v in area.rounded())
+    if y1 - y0 < MIN_OCR_HEIGHT or x1 - x0 < MIN_OCR_HEIGHT:
+        return []
+    texts = ocr.read(np.ascontiguousarray(image[y0:y1, x0:x1]))
+    for text in texts:
+        text.box = text.box.shifted(x0, y0)
+    return texts
 
 
 def number_in_reading_order(tree: list[Element]) -> list[int]:

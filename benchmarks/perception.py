@@ -1,0 +1,155 @@
+"""Perception against the simulated phone's ground truth, on themes the perception was not tuned on.
+
+    python benchmarks/perception.py --json
+
+Every screen of every app (and, where a screen has a text field, that screen with the soft
+keyboard open) is rendered in held-out themes; perception's elements are matched to the phone's
+hierarchy by IoU. The last line of stdout is one JSON object.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import sys
+import time
+
+import yaml
+
+from periguru.perception.pipeline import Perception
+from periguru.perception.scoring import score_screen, summary, truths_from_nodes
+from periguru.plugins import get_registry
+
+# Tuned on light, dark, ocean, ocean-dark, and on the failures seen in forest, rose-dark, sand,
+# grape, slate-dark-compact and sunset-dark-large; these themes were never looked at while tuning.
+HELD_OUT_THEMES = ("forest-dark", "rose", "sand-dark", "sunset", "grape-dark", "slate", "light-compact",
+                   "dark-large")
+STAGES = ("detector", "ocr", "icon_labeller", "clusterer", "sorter")
+DEFAULTS = {"detector": "uied", "ocr": "rapidocr", "icon_labeller": "none", "clusterer": "dbscan",
+            "sorter": "xycut"}
+
+
+def _rendered(phone) -> bool:
+    try:
+        phone.screenshot()
+        return True
+    except Exception as exc:  # a screen that needs state it was not given
+        print(f"skipped {phone.app.id}/{phone.screen_name}: {exc}", file=sys.stderr)
+        return False
+
+
+def _tap(phone, node) -> None:
+    phone.tap(node.bounds.center.x, node.bounds.center.y)
+
+
+def samples(apps, themes, per_screen, size, seed, keyboards):
+    """(name, phone) for every screen an app starts on, the screen its first list item opens,
+    and, with `keyboards`, each of those with its first text field focused."""
+    from periguru.sim.apps import app_ids, get_app
+    from periguru.sim.phone import Phone
+
+    k, seen = 0, set()
+    for app in apps or app_ids():
+        for screen in get_app(app).screens:
+            for _ in range(per_screen):
+                theme = themes[k % len(themes)]
+                k += 1
+                phone = Phone(app, theme=theme, size=size, seed=seed, start=screen)
+                variants = []
+                if _rendered(phone):
+                    variants.append((f"{app}/{screen}/{theme}", phone))
+                    item = next((n for n in phone.nodes() if n.vins == "ListItem" and n.on_tap), None)
+                    if item is not None:
+                        opened = Phone(app, theme=theme, size=size, seed=seed, start=screen)
+                        _tap(opened, item)
+                        if opened.screen_name != screen and (app, opened.screen_name, theme) not in seen \
+                                and _rendered(opened):
+                            variants.append((f"{app}/{screen}>{opened.screen_name}/{theme}", opened))
+                for name, shown in variants:
+                    seen.add((app, shown.screen_name, theme))
+                    yield name, shown
+                    field = next((n for n in shown.nodes() if n.vins == "EditText" and n.on_tap), None)
+                    if keyboards and field is not None:
+                        _tap(shown, field)
+                        if shown.keyboard_visible and _rendered(shown):
+                            yield f"{name}/keyboard", shown
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--json", action="store_true", help="end with one JSON line (always printed)")
+    parser.add_argument("--apps", nargs="*", help="app ids (default: all)")
+    parser.add_argument("--themes", nargs="*", default=list(HELD_OUT_THEMES))
+    parser.add_argument("--per-screen", type=int, default=2, help="themes each screen is rendered in")
+    parser.add_argument("--size", type=int, nargs=2, default=(1080, 2340))
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--no-keyboard", action="store_true")
+    parser.add_argument("--limit", type=int, default=0, help="stop after this many screens")
+    parser.add_argument("--verbose", action="store_true", help="print misses and false alarms")
+    for stage in STAGES:
+        parser.add_argument(f"--{stage}", default=DEFAULTS[stage])
+    parser.add_argument("--set", nargs="*", default=[], metavar="STAGE.PARAM=VALUE",
+                        help="a stage parameter, e.g. ocr.det_side=640 (YAML values)")
+    args = parser.parse_args(argv)
+
+    configs = {s: {"name": getattr(args, s)} for s in STAGES}
+    for item in args.set:
+        key, _, value = item.partition("=")
+        stage, _, param = key.partition(".")
+        if stage not in configs or not param or not value:
+            parser.error(f"--set takes STAGE.PARAM=VALUE with STAGE one of {', '.join(STAGES)}, not {item!r}")
+        configs[stage][param] = yaml.safe_load(value)
+    registry = get_registry()
+    perception = Perception(*(registry.create(s, configs[s]) for s in STAGES))
+    scores, latencies, cpu_times, stage_times = [], [], [], {}
+    warm = False
+    for name, phone in samples(args.apps, args.themes, args.per_screen, tuple(args.size), args.seed,
+                               not args.no_keyboard):
+        image = phone.screenshot()
+        if not warm:  # models load on the first call: not part of any screen's latency
+            perception.perceive(image)
+            warm = True
+        start, cpu = time.perf_counter(), time.process_time()
+        screen = perception.perceive(image)
+        latencies.append((time.perf_counter() - start) * 1000)
+        cpu_times.append((time.process_time() - cpu) * 1000)
+        for stage, ms in screen.timings.items():
+            stage_times.setdefault(stage, []).append(ms)
+        truths, items = truths_from_nodes(phone.hierarchy(), tuple(args.size))
+        score = score_screen(screen, truths, items)
+        scores.append(score)
+        if args.verbose:
+            print(f"{name}: {score.matched[0.5]}/{score.truths} matched, {len(score.spurious)} spurious, "
+                  f"{latencies[-1]:.0f} ms", file=sys.stderr)
+            for t in score.missed:
+                print(f"   miss {t.cls} {t.text[:40]!r} {t.box.rounded()}", file=sys.stderr)
+            for e in score.spurious:
+                print(f"   false {e.cls} {e.text[:40]!r} {e.box.rounded()}", file=sys.stderr)
+        if args.limit and len(scores) >= args.limit:
+            break
+    if not scores:
+        print(json.dumps({"error": "no screens were rendered"}))
+        return 1
+    result = summary(scores)
+    ordered = sorted(latencies)
+    result.update({
+        "latency_ms_p50": round(statistics.median(latencies), 1),
+        "latency_ms_p95": round(ordered[min(len(ordered) - 1, int(0.95 * len(ordered)))], 1),
+        "stage_ms_p50": {s: round(statistics.median(v), 1) for s, v in stage_times.items()},
+        # CPU time of the whole process (all threads): a shared machine's load does not inflate it
+        "cpu_ms_p50": round(statistics.median(cpu_times), 1),
+        "load_average": round(os.getloadavg()[0], 2),
+        "screens": len(scores), "themes": list(args.themes),
+        "elements": sum(s.truths for s in scores),
+        "stages": configs,
+    })
+    if not args.json:
+        for key, value in result.items():
+            print(f"{key:28} {value}")
+    print(json.dumps(result))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,2 @@
+# No list grouping.
+name: none

@@ -1,0 +1,2 @@
+# Leaves icons unlabelled.
+name: none

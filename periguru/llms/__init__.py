@@ -1,0 +1,1 @@
+"""LLM backends: everything that turns a prompt into a reply ending with one action call."""

@@ -1,0 +1,353 @@
+"""Backend `heuristic`: no LLM. It matches the task's words (and ordinals such as "third") to what
+the perceived screen says, follows a retrieved example's steps, types quoted text once a keyboard
+is up, scrolls when nothing matches and finishes when nothing is left to do. It reads only the
+prompt (task, perceived screen, history, example): the honest non-LLM baseline.
+
+Its reply keeps the answer format; the `Action:` line names what it touched in quotes, which is
+how it remembers, from the history alone, what it has already done.
+"""
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass, field
+
+from .. import hookimpl
+from ..actions import Action, Back, Finish, LongPress, Scroll, Tap, Text, format_action
+from ..elements import Element
+from ..errors import PeriguruError
+from ..geometry import Point
+from ..screen import Screen
+from ..stages import Example, Prompt, Reply
+from ..retrievers.case_steps import parse_case_step
+from .task_words import FINAL_WORDS, TaskWords, expand, words
+
+SKIPPED_CLASSES = ("Keyboard",)
+LIST_NOUNS_OF_IMAGES = {"photo", "picture", "image", "video", "pic", "thumbnail"}
+_ACTION_LINE = re.compile(r'^Action: (?:tap|long-press|type)(?: item (-?\d+) of the list)?(?: "(.*)")?', re.MULTILINE)
+_LONG = re.compile(r"\b(long[- ]?press|press and hold|hold down|options for|menu for)\b", re.IGNORECASE)
+
+
+@dataclass
+class Candidate:
+    element: Element
+    score: float
+    matched: set[str]
+
+
+@dataclass
+class Memory:
+    """What the history says was done: words already touched, text typed, list positions used."""
+    touched: set[str] = field(default_factory=set)
+    typed: list[str] = field(default_factory=list)
+    ordinal_done: bool = False
+    done_steps: int = 0
+    trailing_scrolls: int = 0
+    scroll_moved_nothing: bool = False
+    long_pressed: bool = False
+    just_typed: bool = False
+    failed_ids: set[int] = field(default_factory=set)
+
+    @classmethod
+    def of(cls, prompt: Prompt) -> "Memory":
+        memory = cls()
+        for step in prompt.history:
+            action = step.action
+            if isinstance(action, Scroll):
+                memory.trailing_scrolls += 1
+            elif action is not None:
+                memory.trailing_scrolls = 0
+            if not step.outcome.ok:
+                continue
+            if action is None or isinstance(action, Finish):
+                continue
+            memory.done_steps += 1
+            memory.long_pressed = memory.long_pressed or isinstance(action, LongPress)
+            if isinstance(action, Text):
+                memory.typed.append(action.text)
+            if isinstance(action, Back):
+                memory.touched.add("back")
+            memory.just_typed = isinstance(action, Text)
+            match = _ACTION_LINE.search(step.reply or "")
+            if match and isinstance(action, (Tap, LongPress)):
+                if match.group(1):
+                    memory.ordinal_done = True
+                memory.touched.update(words(match.group(2) or ""))
+        last = prompt.history[-1] if prompt.history else None
+        if last is not None and not last.outcome.ok and isinstance(last.action, (Tap, LongPress)) \
+                and isinstance(last.action.target, int):
+            memory.failed_ids = {last.action.target}
+        if last is not None and isinstance(last.action, Scroll) and last.screen is not None:
+            before = Screen.from_dict(last.screen)
+            memory.scroll_moved_nothing = _signature(before) == _signature(prompt.screen)
+        return memory
+
+
+def _signature(screen: Screen) -> list[str]:
+    """What a screen says, in reading order: equal before and after a scroll when nothing moved."""
+    return [e.content for e in screen.walk() if e.content and e.cls not in SKIPPED_CLASSES]
+
+
+def _leaves_and_items(screen: Screen) -> list[Element]:
+    """Elements worth touching, in reading order: all but the keyboard and the app bar's title."""
+    found: list[Element] = []
+
+    titles = {next((c.id for c in bar.children if c.cls == "Text"), None)
+              for bar in screen.walk() if bar.cls == "UpperTaskBar" and bar.box.y0 < 0.2 * screen.height}
+
+    def visit(element: Element) -> None:
+        if element.cls in SKIPPED_CLASSES:
+            return
+        if element.id not in titles:  # the app bar's title names the screen; it is not a control
+            found.append(element)
+        for child in element.children:
+            visit(child)
+
+    for root in screen.elements:
+        visit(root)
+    rank = {element_id: i for i, element_id in enumerate(screen.order)}
+    found.sort(key=lambda e: rank.get(e.id, len(rank) + e.id))
+    return found
+
+
+def _content_of(element: Element) -> str:
+    if element.content:
+        return element.content
+    return next((e.content for e in element.walk() if e.content), "")
+
+
+class Matcher:
+    """Scores an element by the task words its text or icon label says."""
+
+    def __init__(self, task: TaskWords, memory: Memory):
+        pending = {w: weight for w, weight in task.weights.items() if not (expand(w) & memory.touched)}
+        # once the first clause ("X, then Y") is done, the next one counts in full
+        top = max((v for w, v in pending.items() if w in task.content), default=1.0) or 1.0
+        self.pending = {w: min(1.0, v / top) for w, v in pending.items()}
+        self.quoted = {t.casefold() for t in task.texts}
+
+    def score(self, element: Element) -> Candidate:
+        content = element.content
+        if not content or content.casefold() in self.quoted:
+            return Candidate(element, 0.0, set())
+        said = set(words(content))
+        if not said:
+            return Candidate(element, 0.0, set())
+        total, matched = 0.0, set()
+        for word, weight in self.pending.items():
+            if word in said:
+                total += weight
+                matched.add(word)
+            elif element.label and expand(word) & said:  # synonyms only for what an icon means
+                total += 0.6 * weight
+                matched.add(word)
+        if not matched:
+            return Candidate(element, 0.0, set())
+        score = total / math.sqrt(len(said))
+        if said <= {w for m in matched for w in expand(m)}:
+            score += 0.25 * max(self.pending[m] for m in matched)
+        return Candidate(element, score, matched)
+
+
+class HeuristicLlm:
+    """The offline baseline. `min_score`: weakest word match it acts on; `max_scrolls`: scrolls in
+    a row before it gives up; `follow_example`: use the retrieved example's steps; `targets`:
+    `id`, `point` (for the grid formatter) or `auto` (points when the prompt is a grid)."""
+
+    def __init__(self, min_score: float = 0.4, strong_score: float = 0.7, max_scrolls: int = 3,
+                 follow_example: bool = True, targets: str = "auto"):
+        if targets not in ("auto", "id", "point"):
+            raise ValueError(f"targets must be auto, id or point, got {targets!r}")
+        self.min_score, self.strong_score = min_score, strong_score
+        self.max_scrolls, self.follow_example, self.targets = max_scrolls, follow_example, targets
+
+    def decide(self, prompt: Prompt) -> Reply:
+        action, why, said = self.choose(prompt)
+        return Reply(text=self._reply(prompt, action, why, said), backend="heuristic")
+
+    # ------------------------------------------------------------------ choosing
+
+    def choose(self, prompt: Prompt) -> tuple[Action, str, str]:
+        """The action, the reason in words and the `Action:` line."""
+        task = TaskWords.of(prompt.task)
+        memory = Memory.of(prompt)
+        screen = prompt.screen
+        elements = [e for e in _leaves_and_items(screen) if e.id not in memory.failed_ids]
+        pending_texts = [t for t in task.texts if t not in memory.typed]
+        long_press = bool(_LONG.search(prompt.task))
+        if long_press and memory.long_pressed:
+            return Finish(), "the long press the task asks for is done", "finish"
+        matcher = Matcher(task, memory)
+        if long_press:
+            matcher.pending = {w: v for w, v in matcher.pending.items() if w not in ("long", "press", "hold")}
+
+        if "back" in matcher.pending and memory.done_steps and _back_comes_next(task, matcher):
+            return Back(), "the task says to go back now", "go back"
+        if pending_texts and screen.keyboard is not None:
+            text = pending_texts[0]
+            return Text(text), "the keyboard is open, so I type the text the task asks for", f'type "{text}"'
+
+        candidates = [c for c in (matcher.score(e) for e in elements) if c.score >= self.min_score]
+        if pending_texts:  # typing comes first: a field the task names wins, the send button waits
+            candidates = [c for c in candidates if c.element.cls == "EditText" or not c.matched <= FINAL_WORDS]
+            for candidate in candidates:
+                if candidate.element.cls == "EditText":
+                    candidate.score += 0.5
+        candidates.sort(key=lambda c: (-c.score, _prefer_touchable(c.element)))
+        best = candidates[0] if candidates else None
+        edit_texts = [e for e in elements if e.cls == "EditText"]
+
+        if best is not None and best.score >= self.strong_score:
+            return self._touch(best.element, prompt, long_press,
+                               f"it says {', '.join(sorted(best.matched))}, which the task asks for")
+        if task.ordinal is not None and not memory.ordinal_done:
+            chosen = self._ordinal(task, elements, matcher, prompt, long_press)
+            if chosen is not None:
+                return chosen
+        step = self._example_step(prompt.example, memory)
+        if step is not None:
+            chosen = self._follow(step, elements, prompt, long_press)
+            if chosen is not None:
+                return chosen
+        if pending_texts and edit_texts:
+            field_ = max(edit_texts, key=lambda e: matcher.score(e).score)
+            return self._touch(field_, prompt, False, "the text must be typed into this field first")
+        if best is not None:
+            return self._touch(best.element, prompt, long_press,
+                               f"it is the closest match to the task ({', '.join(sorted(best.matched))})")
+        if "back" in matcher.pending and memory.done_steps and not memory.trailing_scrolls:
+            return Back(), "the task asks to go back and no element on screen says back", "go back"
+        if memory.just_typed and not pending_texts:
+            submit = next((e for e in elements if e.cls != "EditText" and set(words(e.content)) & FINAL_WORDS
+                           and len(words(e.content)) <= 2), None)
+            if submit is not None:
+                return self._touch(submit, prompt, False, "the text is typed, so I send it")
+        if memory.done_steps and not pending_texts and _mostly_done(task, matcher):
+            return Finish(), "most of what the task names has been done and nothing on screen matches the rest", "finish"
+        if memory.trailing_scrolls < self.max_scrolls and not memory.scroll_moved_nothing:
+            return Scroll("down"), "nothing on the screen matches the task, so I look further down", "scroll down"
+        moved = "nothing" if memory.scroll_moved_nothing else "the screen"
+        return (Finish(), f"nothing matched after {memory.trailing_scrolls} scrolls (the last moved {moved}); "
+                          f"nothing is left to try", "finish")
+
+    def _ordinal(self, task: TaskWords, elements: list[Element], matcher: Matcher, prompt: Prompt,
+                 long_press: bool):
+        """The n-th item of the list, or what inside it matches the task (its like button)."""
+        picked = _nth_item(elements, task.ordinal, task.ordinal_noun, horizontal=task.row)
+        if picked is None:
+            return None
+        item, position = picked
+        inside = [c for c in (matcher.score(e) for e in item.walk() if e is not item) if c.score >= self.min_score]
+        if inside:
+            best = max(inside, key=lambda c: c.score)
+            return self._touch(best.element, prompt, long_press, f"it says {', '.join(sorted(best.matched))} "
+                               f"inside item {position} of the list, as the task says", position)
+        return self._touch(item, prompt, long_press, f"it is item {position} of the list, as the task says", position)
+
+    def _example_step(self, example: Example | None, memory: Memory):
+        if not self.follow_example or example is None or memory.done_steps >= len(example.steps):
+            return None
+        try:
+            return example, parse_case_step(example.steps[memory.done_steps])
+        except PeriguruError:
+            return None
+
+    def _follow(self, found, elements: list[Element], prompt: Prompt, long_press: bool):
+        """The example's next step, unless it names what only the example's task is about."""
+        example, step = found
+        own_words = set(words(example.instruction))
+        if step.verb == "Back":
+            return Back(), "the similar solved task went back at this point", "go back"
+        if step.verb == "Scroll":
+            return Scroll(step.argument), "the similar solved task scrolled here", f"scroll {step.argument}"
+        if step.verb not in ("Tap", "Long_press"):
+            return None
+        label = set(words(step.argument))
+        task_words = set(words(prompt.task))
+        if not label or (label & own_words and not label & task_words):  # about the example's own things
+            return None
+        for element in elements:
+            said = set(words(element.content))
+            if said and 2 * len(label & said) >= len(label | said):
+                reason = f'the similar solved task ("{example.instruction}") tapped "{step.argument}" here'
+                return self._touch(element, prompt, step.verb == "Long_press" or long_press, reason)
+        return None
+
+    def _touch(self, element: Element, prompt: Prompt, long_press: bool, reason: str,
+               position: int | None = None) -> tuple[Action, str, str]:
+        target = element.id
+        if self.targets == "point" or (self.targets == "auto" and "grid cell" in prompt.text):
+            centre = element.box.center
+            target = Point(round(centre.x), round(centre.y))
+        verb = "long-press" if long_press else "tap"
+        where = f" item {position} of the list" if position is not None else ""
+        content = _content_of(element).replace('"', "'")
+        action = LongPress(target) if long_press else Tap(target)
+        return action, f"I {verb} element {element.id} because {reason}", f'{verb}{where} "{content}"'
+
+    # ------------------------------------------------------------------ the reply
+
+    def _reply(self, prompt: Prompt, action: Action, why: str, said: str) -> str:
+        screen = prompt.screen
+        texts = [e.content for e in _leaves_and_items(screen) if e.content][:6]
+        seen = ", ".join(f'"{t}"' for t in texts) or "nothing readable"
+        keyboard = " The keyboard is open." if screen.keyboard is not None else ""
+        return (f"Observation: {sum(1 for _ in screen.walk())} elements; it shows {seen}.{keyboard}\n"
+                f"Thought: {why}.\n"
+                f"Action: {said}\n"
+                f"Function: {format_action(action)}")
+
+
+def _prefer_touchable(element: Element) -> int:
+    order = {"TextButton": 0, "EditText": 0, "Icon": 1, "Switch": 1, "CheckedTextView": 1, "ListItem": 2,
+             "Text": 3, "Image": 4}
+    return order.get(element.cls, 5)
+
+
+def _back_comes_next(task: TaskWords, matcher: Matcher) -> bool:
+    """Whether what the task names before "back" is mostly done, so going back is next."""
+    back = task.positions.get("back", 0)
+    earlier = [w for w in task.content if task.positions.get(w, 0) < back]
+    done_before = [w for w in earlier if w not in matcher.pending]
+    return bool(done_before) and 2 * len(done_before) >= len(earlier)
+
+
+def _mostly_done(task: TaskWords, matcher: Matcher) -> bool:
+    """Whether at most half of the task's content words (not light verbs) are still untouched:
+    with nothing on screen matching the rest, more wandering rarely helps."""
+    untouched = [w for w in task.content if w in matcher.pending]
+    return 2 * len(untouched) <= len(task.content)
+
+
+def _nth_item(elements: list[Element], ordinal: int, noun: str,
+              horizontal: bool = False) -> tuple[Element, int] | None:
+    lists = [e for e in elements if e.cls == "List" and any(c.cls == "ListItem" for c in e.children)]
+    if lists:
+        position = {e.id: i for i, e in enumerate(elements)}
+
+        def named_then_orientation_then_size(element: Element) -> tuple[bool, bool, float]:
+            """A list whose heading (the element just before it) names the noun comes first."""
+            before = position[element.id] - 1
+            heading = elements[before].content if before >= 0 and elements[before] not in element.walk() else ""
+            named = bool(noun) and noun in words(heading)
+            rows = [c.box.center.y for c in element.children]
+            columns = [c.box.center.x for c in element.children]
+            vertical = max(rows) - min(rows) >= max(columns) - min(columns)
+            return named, vertical != horizontal, element.box.area
+
+        items = [c for c in max(lists, key=named_then_orientation_then_size).children if c.cls == "ListItem"]
+    elif noun in LIST_NOUNS_OF_IMAGES:
+        items = [e for e in elements if e.cls == "Image"]
+    else:
+        return None
+    rank = {e.id: i for i, e in enumerate(elements)}
+    items.sort(key=lambda e: rank.get(e.id, 0))
+    if not items or ordinal > len(items) or ordinal == 0:
+        return None
+    position = len(items) if ordinal == -1 else ordinal
+    return items[position - 1], position
+
+
+@hookimpl
+def register_llms(register):
+    register("heuristic", HeuristicLlm)

@@ -1,0 +1,395 @@
+"""Clusterers `dbscan` (lists as List/ListItem containers) and `none`.
+
+A list is a repetition: in every item the same things sit at the same place. So
+1. DBSCAN (scikit-learn) finds columns: elements aligned on their left (or right) edge with about
+   the same height, in coordinates divided by the screen's shorter side (resolution-independent);
+2. a column splits into tracks: members one period apart (a column may hold a title and a
+   subtitle per item, and things that merely share its edge); a column of same-sized pictures or
+   icons is a track even when the gaps vary (a feed of posts of different lengths);
+3. tracks of the same period over the same span form one list; tracks that are copies of each
+   other side by side (same kind, same size) make it a grid, whose cells are items;
+4. the longest track's members (or every cell of a grid) seed the items; everything else within
+   the list joins the nearest seed; items of a list meet halfway across the gaps between them;
+5. repair: each track votes its majority class onto its members, and a block that holds a grid
+   cell's contents is that cell (a chip in a grid of categories).
+The same runs across the screen (rows of stories, chips) on what the vertical pass left.
+"""
+from __future__ import annotations
+
+from bisect import bisect_left
+from collections import Counter
+from dataclasses import dataclass
+from statistics import median
+
+import numpy as np
+
+from .. import hookimpl
+from ..elements import Element
+from ..errors import PluginError
+from ..geometry import Box
+from .hints import BLOCK
+
+LIST_MEMBER_CLASSES = ("Text", "Icon", "Image", "TextButton", "EditText", "CheckedTextView", "Switch",
+                       "PageIndicator", BLOCK)
+BLOCK_CLASSES = ("TextButton", BLOCK)
+VOTING_CLASSES = ("Icon", "Image")  # the confusion a column repairs: a glyph or a picture
+DIRECTIONS = ("vertical", "horizontal")
+SAME_SIZE = 0.15
+GRID_TRACK = 2  # a grid may show two rows (or columns) only
+
+
+def _transposed(box: Box) -> Box:
+    return Box(box.y0, box.x0, box.y1, box.x1)
+
+
+class _Item:
+    """An element and its box in list coordinates: the list runs along y."""
+
+    def __init__(self, element: Element, box: Box):
+        self.element, self.box = element, box
+        self.pos = box.center.y
+
+
+@dataclass
+class _Track:
+    period: float
+    members: list[_Item]
+
+    @property
+    def cls(self) -> str:
+        return Counter(m.element.cls for m in self.members).most_common(1)[0][0]
+
+    @property
+    def size(self) -> tuple[float, float]:
+        return median(m.box.width for m in self.members), median(m.box.height for m in self.members)
+
+    @property
+    def span(self) -> tuple[float, float]:
+        return self.members[0].box.y0, self.members[-1].box.y1
+
+    @property
+    def cross(self) -> tuple[float, float]:
+        return min(m.box.x0 for m in self.members), max(m.box.x1 for m in self.members)
+
+
+def _close(a: float, b: float, share: float = SAME_SIZE) -> bool:
+    return abs(a - b) <= share * max(a, b, 1e-9)
+
+
+# ---------------------------------------------------------------- columns and tracks
+
+def _columns(items: list[_Item], unit: float, eps: float, min_items: int) -> list[list[_Item]]:
+    """DBSCAN on (edge, height): elements sharing their left edge (top edge across the screen) and
+    height, then their right (bottom) edge."""
+    from sklearn.cluster import DBSCAN
+
+    columns: list[list[_Item]] = []
+    if len(items) < min_items:
+        return columns
+    for edge in ("x0", "x1"):
+        features = np.array([[getattr(i.box, edge) / unit, i.element.box.height / unit] for i in items])
+        labels = DBSCAN(eps=eps, min_samples=min_items).fit_predict(features)
+        groups: dict[int, list[_Item]] = {}
+        for item, label in zip(items, labels):
+            if label >= 0:
+                groups.setdefault(int(label), []).append(item)
+        columns.extend(sorted(g, key=lambda m: m.pos) for g in groups.values())
+    return columns
+
+
+def _chains(members: list[_Item], period: float, tol: float, min_items: int) -> list[list[_Item]]:
+    """Greedy chains of members one period apart (members sorted by position)."""
+    positions = [m.pos for m in members]
+    used = [False] * len(members)
+    chains = []
+    for start in range(len(members)):
+        if used[start]:
+            continue
+        chain = [start]
+        while True:
+            target = positions[chain[-1]] + period
+            j = bisect_left(positions, target - tol)
+            best = None
+            while j < len(members) and positions[j] <= target + tol:
+                if not used[j] and j not in chain and (best is None or abs(positions[j] - target) <
+                                                       abs(positions[best] - target)):
+                    best = j
+                j += 1
+            if best is None:
+                break
+            chain.append(best)
+        if len(chain) >= min_items:
+            for j in chain:
+                used[j] = True
+            chains.append([members[j] for j in chain])
+    return chains
+
+
+def _uniform_track(column: list[_Item], min_items: int) -> _Track | None:
+    """Same-sized pictures or icons one under the other, at whatever gaps: one track."""
+    if len(column) < min_items or any(m.element.cls == "Text" for m in column):
+        return None
+    w, h = median(m.box.width for m in column), median(m.box.height for m in column)
+    if not all(_close(m.box.width, w) and _close(m.box.height, h) for m in column):
+        return None
+    if any(b.box.y0 < a.box.y1 for a, b in zip(column, column[1:])):
+        return None
+    steps = [b.pos - a.pos for a, b in zip(column, column[1:])]
+    return _Track(float(median(steps)), list(column))
+
+
+def _tracks(column: list[_Item], unit: float, min_items: int, tol_share: float,
+            horizontal: bool = False) -> list[_Track]:
+    uniform = _uniform_track(column, min_items)
+    if uniform is not None:
+        return [uniform]
+    tracks = []
+    remaining = list(column)
+    lines = not horizontal and any(m.element.cls == "Text" for m in column)
+    while len(remaining) >= min_items:
+        # items do not overlap, and a list of texts is sparser than the lines of a paragraph
+        floor = (1.6 if lines else 1.0) * median(m.box.height for m in remaining)
+        candidates = {round(remaining[j].pos - remaining[i].pos, 1)
+                      for i in range(len(remaining)) for j in range(i + 1, min(i + 4, len(remaining)))}
+        best = None
+        for period in sorted(c for c in candidates if c >= floor):
+            chains = _chains(remaining, period, tol_share * period + 0.008 * unit, min_items)
+            covered = sum(len(c) for c in chains)
+            if covered and (best is None or covered > best[0]):
+                best = (covered, chains)
+        if best is None:
+            break
+        taken = {id(m) for chain in best[1] for m in chain}
+        for chain in best[1]:
+            tracks.append(_Track(float(median(b.pos - a.pos for a, b in zip(chain, chain[1:]))), chain))
+        remaining = [m for m in remaining if id(m) not in taken]
+    return tracks
+
+
+# ---------------------------------------------------------------- lists and grids
+
+def _copies(a: _Track, b: _Track) -> bool:
+    """Two columns of a grid: the same kind and size of thing side by side (across the list, a
+    row of a grid may be taller than the next, and texts are as wide as their words)."""
+    (wa, ha), (wb, hb) = a.size, b.size
+    (a0, a1), (b0, b1) = a.cross, b.cross
+    wide = a.cls == "Text" or _close(wa, wb, 0.35)
+    return a.cls == b.cls and wide and _close(ha, hb) and (a1 <= b0 or b1 <= a0)
+
+
+def _grid_columns(short: list[_Track], tol_share: float) -> list[_Track]:
+    """Of the short tracks, those that have a copy beside them at the same rows: a small grid."""
+    def aligned(a: _Track, b: _Track) -> bool:
+        return _copies(a, b) and _close(a.period, b.period, tol_share) and \
+            all(abs(x.pos - y.pos) <= 0.1 * a.period for x, y in zip(a.members, b.members))
+    return [t for t in short if any(o is not t and aligned(t, o) for o in short)]
+
+
+def _same_list(group: list[_Track], track: _Track, tol_share: float, horizontal: bool) -> bool:
+    first = group[0]
+    if not _close(first.period, track.period, tol_share):
+        return False
+    (a0, a1), (b0, b1) = first.span, track.span
+    if min(a1, b1) - max(a0, b0) < 0.5 * min(a1 - a0, b1 - b0):
+        return False
+    if horizontal:  # a row of items is compact across: stacked picture and caption, or grid rows
+        c0 = min(t.cross[0] for t in group)
+        c1 = max(t.cross[1] for t in group)
+        gap = max(track.cross[0] - c1, c0 - track.cross[1])
+        return gap <= max(0.5 * first.period, 1.5 * first.size[0])
+    return True
+
+
+def _regular(track: _Track, heights_share: float = 0.1, steps_share: float = 0.06) -> bool:
+    """Texts repeat strictly in a list: a column of texts that merely share their left edge
+    (everything does) is not one."""
+    heights = [m.box.height for m in track.members]
+    steps = [b.pos - a.pos for a, b in zip(track.members, track.members[1:])]
+    return (max(heights) - min(heights) <= heights_share * median(heights)
+            and max(steps) - min(steps) <= steps_share * track.period)
+
+
+def _lists(tracks: list[_Track], tol_share: float, horizontal: bool, min_items: int) -> list[list[_Track]]:
+    groups: list[list[_Track]] = []
+    placed: set[int] = set()
+    for track in sorted(tracks, key=lambda t: -len(t.members)):
+        if any(id(m) in placed for m in track.members):
+            continue  # one element belongs to one track only
+        if track.cls == "Text" and not _regular(track, 0.2, 0.15):
+            continue
+        home = next((g for g in groups if _same_list(g, track, tol_share, horizontal)), None)
+        (home.append(track) if home is not None else groups.append([track]))
+        placed.update(id(m) for m in track.members)
+    return [g for g in groups if (len(g) > 1 or g[0].cls != "Text" or _regular(g[0]))
+            and (len(g) > 1 or len(g[0].members) >= min_items)]
+
+
+def _vote(track: _Track) -> None:
+    counts = Counter(m.element.cls for m in track.members if m.element.cls in VOTING_CLASSES)
+    if not counts:
+        return
+    cls, count = counts.most_common(1)[0]
+    if count >= 0.6 * len(track.members):
+        for m in track.members:
+            if m.element.cls in VOTING_CLASSES:
+                m.element.cls = cls
+
+
+def _gap(a: Box, b: Box, along_only: bool) -> float:
+    """Distance between two boxes (0 when they overlap), along the list or in the plane."""
+    dy = max(0.0, a.y0 - b.y1, b.y0 - a.y1)
+    if along_only:
+        return dy
+    dx = max(0.0, a.x0 - b.x1, b.x0 - a.x1)
+    return (dx * dx + dy * dy) ** 0.5
+
+
+def _grouped(seeds: list[_Item], tracked: list[_Item], items: list[_Item], grid: bool,
+             horizontal: bool) -> list[list[_Item]]:
+    """Each seed with its elements: first the other tracks' members, then whatever else lies in
+    the list's extent, each joining the nearest seed (along the list; in the plane for a grid)."""
+    groups = [[s] for s in seeds]
+    bands = [s.box for s in seeds]
+
+    def join(item: _Item) -> None:
+        k = min(range(len(seeds)), key=lambda i: (_gap(bands[i], item.box, not grid),
+                                                  abs(seeds[i].pos - item.pos)))
+        groups[k].append(item)
+        bands[k] = bands[k].union(item.box)
+
+    seeded = Box.union_all(s.box for s in seeds)
+    for item in tracked:  # a grid's cells hold what lies among them, a list's rows all its tracks
+        if not grid or seeded.contains(item.box.center):
+            join(item)
+    members = [m for g in groups for m in g]
+    extent = Box.union_all(m.box for m in members)
+    lead = 0.25 * median(s.box.height for s in seeds)
+    lead_across = 0.25 * median(s.box.width for s in seeds)
+    tallest = max(Box.union_all(m.box for m in g).height for g in groups)
+    across = grid or horizontal
+    cards = [s.box for s in seeds if s.element.cls in BLOCK_CLASSES]
+    known = {id(m) for m in members}
+    for item in items:
+        box = item.box
+        if id(item) in known or box.height > 1.5 * tallest:
+            continue
+        if len(cards) == len(seeds) and not any(c.ioa(box) >= 0.8 for c in cards):
+            continue  # the items are cards: what is not in one is not in the list
+        if box.y0 < extent.y0 - lead or box.center.y > extent.y1:
+            continue
+        if across and not (extent.x0 - lead_across <= box.center.x <= extent.x1 + lead_across):
+            continue
+        join(item)
+    return groups
+
+
+def _tiled(bands: list[Box]) -> list[Box]:
+    """Items of a list span its width and meet halfway across the gaps between them."""
+    order = sorted(range(len(bands)), key=lambda i: bands[i].y0)
+    x0, x1 = min(b.x0 for b in bands), max(b.x1 for b in bands)
+    gaps = [max(0.0, bands[b].y0 - bands[a].y1) for a, b in zip(order, order[1:])]
+    edge = median(gaps) / 2 if gaps else 0.0
+    boxes: list[Box] = [bands[0]] * len(bands)
+    for k, i in enumerate(order):
+        top = bands[i].y0 - (gaps[k - 1] / 2 if k > 0 else edge)
+        bottom = bands[i].y1 + (gaps[k] / 2 if k < len(gaps) else edge)
+        boxes[i] = Box(x0, top, x1, bottom)
+    return boxes
+
+
+@dataclass
+class _Found:
+    items: list[Box]           # in list coordinates
+    members: list[_Item]
+    blocks: list[Element]      # widgets that turned out to be the items (cards, grid cells)
+    exact: bool = False        # the items are these boxes (cells, cards), not rows to widen
+
+
+def _layout(group: list[_Track], items: list[_Item], horizontal: bool) -> _Found:
+    for track in group:
+        _vote(track)
+    def gridded(track: _Track) -> bool:  # a column of pictures or cards with a copy beside it
+        return track.cls != "Text" and any(o is not track and _copies(track, o) for o in group)
+
+    anchor = max(group, key=lambda t: (gridded(t), len(t.members), t.size[1]))
+    copies = [t for t in group if t is anchor or _copies(anchor, t)]
+    grid = len(copies) > 1
+    seeds = sorted((m for t in copies for m in t.members), key=lambda m: (m.pos, m.box.x0))
+    tracked = [m for t in group if not any(t is c for c in copies) for m in t.members]
+    groups = _grouped(seeds, tracked, items, grid, horizontal)
+    members = [m for g in groups for m in g]
+    cards = anchor.cls in BLOCK_CLASSES and all(
+        len(g) > 1 and g[0].box.area >= 0.8 * Box.union_all(m.box for m in g).area for g in groups)
+    if cards and (grid or anchor.cls == BLOCK):  # the blocks are the items; what they hold stands inside
+        return _Found([g[0].box for g in groups], members, [g[0].element for g in groups], exact=True)
+    if not grid:
+        return _Found(_tiled([Box.union_all(m.box for m in g) for g in groups]), members, [])
+    return _Found([Box.union_all(m.box for m in g) for g in groups], members, [], exact=True)
+
+
+def find_lists(elements: list[Element], size: tuple[int, int], direction: str, eps: float,
+               min_items: int, tol_share: float) -> tuple[list[Element], set[int], list[Element]]:
+    """(List elements holding their ListItems as children, ids() of the members, absorbed blocks)."""
+    unit = float(min(size))
+    flip = direction == "horizontal"
+    items = [_Item(e, _transposed(e.box) if flip else e.box) for e in elements]
+    tracks = [t for column in _columns(items, unit, eps, min_items)
+              for t in _tracks(column, unit, min_items, tol_share, flip)]
+    if GRID_TRACK < min_items:  # short columns count only as the columns of a grid
+        short = [t for column in _columns(items, unit, eps, GRID_TRACK)
+                 for t in _tracks(column, unit, GRID_TRACK, tol_share, flip) if len(t.members) < min_items]
+        tracks += _grid_columns(short, tol_share)
+    lists, members, blocks = [], set(), []
+    taken: set[int] = set()
+    for group in _lists(tracks, tol_share, flip, min_items):
+        free = [i for i in items if id(i) not in taken]
+        found = _layout(group, free, flip)
+        taken.update(id(m) for m in found.members)
+        if flip:
+            boxes = [_transposed(b) for b in found.items]
+        elif found.exact:
+            boxes = found.items
+        else:  # rows of a vertical list span the screen, as list views do
+            boxes = [Box(0.0, b.y0, float(size[0]), b.y1) for b in found.items]
+        children = [Element(0, "ListItem", box, source="dbscan") for box in boxes]
+        lists.append(Element(0, "List", Box.union_all(boxes), source="dbscan", children=children))
+        members.update(id(m.element) for m in found.members)
+        blocks.extend(found.blocks)
+    return lists, members, blocks
+
+
+class DbscanClusterer:
+    def __init__(self, eps: float = 0.02, min_items: int = 3, period_tolerance: float = 0.12,
+                 directions: list[str] = ("vertical", "horizontal")):
+        unknown = [d for d in directions if d not in DIRECTIONS]
+        if unknown:
+            raise PluginError(f"clusterer 'dbscan': unknown direction {unknown[0]!r}; use vertical, horizontal")
+        if min_items < 2:
+            raise PluginError(f"clusterer 'dbscan': min_items must be at least 2, got {min_items}")
+        self.eps, self.min_items, self.tol = eps, min_items, period_tolerance
+        self.directions = list(directions)
+
+    def group(self, elements: list[Element], size: tuple[int, int]) -> list[Element]:
+        candidates = [e for e in elements if e.cls in LIST_MEMBER_CLASSES]
+        containers: list[Element] = []
+        absorbed: set[int] = set()
+        for direction in self.directions:
+            lists, members, blocks = find_lists(candidates, size, direction, self.eps, self.min_items, self.tol)
+            containers.extend(lists)
+            absorbed.update(id(b) for b in blocks)
+            candidates = [e for e in candidates if id(e) not in members]
+        flat = [c for lst in containers for c in (lst, *lst.children)]
+        for container in flat:
+            container.children = []
+        return [e for e in elements if id(e) not in absorbed] + flat
+
+
+class NoClusterer:
+    def group(self, elements: list[Element], size: tuple[int, int]) -> list[Element]:
+        return elements
+
+
+@hookimpl
+def register_clusterers(register):
+    register("dbscan", DbscanClusterer)
+    register("none", NoClusterer)

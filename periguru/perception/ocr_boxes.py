@@ -1,0 +1,66 @@
+"""Turn OCR engines' quadrilaterals into text elements in the original image's pixels."""
+from __future__ import annotations
+
+import re
+
+import numpy as np
+
+from ..elements import Element
+from ..geometry import Box
+
+
+def _cjk(ch: str) -> bool:
+    return "\u2e80" <= ch <= "\u9fff" or "\uf900" <= ch <= "\ufaff" or "\uff00" <= ch <= "\uffef"
+
+
+def clean_text(text: str) -> str:
+    """Collapse spaces; in Latin text, drop CJK characters: PP-OCR's Chinese dictionary reads
+    icon glyphs next to a label as 口, 菲, 文 ... Separator dots get their spaces back."""
+    text = " ".join(str(text).split())
+    if sum(ch.isascii() and ch.isalpha() for ch in text) >= 2:
+        text = " ".join("".join(ch for ch in text if not _cjk(ch)).split())
+    return re.sub(r"\s*·\s*", " · ", text).strip()
+
+
+def text_element(points, text: str, score: float, source: str, offset=(0, 0)) -> Element | None:
+    quad = np.asarray(points, dtype=np.float64).reshape(-1, 2)
+    x0, y0 = quad.min(axis=0)
+    x1, y1 = quad.max(axis=0)
+    text = clean_text(text)
+    if not text or x1 <= x0 or y1 <= y0:
+        return None
+    dx, dy = offset
+    return Element(0, "Text", Box(float(x0) + dx, float(y0) + dy, float(x1) + dx, float(y1) + dy),
+                   text=text, score=float(score), source=source)
+
+
+INK_STEP = 48  # grey levels between ink and the background around it
+
+
+def _ink(image: np.ndarray, box: Box):
+    """(x0, y0, crop, ink mask) for a box; the background is the colour along the box's border."""
+    x0, y0, x1, y1 = (int(v) for v in box.clipped(image.shape[1], image.shape[0]).rounded())
+    crop = image[y0:y1, x0:x1].astype(np.int16)
+    if crop.shape[0] < 3 or crop.shape[1] < 3:
+        return x0, y0, crop, None
+    border = np.concatenate([crop[0], crop[-1], crop[:, 0], crop[:, -1]])
+    background = np.median(border, axis=0)
+    return x0, y0, crop, np.abs(crop - background).max(axis=2) >= INK_STEP
+
+
+def tighten_to_ink(image: np.ndarray, box: Box) -> Box:
+    """Shrink a text box to the ink inside it."""
+    x0, y0, _, ink = _ink(image, box)
+    if ink is None:
+        return box
+    rows, cols = np.flatnonzero(ink.any(axis=1)), np.flatnonzero(ink.any(axis=0))
+    if rows.size == 0 or cols.size == 0:
+        return box
+    return Box(float(x0 + cols[0]), float(y0 + rows[0]), float(x0 + cols[-1] + 1), float(y0 + rows[-1] + 1))
+
+
+def ink_colour(image: np.ndarray, box: Box) -> tuple[float, float, float] | None:
+    _, _, crop, ink = _ink(image, box)
+    if ink is None or not ink.any():
+        return None
+    return tuple(float(v) for v in np.median(crop[ink], axis=0))

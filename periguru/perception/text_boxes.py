@@ -1,0 +1,89 @@
+"""From the ink of a text line to the box a layout gives it (what UI hierarchies report).
+
+The ink depends on the letters: 'ace' is x-height tall, 'Ag' reaches from cap height to the
+descender. Knowing the letters, the font size follows from the ink's height, and from it the
+line box, centred on the font's middle line. Proportions are those of common UI fonts (Roboto,
+DejaVu, Noto: cap height ~0.72 em, x-height ~0.53 em, descender ~0.21 em)."""
+from __future__ import annotations
+
+import numpy as np
+
+from ..elements import Element
+from ..geometry import Box
+from .ocr_boxes import ink_colour, tighten_to_ink
+from .text_lines import merge_lines
+
+CAP_EM, X_EM, DESCENT_EM = 0.72, 0.53, 0.21
+MIDDLE_EM = 0.34           # the font's middle line (between ascender and descender) over the baseline
+LINE_EM = 1.42             # line height over font size in UI type scales (1.27 to 1.5)
+TALL = set("ABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789bdfhijklt!?#$%&@()[]{}/\\|'\"")
+LOW = set("gjpqyQ(),;[]{}|$@_")
+
+
+def font_size(ink: Box, text: str) -> float:
+    """The em size (font size in pixels) that explains the ink's height for these letters."""
+    top = CAP_EM if any(ch in TALL for ch in text) else X_EM
+    bottom = DESCENT_EM if any(ch in LOW for ch in text) else 0.0
+    return ink.height / (top + bottom)
+
+
+def line_box(ink: Box, text: str, line_em: float = LINE_EM) -> Box:
+    em = font_size(ink, text)
+    baseline = ink.y1 - (DESCENT_EM * em if any(ch in LOW for ch in text) else 0.0)
+    middle = baseline - MIDDLE_EM * em
+    half = line_em * em / 2
+    return Box(ink.x0, middle - half, ink.x1, middle + half)
+
+
+def as_line_boxes(lines: list[Element], line_em: float = LINE_EM) -> list[Element]:
+    for line in lines:
+        if line.box.height > 0:
+            line.box = line_box(line.box, line.text, line_em)
+    return lines
+
+
+SAME_SIZE = 0.08      # line heights of one paragraph differ by at most this share
+SAME_COLOUR = 48      # nor their ink colours by more grey levels in any channel
+LEADING = 0.3         # consecutive line boxes of a paragraph touch, give or take this many line heights
+
+
+def _continues(paragraph: Element, last: Element, line: Element, colours, i_last: int, i_line: int) -> bool:
+    a, b = last.box, line.box
+    if abs(a.height - b.height) > SAME_SIZE * max(a.height, b.height):
+        return False
+    if abs(b.y0 - a.y1) > LEADING * a.height:
+        return False
+    ca, cb = colours[i_last], colours[i_line]
+    if ca is None or cb is None or max(abs(x - y) for x, y in zip(ca, cb)) > SAME_COLOUR:
+        return False
+    em = a.height / LINE_EM
+    p = paragraph.box
+    return abs(b.x0 - p.x0) <= 0.6 * em or abs(b.center.x - p.center.x) <= 0.6 * em
+
+
+def merge_paragraphs(lines: list[Element], colours: list) -> list[Element]:
+    """Lines wrapped from one text (same size, colour and alignment, one under the other) become one."""
+    order = sorted(range(len(lines)), key=lambda i: (lines[i].box.y0, lines[i].box.x0))
+    paragraphs: list[tuple[Element, int]] = []  # (paragraph, index of its last line)
+    for i in order:
+        line = lines[i]
+        home = next((k for k, (p, last) in enumerate(paragraphs)
+                     if _continues(p, lines[last], line, colours, last, i)), None)
+        if home is None:
+            paragraphs.append((Element(0, "Text", line.box, line.text, score=line.score, source=line.source), i))
+            continue
+        p, _ = paragraphs[home]
+        p.box, p.text, p.score = p.box.union(line.box), f"{p.text} {line.text}", min(p.score, line.score)
+        paragraphs[home] = (p, i)
+    return [p for p, _ in paragraphs]
+
+
+def text_elements(image: np.ndarray, words: list[Element], line_gap: float,
+                  paragraphs: bool = True) -> list[Element]:
+    """OCR words to text elements: ink boxes, joined into lines, given line boxes, joined into paragraphs."""
+    for word in words:
+        word.box = tighten_to_ink(image, word.box)
+    lines = merge_lines(words, line_gap)
+    colours = [ink_colour(image, line.box) for line in lines]
+    lines = as_line_boxes(lines)
+    return merge_paragraphs(lines, colours) if paragraphs else lines

@@ -1,0 +1,55 @@
+"""Shape and texture of a component: how much of its box its outline encloses (~1 for a button,
+0.79 for a circle, low for text), whether it is a one-colour glyph, whether it is shaded like a picture."""
+from __future__ import annotations
+
+import cv2
+import numpy as np
+
+from ...geometry import Box
+
+
+def fill_ratio(edges: np.ndarray, box: Box) -> float:
+    x0, y0, x1, y1 = (int(v) for v in box.rounded())
+    crop = edges[y0:y1, x0:x1]
+    if crop.size == 0:
+        return 0.0
+    contours, _ = cv2.findContours(crop, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
+    filled = np.zeros_like(crop)
+    cv2.drawContours(filled, contours, -1, 255, thickness=cv2.FILLED)
+    return float(np.count_nonzero(filled)) / crop.size
+
+
+def glyph_like(image: np.ndarray, box: Box, step: int = 40) -> bool:
+    """One colour of ink over a plain background, covering part of the box: an icon glyph."""
+    x0, y0, x1, y1 = (int(v) for v in box.rounded())
+    crop = image[y0:y1, x0:x1].astype(np.int16)
+    if crop.shape[0] < 3 or crop.shape[1] < 3:
+        return False
+    border = np.concatenate([crop[0], crop[-1], crop[:, 0], crop[:, -1]])
+    background = np.median(border, axis=0)
+    if np.mean(np.abs(border - background).max(axis=1) > step) > 0.2:
+        return False
+    ink = np.abs(crop - background).max(axis=2) > step
+    share = float(ink.mean())
+    if not 0.08 <= share <= 0.7:
+        return False
+    pixels = crop[ink]
+    solid = np.abs(pixels - np.median(pixels, axis=0)).max(axis=1) <= step
+    return float(solid.mean()) >= 0.85
+
+
+def shading_share(image: np.ndarray, edges: np.ndarray, box: Box, min_step: int) -> float:
+    """Share of a box's flat-looking pixels that change softly (1 to `min_step` grey levels):
+    pictures are shaded, rendered UI surfaces are flat."""
+    x0, y0, x1, y1 = (int(v) for v in box.rounded())
+    crop = image[y0:y1, x0:x1].astype(np.int16)
+    if crop.shape[0] < 5 or crop.shape[1] < 5:
+        return 0.0
+    dx = np.abs(crop[1:-1, 2:] - crop[1:-1, :-2]).max(axis=2)
+    dy = np.abs(crop[2:, 1:-1] - crop[:-2, 1:-1]).max(axis=2)
+    step = np.maximum(dx, dy)
+    near_edge = cv2.dilate(edges[y0:y1, x0:x1], np.ones((5, 5), np.uint8))[1:-1, 1:-1] > 0
+    flat = ~near_edge
+    if not flat.any():
+        return 0.0
+    return float(np.mean((step[flat] >= 1) & (step[flat] < min_step)))

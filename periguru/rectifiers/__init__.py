@@ -1,0 +1,1 @@
+"""Rectifiers: from a camera frame to an upright screenshot of the phone's screen."""

@@ -1,0 +1,18 @@
+"""Rectifier `identity`: the frame already is the screenshot (the simulated phone's own pixels)."""
+from __future__ import annotations
+
+import numpy as np
+
+from .. import hookimpl
+from ..screen import Frame
+from ..perception.image_checks import checked_image
+
+
+class IdentityRectifier:
+    def rectify(self, frame: Frame) -> np.ndarray:
+        return checked_image(frame.image)
+
+
+@hookimpl
+def register_rectifiers(register):
+    register("identity", IdentityRectifier)

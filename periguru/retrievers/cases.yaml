@@ -1,0 +1,57 @@
+# Solved phone tasks, written down as a person would: by what the element says.
+# Steps: Tap "LABEL", Long_press "LABEL", Type "TEXT", Scroll up|down|left|right, Back, Finish.
+# Each case starts inside its app (as the simulated phone's tasks do), so no step opens the app.
+# Apps and labels are generic on purpose; the evaluation tasks are not in here.
+cases:
+  - {app: settings, instruction: Turn on Bluetooth, steps: ['Tap "Bluetooth"', Finish]}
+  - {app: settings, instruction: Turn off airplane mode, steps: ['Tap "Airplane mode"', Finish]}
+  - {app: settings, instruction: Make the screen brighter, steps: ['Tap "Display"', 'Tap "Brightness"', Finish]}
+  - {app: settings, instruction: Switch on dark theme, steps: ['Tap "Display"', 'Tap "Dark theme"', Finish]}
+  - {app: settings, instruction: Check how much battery is left, steps: ['Tap "Battery"', Finish]}
+  - {app: settings, instruction: Change the ringtone volume, steps: ['Tap "Sound"', 'Tap "Ring volume"', Finish]}
+  - {app: settings, instruction: Set the phone language to Spanish, steps: ['Scroll down', 'Tap "System"', 'Tap "Languages"', 'Tap "Spanish"', Finish]}
+  - {app: messages, instruction: 'Send "on my way" to Bob', steps: ['Tap "Bob"', 'Tap "Message"', 'Type "on my way"', 'Tap "send"', Finish]}
+  - {app: messages, instruction: 'Reply "thanks" to the latest message', steps: ['Tap "message"', 'Tap "Message"', 'Type "thanks"', 'Tap "send"', Finish]}
+  - {app: messages, instruction: Delete the conversation with Carol, steps: ['Long_press "Carol"', 'Tap "delete"', 'Tap "Delete"', Finish]}
+  - {app: contacts, instruction: Call Dad, steps: ['Tap "Contacts"', 'Tap "Dad"', 'Tap "call"', Finish]}
+  - {app: contacts, instruction: Add a new contact named Eve, steps: ['Tap "add"', 'Tap "Name"', 'Type "Eve"', 'Tap "Save"', Finish]}
+  - {app: contacts, instruction: Open the second contact in the list, steps: ['Tap "Contact 2"', Finish]}
+  - {app: clock, instruction: Set an alarm for 7 am, steps: ['Tap "Alarm"', 'Tap "add"', 'Tap "7"', 'Tap "OK"', Finish]}
+  - {app: clock, instruction: Start the stopwatch, steps: ['Tap "Stopwatch"', 'Tap "Start"', Finish]}
+  - {app: clock, instruction: Turn off the first alarm, steps: ['Tap "Alarm"', 'Tap "Alarm 1"', Finish]}
+  - {app: music, instruction: Play the first song, steps: ['Tap "Song 1"', Finish]}
+  - {app: music, instruction: Shuffle all songs, steps: ['Tap "Songs"', 'Tap "Shuffle"', Finish]}
+  - {app: music, instruction: Add the current song to favourites, steps: ['Tap "Now playing"', 'Tap "favorite"', Finish]}
+  - {app: mail, instruction: Open the latest email, steps: ['Tap "Inbox"', 'Tap "Email 1"', Finish]}
+  - {app: mail, instruction: 'Write an email to Ann saying "see you soon"', steps: ['Tap "Compose"', 'Tap "To"', 'Type "Ann"', 'Tap "Body"', 'Type "see you soon"', 'Tap "send"', Finish]}
+  - {app: mail, instruction: Archive the third email, steps: ['Long_press "Email 3"', 'Tap "archive"', Finish]}
+  - {app: camera, instruction: Take a selfie, steps: ['Tap "switch camera"', 'Tap "shutter"', Finish]}
+  - {app: camera, instruction: Record a video, steps: ['Tap "Video"', 'Tap "record"', Finish]}
+  - {app: gallery, instruction: Share the last photo, steps: ['Tap "Photo 1"', 'Tap "share"', Finish]}
+  - {app: gallery, instruction: Delete the second picture, steps: ['Long_press "Photo 2"', 'Tap "delete"', 'Tap "Delete"', Finish]}
+  - {app: news, instruction: Read the top story, steps: ['Tap "Top stories"', 'Tap "Story 1"', Finish]}
+  - {app: news, instruction: Open the sports section, steps: ['Tap "Sports"', Finish]}
+  - {app: news, instruction: Bookmark the first technology article, steps: ['Tap "Technology"', 'Tap "Article 1"', 'Tap "bookmark"', Finish]}
+  - {app: news, instruction: 'Search the news for "election"', steps: ['Tap "search"', 'Type "election"', 'Tap "search"', Finish]}
+  - {app: news, instruction: Share the second headline, steps: ['Tap "Headline 2"', 'Tap "share"', Finish]}
+  - {app: social, instruction: Like the first post in the feed, steps: ['Tap "Home"', 'Tap "favorite"', Finish]}
+  - {app: social, instruction: 'Comment "great photo" on the latest post', steps: ['Tap "comment"', 'Tap "Add a comment"', 'Type "great photo"', 'Tap "Post"', Finish]}
+  - {app: social, instruction: Follow the account named travelbug, steps: ['Tap "search"', 'Type "travelbug"', 'Tap "travelbug"', 'Tap "Follow"', Finish]}
+  - {app: social, instruction: Open my profile, steps: ['Tap "person"', Finish]}
+  - {app: social, instruction: Check my notifications, steps: ['Tap "notifications"', Finish]}
+  - {app: shopping, instruction: 'Search for "running shoes"', steps: ['Tap "search"', 'Type "running shoes"', 'Tap "search"', Finish]}
+  - {app: shopping, instruction: Add the first result for headphones to the cart, steps: ['Tap "search"', 'Type "headphones"', 'Tap "search"', 'Tap "Result 1"', 'Tap "Add to cart"', Finish]}
+  - {app: shopping, instruction: Open my shopping cart, steps: ['Tap "shopping_cart"', Finish]}
+  - {app: shopping, instruction: Show my orders, steps: ['Tap "person"', 'Tap "Orders"', Finish]}
+  - {app: shopping, instruction: Sort the results by price, steps: ['Tap "search"', 'Tap "Sort"', 'Tap "Price"', Finish]}
+  - {app: learning, instruction: Start today's lesson, steps: ['Tap "Today"', 'Tap "Start"', Finish]}
+  - {app: learning, instruction: Open the second course, steps: ['Tap "Courses"', 'Tap "Course 2"', Finish]}
+  - {app: learning, instruction: Turn on daily reminders, steps: ['Tap "settings"', 'Tap "Reminders"', Finish]}
+  - {app: learning, instruction: 'Look up the word "serendipity"', steps: ['Tap "Dictionary"', 'Tap "search"', 'Type "serendipity"', 'Tap "search"', Finish]}
+  - {app: maps, instruction: Find the nearest coffee shop, steps: ['Tap "Search here"', 'Type "coffee"', 'Tap "search"', Finish]}
+  - {app: maps, instruction: Get directions home, steps: ['Tap "Directions"', 'Tap "Home"', Finish]}
+  - {app: notes, instruction: 'Create a note saying "buy milk"', steps: ['Tap "add"', 'Type "buy milk"', 'Back', Finish]}
+  - {app: notes, instruction: Delete the first note, steps: ['Long_press "Note 1"', 'Tap "delete"', Finish]}
+  - {app: browser, instruction: 'Open the website "example.org"', steps: ['Tap "Search or type URL"', 'Type "example.org"', 'Tap "Go"', Finish]}
+  - {app: calendar, instruction: Add an event tomorrow called Dentist, steps: ['Tap "add"', 'Tap "Title"', 'Type "Dentist"', 'Tap "Tomorrow"', 'Tap "Save"', Finish]}
+  - {app: weather, instruction: Check the weather for the weekend, steps: ['Scroll down', 'Tap "Weekend"', Finish]}
