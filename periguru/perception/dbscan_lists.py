@@ -88,7 +88,7 @@ def _columns(items: list[_Item], unit: float, eps: float, min_items: int) -> lis
         return columns
     for edge in ("x0", "x1"):
         features = np.array([[getattr(i.box, edge) / unit, i.element.box.height / unit] for i in items])
-        labels = DBSCAN(eps=eps, min_samples=min_items).fit_predict(features)
+        labels = DBSCAN(eps=eps, min_samples=min_items, algorithm="kd_tree").fit_predict(features)
         groups: dict[int, list[_Item]] = {}
         for item, label in zip(items, labels):
             if label >= 0:

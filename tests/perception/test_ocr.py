@@ -119,9 +119,9 @@ def test_tesseract_missing_is_a_clear_error():
 
 
 def test_paddleocr_without_its_models_is_a_clear_error():
-    try:
-        import paddleocr  # noqa: F401
-    except ImportError:
+    import importlib.util
+
+    if importlib.util.find_spec("paddleocr") is None:
         with pytest.raises(PluginError, match="rapidocr"):
             get_registry().create("ocr", {"name": "paddleocr"})
     else:  # installed but offline: it cannot fetch its models
