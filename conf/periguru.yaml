@@ -20,6 +20,13 @@ agent:
   feedback: true
   keep_screens: true
 
+# Every reply is kept on disk under a hash of (backend, model, prompt, image), so that a run can be
+# replayed for free with llm.name=replay. Empty dir: $PERIGURU_REPLY_CACHE, else ~/.cache/periguru/replies.
+llm_cache:
+  enabled: true
+  dir: ""
+  skip: [replay, scripted]
+
 camera: {name: screenshot}
 rectifier: {name: identity}
 detector: {name: uied}

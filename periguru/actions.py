@@ -245,6 +245,8 @@ def _target_from(args: list[str], name: str) -> Target:
             positional.append(value)
         else:
             keyed[key] = value
+    if "area" in keyed and not re.fullmatch(r"\s*-?\d+\s*", _unquote(keyed["area"])[0]):
+        keyed.setdefault("subarea", keyed.pop("area"))  # AppAgent's `area` is a cell; a word is a sub-area
     if "x" in keyed and "y" in keyed:
         return Point(_as_float(keyed["x"], "x"), _as_float(keyed["y"], "y"))
     target = next((keyed[k] for k in keyed if k in _TARGET_KEYS | _CELL_KEYS), None)

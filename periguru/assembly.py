@@ -22,8 +22,18 @@ def build_stages(cfg: DictConfig, session: Session) -> Stages:
 
     perception = Perception(*(make(stage) for stage in PERCEPTION_STAGES))
     return Stages(camera=make("camera"), rectifier=make("rectifier"), perception=perception,
-                  formatter=make("formatter"), retriever=make("retriever"), llm=make("llm"),
-                  actuator=make("actuator"))
+                  formatter=make("formatter"), retriever=make("retriever"),
+                  llm=with_reply_cache(make("llm"), cfg), actuator=make("actuator"))
+
+
+def with_reply_cache(llm, cfg: DictConfig):
+    """The backend, wrapped so that every reply is stored for `replay` (unless the config says not)."""
+    from .llms.reply_cache import cache_identity, cached
+
+    settings = cfg.get("llm_cache") or {}
+    if not settings.get("enabled", False) or str(cfg.llm.name) in set(settings.get("skip", [])):
+        return llm
+    return cached(llm, settings.get("dir") or None, *cache_identity(cfg.llm))
 
 
 def agent_settings(cfg: DictConfig) -> AgentSettings:

@@ -55,18 +55,14 @@ DEFAULT_PLUGINS = (
 
 # Names first-party plugin distributions provide, so that an unknown name can say what to install.
 PROVIDED_ELSEWHERE = {
-    ("detector", "yolov5"): "periguru-yolov5 (pip install ./plugins/yolov5)",
-    ("icon_labeller", "classifier"): "periguru-icons (pip install ./plugins/icons)",
-    ("icon_labeller", "vlm"): "periguru-litellm (pip install ./plugins/litellm)",
-    ("llm", "litellm"): "periguru-litellm (pip install ./plugins/litellm)",
-    ("llm", "local"): "periguru-llamacpp (pip install ./plugins/llamacpp)",
-    ("camera", "mujoco"): "periguru-mujoco (pip install ./plugins/mujoco)",
-    ("actuator", "mujoco"): "periguru-mujoco (pip install ./plugins/mujoco)",
-    ("actuator", "dofbot"): "periguru-dofbot (pip install ./plugins/dofbot)",
-    ("actuator", "adb"): "periguru-adb (pip install ./plugins/adb)",
-    ("camera", "adb"): "periguru-adb (pip install ./plugins/adb)",
-    ("camera", "webcam"): "periguru-webcam (pip install ./plugins/webcam)",
+    ("llm", "litellm"): "periguru-litellm (pip install -e plugins/litellm)",
+    ("llm", "local"): "periguru-llamacpp (bash plugins/llamacpp/setup-hook.sh && pip install -e plugins/llamacpp)",
 }
+# Names DESIGN.md plans that no distribution provides yet.
+PLANNED = {("detector", "yolov5"), ("icon_labeller", "classifier"), ("icon_labeller", "vlm"),
+           ("camera", "mujoco"), ("actuator", "mujoco"), ("actuator", "dofbot"), ("actuator", "adb"),
+           ("camera", "adb"), ("camera", "webcam"), ("camera", "files"), ("rectifier", "markers"),
+           ("rectifier", "contour")}
 
 
 @dataclass(frozen=True)
@@ -122,6 +118,8 @@ class Registry:
         installed = ", ".join(f"{r.name} ({r.package})" for r in self.entries[stage].values()) or "none"
         hint = PROVIDED_ELSEWHERE.get((stage, name))
         advice = f"; {name!r} is provided by {hint}" if hint else ""
+        if (stage, name) in PLANNED:
+            advice = f"; {name!r} is planned (DESIGN.md) but not built yet"
         raise PluginError(f"unknown {stage} {name!r}. Installed {stage} plugins: {installed}{advice}")
 
     def create(self, stage: str, config: typing.Mapping, session=None):

@@ -54,6 +54,6 @@ def run_task(cfg: DictConfig, run_dir: Path, quiet: bool = False) -> Episode:
         agent.recorder.save(episode)
     if not quiet:
         verdict = {True: "SUCCESS", False: "FAILURE", None: "(no success check)"}[episode.success]
-        print(f"{verdict}: {episode.result} after {len(episode.steps)} steps ({episode.reason}). "
+        print(f"{verdict}: the episode ended ({episode.result}) after {len(episode.steps)} steps: {episode.reason}. "
               f"Episode written to {run_dir}", flush=True)
     return episode

@@ -33,9 +33,12 @@ LIST_MEMBER_CLASSES = ("Text", "Icon", "Image", "TextButton", "EditText", "Check
                        "PageIndicator", BLOCK)
 BLOCK_CLASSES = ("TextButton", BLOCK)
 VOTING_CLASSES = ("Icon", "Image")  # the confusion a column repairs: a glyph or a picture
+KINDS = (VOTING_CLASSES, BLOCK_CLASSES)  # classes one column may mix; any other class stands alone
 DIRECTIONS = ("vertical", "horizontal")
 SAME_SIZE = 0.15
 GRID_TRACK = 2  # a grid may show two rows (or columns) only
+UNEVEN_STEPS = 2.5  # a feed's posts differ in length, but not by more than this
+PAIR_TRACKS = 3  # two items alone show their likeness in this many parts (title, picture, ...)
 
 
 def _transposed(box: Box) -> Box:
@@ -78,22 +81,30 @@ def _close(a: float, b: float, share: float = SAME_SIZE) -> bool:
 
 # ---------------------------------------------------------------- columns and tracks
 
+def kind(cls: str) -> str:
+    return next((k[0] for k in KINDS if cls in k), cls)
+
+
 def _columns(items: list[_Item], unit: float, eps: float, min_items: int) -> list[list[_Item]]:
-    """DBSCAN on (edge, height): elements sharing their left edge (top edge across the screen) and
-    height, then their right (bottom) edge."""
+    """DBSCAN on (edge, height): elements of one kind sharing their left edge (top edge across the
+    screen) and height, then their right (bottom) edge."""
     from sklearn.cluster import DBSCAN
 
     columns: list[list[_Item]] = []
-    if len(items) < min_items:
-        return columns
-    for edge in ("x0", "x1"):
-        features = np.array([[getattr(i.box, edge) / unit, i.element.box.height / unit] for i in items])
-        labels = DBSCAN(eps=eps, min_samples=min_items, algorithm="kd_tree").fit_predict(features)
-        groups: dict[int, list[_Item]] = {}
-        for item, label in zip(items, labels):
-            if label >= 0:
-                groups.setdefault(int(label), []).append(item)
-        columns.extend(sorted(g, key=lambda m: m.pos) for g in groups.values())
+    kinds: dict[str, list[_Item]] = {}
+    for item in items:
+        kinds.setdefault(kind(item.element.cls), []).append(item)
+    for same in kinds.values():
+        if len(same) < min_items:
+            continue
+        for edge in ("x0", "x1"):
+            features = np.array([[getattr(i.box, edge) / unit, i.element.box.height / unit] for i in same])
+            labels = DBSCAN(eps=eps, min_samples=min_items, algorithm="kd_tree").fit_predict(features)
+            groups: dict[int, list[_Item]] = {}
+            for item, label in zip(same, labels):
+                if label >= 0:
+                    groups.setdefault(int(label), []).append(item)
+            columns.extend(sorted(g, key=lambda m: m.pos) for g in groups.values())
     return columns
 
 
@@ -135,6 +146,8 @@ def _uniform_track(column: list[_Item], min_items: int) -> _Track | None:
     if any(b.box.y0 < a.box.y1 for a, b in zip(column, column[1:])):
         return None
     steps = [b.pos - a.pos for a, b in zip(column, column[1:])]
+    if max(steps) > UNEVEN_STEPS * min(steps):  # a search field's icon above a list, a tab bar's below
+        return None
     return _Track(float(median(steps)), list(column))
 
 
@@ -155,13 +168,16 @@ def _tracks(column: list[_Item], unit: float, min_items: int, tol_share: float,
         for period in sorted(c for c in candidates if c >= floor):
             chains = _chains(remaining, period, tol_share * period + 0.008 * unit, min_items)
             covered = sum(len(c) for c in chains)
-            if covered and (best is None or covered > best[0]):
-                best = (covered, chains)
+            # every other item (a multiple of the period) chains as well, more loosely: not better
+            multiple = best is not None and round(period / best[2]) >= 2 and \
+                abs(period / best[2] - round(period / best[2])) <= tol_share
+            if covered and (best is None or covered > (1.25 if multiple else 1.0) * best[0]):
+                best = (covered, chains, period)
         if best is None:
             break
         taken = {id(m) for chain in best[1] for m in chain}
         for chain in best[1]:
-            tracks.append(_Track(float(median(b.pos - a.pos for a, b in zip(chain, chain[1:]))), chain))
+            tracks.append(_Track(best[2], chain))
         remaining = [m for m in remaining if id(m) not in taken]
     return tracks
 
@@ -177,19 +193,36 @@ def _copies(a: _Track, b: _Track) -> bool:
     return a.cls == b.cls and wide and _close(ha, hb) and (a1 <= b0 or b1 <= a0)
 
 
-def _grid_columns(short: list[_Track], tol_share: float) -> list[_Track]:
+def _bridged(a: _Track, b: _Track, items: list[_Item]) -> bool:
+    """Something between two rows of a grid reaches from one of its columns into the other: these
+    are rows of different things (story captions above a feed, a tab bar below it), not a grid."""
+    (a0, a1), (b0, b1) = a.cross, b.cross
+    left, right = min(a1, b1), max(a0, b0)
+    for (x, y), (nx, ny) in zip(zip(a.members, b.members), zip(a.members[1:], b.members[1:])):
+        top, bottom = max(x.box.y1, y.box.y1), min(nx.box.y0, ny.box.y0)
+        if any(top <= i.pos <= bottom and i.box.x0 < left and i.box.x1 > right for i in items):
+            return True
+    return False
+
+
+def _grid_columns(short: list[_Track], tol_share: float, items: list[_Item]) -> list[_Track]:
     """Of the short tracks, those that have a copy beside them at the same rows: a small grid."""
     def aligned(a: _Track, b: _Track) -> bool:
-        return _copies(a, b) and _close(a.period, b.period, tol_share) and \
-            all(abs(x.pos - y.pos) <= 0.1 * a.period for x, y in zip(a.members, b.members))
+        across = abs(a.cross[0] + a.cross[1] - b.cross[0] - b.cross[1]) / 2
+        return _copies(a, b) and _close(a.period, b.period, tol_share) and a.period <= 2 * across and \
+            all(abs(x.pos - y.pos) <= 0.1 * a.period for x, y in zip(a.members, b.members)) and \
+            not _bridged(a, b, items)
     return [t for t in short if any(o is not t and aligned(t, o) for o in short)]
 
 
 def _same_list(group: list[_Track], track: _Track, tol_share: float, horizontal: bool) -> bool:
     first = group[0]
-    if not _close(first.period, track.period, tol_share):
-        return False
     (a0, a1), (b0, b1) = first.span, track.span
+    times = round(track.period / first.period)
+    every_other = times >= 2 and _close(times * first.period, track.period, tol_share) \
+        and a0 - first.period <= b0 and b1 <= a1 + first.period
+    if not (_close(first.period, track.period, tol_share) or every_other):
+        return False  # a track of every other item, within the list, belongs to it as well
     if min(a1, b1) - max(a0, b0) < 0.5 * min(a1 - a0, b1 - b0):
         return False
     if horizontal:  # a row of items is compact across: stacked picture and caption, or grid rows
@@ -203,7 +236,7 @@ def _same_list(group: list[_Track], track: _Track, tol_share: float, horizontal:
 def _regular(track: _Track, heights_share: float = 0.1, steps_share: float = 0.06) -> bool:
     """Texts repeat strictly in a list: a column of texts that merely share their left edge
     (everything does) is not one."""
-    heights = [m.box.height for m in track.members]
+    heights = [m.element.box.height for m in track.members]  # of a line of text, across a row too
     steps = [b.pos - a.pos for a, b in zip(track.members, track.members[1:])]
     return (max(heights) - min(heights) <= heights_share * median(heights)
             and max(steps) - min(steps) <= steps_share * track.period)
@@ -222,6 +255,61 @@ def _lists(tracks: list[_Track], tol_share: float, horizontal: bool, min_items: 
         placed.update(id(m) for m in track.members)
     return [g for g in groups if (len(g) > 1 or g[0].cls != "Text" or _regular(g[0]))
             and (len(g) > 1 or len(g[0].members) >= min_items)]
+
+
+def _pairs(short: list[_Track], placed: set[int], tol_share: float, horizontal: bool) -> list[list[_Track]]:
+    """Lists of two items: two rows alike in at least PAIR_TRACKS parts of at least two kinds, each
+    part one period from its copy (the rows of a list whose third item is off screen)."""
+    candidates, seen = [], set()
+    for track in short:
+        key = frozenset(id(m) for m in track.members)
+        if len(track.members) == 2 and key not in seen and not key & placed:
+            seen.add(key)
+            candidates.append(track)
+    groups: list[list[_Track]] = []
+    for track in sorted(candidates, key=lambda t: -t.size[1]):
+        mine = {id(m) for m in track.members}
+        home = next((g for g in groups if _same_list(g, track, tol_share, horizontal) and _same_rows(g, track)
+                     and not any(id(m) in mine for t in g for m in t.members)), None)
+        (home.append(track) if home is not None else groups.append([track]))
+    pairs, used = [], set()
+    for group in sorted(groups, key=len, reverse=True):  # the likeliest first; an element is in one only
+        group = [t for t in group if not any(id(m) in used for m in t.members)]
+        if len(group) >= PAIR_TRACKS and len({kind(t.cls) for t in group}) >= 2:
+            pairs.append(group)
+            used.update(id(m) for t in group for m in t.members)
+    return pairs
+
+
+def _same_rows(group: list[_Track], track: _Track) -> bool:
+    """The track's two members lie in the group's two rows, one after the other."""
+    rows = [Box.union_all(t.members[k].box for t in group) for k in (0, 1)]
+    first, second = (m.box for m in track.members)
+    return (first.y0 < rows[0].y1 and rows[0].y0 < first.y1 and second.y0 < rows[1].y1 and rows[1].y0 < second.y1
+            and max(rows[0].y1, first.y1) <= min(rows[1].y0, second.y0))
+
+
+def _extended(track: _Track, free: list[_Item], reach: float) -> None:
+    """A list's first or last item cut by the edge of its view: the part of this track it shows,
+    aligned with the track, one period before its first member (bottoms aligned) or after its last
+    (tops aligned), no bigger than the others."""
+    w, h = track.size
+    known = {id(m) for m in track.members}
+    tol = 0.12 * track.period + reach
+
+    def fits(item: _Item) -> bool:
+        b, ref = item.box, track.members[0].box
+        return (id(item) not in known and kind(item.element.cls) == kind(track.cls)
+                and b.height <= (1 + SAME_SIZE) * h and b.width <= (1 + SAME_SIZE) * w
+                and (abs(b.x0 - ref.x0) <= reach or abs(b.x1 - ref.x1) <= reach))
+
+    first, last = track.members[0].box, track.members[-1].box
+    before = [i for i in free if fits(i) and abs(i.box.y1 - (first.y1 - track.period)) <= tol]
+    after = [i for i in free if fits(i) and abs(i.box.y0 - (last.y0 + track.period)) <= tol]
+    if before:
+        track.members.insert(0, min(before, key=lambda i: abs(i.box.y1 - (first.y1 - track.period))))
+    if after:
+        track.members.append(min(after, key=lambda i: abs(i.box.y0 - (last.y0 + track.period))))
 
 
 def _vote(track: _Track) -> None:
@@ -305,17 +393,49 @@ class _Found:
     exact: bool = False        # the items are these boxes (cells, cards), not rows to widen
 
 
-def _layout(group: list[_Track], items: list[_Item], horizontal: bool) -> _Found:
+def _spill(copies: list[_Track], others: list[_Track]) -> bool:
+    """What lies beside the copies reaches across the middle between two of them: a row holding a
+    leading and a trailing icon, not a grid of icons."""
+    centres = sorted((t.cross[0] + t.cross[1]) / 2 for t in copies)
+    middles = [(a + b) / 2 for a, b in zip(centres, centres[1:])]
+    return any(m.box.x0 < x < m.box.x1 for t in others for m in t.members for x in middles)
+
+
+def _with_missed_rows(seeds: list[_Item], others: list[_Track], period: float) -> list[_Item]:
+    """Repair: a row whose seed the detector missed (or named otherwise) but whose other tracks
+    are there is a row; its member of the longest such track seeds it."""
+    seeds = list(seeds)
+    for track in sorted(others, key=lambda t: -len(t.members)):
+        def nearest(m: _Item) -> float:
+            return min((m.pos - s.pos for s in seeds), key=abs)
+        offsets = [o for o in map(nearest, track.members) if abs(o) <= 0.4 * period]
+        if not offsets:
+            continue
+        offset = median(offsets)
+        seeds += [m for m in track.members if abs(nearest(m) - offset) > 0.5 * period]
+    return sorted(seeds, key=lambda m: (m.pos, m.box.x0))
+
+
+def _layout(group: list[_Track], items: list[_Item], horizontal: bool, reach: float) -> _Found:
+    in_tracks = {id(m) for t in group for m in t.members}
     for track in group:
+        _extended(track, [i for i in items if id(i) not in in_tracks], reach)
+        in_tracks.update(id(m) for m in track.members)
         _vote(track)
     def gridded(track: _Track) -> bool:  # a column of pictures or cards with a copy beside it
         return track.cls != "Text" and any(o is not track and _copies(track, o) for o in group)
 
     anchor = max(group, key=lambda t: (gridded(t), len(t.members), t.size[1]))
     copies = [t for t in group if t is anchor or _copies(anchor, t)]
+    others = [t for t in group if not any(t is c for c in copies)]
+    if len(copies) > 1 and _spill(copies, others):
+        copies, others = [anchor], [t for t in group if t is not anchor]
     grid = len(copies) > 1
     seeds = sorted((m for t in copies for m in t.members), key=lambda m: (m.pos, m.box.x0))
-    tracked = [m for t in group if not any(t is c for c in copies) for m in t.members]
+    if not grid:
+        seeds = _with_missed_rows(seeds, others, anchor.period)
+    known = {id(m) for m in seeds}
+    tracked = [m for t in others for m in t.members if id(m) not in known]
     groups = _grouped(seeds, tracked, items, grid, horizontal)
     members = [m for g in groups for m in g]
     cards = anchor.cls in BLOCK_CLASSES and all(
@@ -338,12 +458,19 @@ def find_lists(elements: list[Element], size: tuple[int, int], direction: str, e
     if GRID_TRACK < min_items:  # short columns count only as the columns of a grid
         short = [t for column in _columns(items, unit, eps, GRID_TRACK)
                  for t in _tracks(column, unit, GRID_TRACK, tol_share, flip) if len(t.members) < min_items]
-        tracks += _grid_columns(short, tol_share)
+        tracks += _grid_columns(short, tol_share, items)
+    else:
+        short = []
+    groups = sorted(_lists(tracks, tol_share, flip, min_items), key=lambda g: -sum(len(t.members) for t in g))
+    placed = {id(m) for g in groups for t in g for m in t.members}
+    groups += _pairs(short, placed, tol_share, flip)
     lists, members, blocks = [], set(), []
     taken: set[int] = set()
-    for group in _lists(tracks, tol_share, flip, min_items):
+    for group in groups:
         free = [i for i in items if id(i) not in taken]
-        found = _layout(group, free, flip)
+        if any(id(m) in taken for t in group for m in t.members):
+            continue
+        found = _layout(group, free, flip, eps * unit)
         taken.update(id(m) for m in found.members)
         if flip:
             boxes = [_transposed(b) for b in found.items]

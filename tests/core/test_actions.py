@@ -73,6 +73,8 @@ def test_json_round_trip(action):
     ('Tap(12, "top-left")', Tap(Cell(12, "top-left"))),
     ("tap(12, top left)", Tap(Cell(12, "top-left"))),
     ('Tap(area=7, subarea="center")', Tap(Cell(7, "center"))),
+    ('Tap(id=12, area="top-left")', Tap(Cell(12, "top-left"))),
+    ('Tap(12, area="top-left")', Tap(Cell(12, "top-left"))),
     ('Text("Function: Tap(3)")', Text("Function: Tap(3)")),
 ])
 def test_parses_what_llms_write(reply, expected):

@@ -71,9 +71,11 @@ def test_a_class_without_the_stage_method_is_refused():
 def test_unknown_name_lists_installed_ones_and_the_package_that_provides_it():
     registry = registry_of(DetectorPlugin())
     with pytest.raises(PluginError) as error:
-        registry.get("detector", "yolov5")
+        registry.get("llm", "litellm")
+    assert "none" in str(error.value) and "periguru-litellm" in str(error.value)
+    with pytest.raises(PluginError) as error:
+        registry.get("detector", "nope")
     assert "counting (package-0)" in str(error.value)
-    assert "periguru-yolov5" in str(error.value)
 
 
 def test_misspelt_parameter_names_the_key_the_plugin_and_the_real_ones():

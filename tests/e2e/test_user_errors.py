@@ -9,8 +9,13 @@ def test_an_unknown_plugin_lists_the_installed_ones(periguru):
 
 
 def test_a_plugin_of_another_package_names_that_package(periguru):
+    result = periguru("llm.name=litellm", env={"PERIGURU_LOAD_PLUGINS": ""})
+    assert result.returncode == 2 and "periguru-litellm" in result.stderr
+
+
+def test_a_planned_plugin_says_it_is_not_built_yet(periguru):
     result = periguru("detector.name=yolov5")
-    assert result.returncode == 2 and "periguru-yolov5" in result.stderr
+    assert result.returncode == 2 and "not built yet" in result.stderr
 
 
 def test_a_misspelt_parameter_names_the_key_and_the_plugin(periguru):

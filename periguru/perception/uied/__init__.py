@@ -13,10 +13,13 @@ from ...errors import PluginError
 from ..icon_boxes import ICON_PAD, icon_box
 from .classify import Rules, classify
 from .components import Component, components, is_separator
-from .edges import edge_map, work_copy
+from .edges import edge_map, without_bar_tops, work_copy
 from .dots import page_indicators
 from .grouping import merge_pieces, nest
 from .shape import fill_ratio
+
+
+BAR_DEPTH = 0.008  # of the width (~3 dp): flat rows under the top edge of a bar or a keyboard
 
 
 class UiedDetector:
@@ -34,7 +37,8 @@ class UiedDetector:
         small, scale = work_copy(image, self.work_width)
         width = float(small.shape[1])
         edges = edge_map(small, self.min_step)
-        parts = [c for c in components(edges, self.min_side * width)
+        cut = without_bar_tops(edges, small, max(2, round(BAR_DEPTH * width)))
+        parts = [c for c in components(cut, self.min_side * width)
                  if not is_separator(c.box, width, thin=0.004 * width + 1)]
         parts = merge_pieces(parts, self.merge_gap * width, self.rules.icon_max * width)
         indicators, parts = page_indicators(parts, 0.03 * width, 0.01 * width)
