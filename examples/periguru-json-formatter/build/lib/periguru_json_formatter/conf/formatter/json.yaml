@@ -1,3 +1,0 @@
-name: json
-indent: 0
-with_boxes: false
