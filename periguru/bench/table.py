@@ -5,7 +5,7 @@ import csv
 import json
 from pathlib import Path
 
-from .paper import paper_row
+from .paper import PAPER_TABLE1, paper_row
 
 COLUMNS = ["framework", "prompt", "llm", "image", "detector", "lists", "order", "example", "feedback",
            "plan_sr_multi", "plan_sr_single", "plan_sr_generated", "exec_sr_multi", "exec_sr_single",
@@ -68,6 +68,15 @@ def write_table(sweep_dir: Path) -> tuple[Path, Path, list[dict]]:
         cells = [_fmt(row[c], 2 if c.endswith("steps") else 3) for c in shown]
         cells = ["not run" if c.startswith("exec") and row[c] is None else v for c, v in zip(shown, cells)]
         lines.append("| " + " | ".join(cells) + " |")
+    lines.append("")
+    lines.append("The paper's Table I, for comparison (their 10 apps and tasks, a real arm for Execution SR):")
+    lines.append("")
+    lines.append("| framework | prompt | llm | image | plan_sr_multi | plan_sr_single | plan_sr_rico | "
+                 "exec_sr_multi | exec_sr_single | avg_steps |")
+    lines.append("|" + "---|" * 10)
+    for row in PAPER_TABLE1:
+        lines.append("| " + " | ".join([row[0], row[1], row[2], "yes" if row[3] else "no"]
+                                       + [_fmt(v, 2 if i == 5 else 3) for i, v in enumerate(row[4:])]) + " |")
     lines.append("")
     lines.append("Plan SR: planned actions executed in software on the simulated phone (camera `screenshot`, "
                  "actuator `direct`). Execution SR needs the simulated arm (camera and actuator `mujoco`). "
