@@ -4,10 +4,18 @@ from __future__ import annotations
 from pathlib import Path
 
 
-def _label(row: dict) -> str:
-    parts = [row["prompt"], row["llm"], "img" if row["image"] == "yes" else "no img"]
-    extras = [f"{k}={row[k]}" for k in ("detector", "lists", "order", "example") if row.get(k)]
-    return "\n".join([" · ".join(parts), " ".join(extras)])
+ABLATION_KEYS = ("detector", "lists", "order", "example", "feedback")
+
+
+def _labels(rows: list[dict]) -> list[str]:
+    """Prompt, model and image on one line; below, only the settings that differ between rows."""
+    varying = [k for k in ABLATION_KEYS if len({row.get(k) for row in rows}) > 1]
+    labels = []
+    for row in rows:
+        lines = [f"{row['prompt']} · {row['llm']}", "image" if row["image"] == "yes" else "no image"]
+        lines += [f"{k}={row[k]}" for k in varying]
+        labels.append("\n".join(lines))
+    return labels
 
 
 def plot_success(rows: list[dict], path: Path) -> Path | None:
@@ -29,7 +37,7 @@ def plot_success(rows: list[dict], path: Path) -> Path | None:
         bars = axis.bar(x + (i - 1) * width, values, width, label=name)
         axis.bar_label(bars, labels=[f"{v:.2f}" if row[key] is not None else "" for v, row in zip(values, rows)],
                        fontsize=7, padding=2)
-    axis.set_xticks(x, [_label(r) for r in rows], fontsize=7)
+    axis.set_xticks(x, _labels(rows), fontsize=7)
     axis.set_ylim(0, 1.08)
     axis.set_ylabel("Plan success rate")
     axis.set_title("Success rate per configuration")
@@ -57,7 +65,7 @@ def plot_latency(summaries: list[tuple[Path, dict]], rows: list[dict], path: Pat
         values = [s.get("stage_ms_p50", {}).get(stage, 0.0) for _, s in summaries]
         axis.bar(range(len(summaries)), values, bottom=bottoms, label=stage.replace("perception.", ""))
         bottoms = [b + v for b, v in zip(bottoms, values)]
-    axis.set_xticks(range(len(rows)), [_label(r) for r in rows], fontsize=7)
+    axis.set_xticks(range(len(rows)), _labels(rows), fontsize=7)
     axis.set_ylabel("median ms per step")
     axis.set_title("Latency per stage")
     axis.legend(fontsize=7, ncol=2)
