@@ -21,11 +21,11 @@ agent:
   keep_screens: true
 
 # Every reply is kept on disk under a hash of (backend, model, prompt, image), so that a run can be
-# replayed for free with llm.name=replay. Empty dir: $PERIGURU_REPLY_CACHE, else ~/.cache/periguru/replies.
+# replayed for free with llm.name=replay (offline backends in `skip` are not cached). Empty dir: $PERIGURU_REPLY_CACHE, else ~/.cache/periguru/replies.
 llm_cache:
   enabled: true
   dir: ""
-  skip: [replay, scripted]
+  skip: [replay, scripted, heuristic, oracle]   # offline backends answer afresh: a cached reply could be stale
 
 camera: {name: screenshot}
 rectifier: {name: identity}

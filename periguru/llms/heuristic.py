@@ -20,11 +20,13 @@ from ..geometry import Point
 from ..screen import Screen
 from ..stages import Example, Prompt, Reply
 from ..retrievers.case_steps import parse_case_step
+from .icon_roles import guesses, item_icons, roles_of
 from .task_words import FINAL_WORDS, TaskWords, expand, words
 
 SKIPPED_CLASSES = ("Keyboard",)
 LIST_NOUNS_OF_IMAGES = {"photo", "picture", "image", "video", "pic", "thumbnail"}
 _ACTION_LINE = re.compile(r'^Action: (?:tap|long-press|type)(?: item (-?\d+) of the list)?(?: "(.*)")?', re.MULTILINE)
+_GUESS_LINE = re.compile(r'^Action: tap icon guess (\d+) for "(\w+)"', re.MULTILINE)
 _LONG = re.compile(r"\b(long[- ]?press|press and hold|hold down|options for|menu for)\b", re.IGNORECASE)
 
 
@@ -47,10 +49,14 @@ class Memory:
     long_pressed: bool = False
     just_typed: bool = False
     failed_ids: set[int] = field(default_factory=set)
+    guessed: dict[str, int] = field(default_factory=dict)   # icon word -> guesses made so far
+    last_guess: tuple[str, int, bool] | None = None         # (word, index, changed the screen)
+    accepted: set[str] = field(default_factory=set)         # icon words whose guess was kept
 
     @classmethod
     def of(cls, prompt: Prompt) -> "Memory":
         memory = cls()
+        awaiting = None
         for step in prompt.history:
             action = step.action
             if isinstance(action, Scroll):
@@ -68,12 +74,24 @@ class Memory:
             if isinstance(action, Back):
                 memory.touched.add("back")
             memory.just_typed = isinstance(action, Text)
+            if awaiting is not None and not (isinstance(action, Back) and "did not open" in (step.reply or "")):
+                memory.accepted.add(awaiting)
+            awaiting = None
+            guess = _GUESS_LINE.search(step.reply or "")
+            if guess and isinstance(action, Tap) and "nothing changed" not in (step.outcome.feedback or ""):
+                awaiting = guess.group(2)
+            if guess and isinstance(action, Tap):
+                memory.guessed[guess.group(2)] = max(memory.guessed.get(guess.group(2), 0), int(guess.group(1)) + 1)
             match = _ACTION_LINE.search(step.reply or "")
             if match and isinstance(action, (Tap, LongPress)):
                 if match.group(1):
                     memory.ordinal_done = True
                 memory.touched.update(words(match.group(2) or ""))
         last = prompt.history[-1] if prompt.history else None
+        guess = _GUESS_LINE.search(last.reply or "") if last is not None else None
+        if guess and isinstance(last.action, Tap) and last.outcome.ok:
+            changed = "nothing changed" not in (last.outcome.feedback or "")
+            memory.last_guess = (guess.group(2), int(guess.group(1)), changed)
         if last is not None and not last.outcome.ok and isinstance(last.action, (Tap, LongPress)) \
                 and isinstance(last.action.target, int):
             memory.failed_ids = {last.action.target}
@@ -172,11 +190,23 @@ class HeuristicLlm:
         task = TaskWords.of(prompt.task)
         memory = Memory.of(prompt)
         screen = prompt.screen
-        elements = [e for e in _leaves_and_items(screen) if e.id not in memory.failed_ids]
+        elements = [e for e in _leaves_and_items(screen) if e.id not in memory.failed_ids and not _is_heading(e)]
         pending_texts = [t for t in task.texts if t not in memory.typed]
         long_press = bool(_LONG.search(prompt.task))
         if long_press and memory.long_pressed:
             return Finish(), "the long press the task asks for is done", "finish"
+        roles = roles_of(prompt.task, task.places)
+        if memory.last_guess is not None:
+            word, index, changed = memory.last_guess
+            role = roles.get(word, "")
+            if changed and role == "toolbar" and not _guess_confirmed(word, screen):
+                return Back(), f"the icon I tried did not open {word}, so I go back and try another", "go back"
+            if changed:
+                memory.accepted.add(word)
+        for word in memory.accepted:
+            role = roles.get(word, "")
+            memory.touched.update(w for w, r in roles.items() if w == word or (r == role and r in ("side", "new")))
+            memory.ordinal_done = memory.ordinal_done or role == "item"
         matcher = Matcher(task, memory)
         if long_press:
             matcher.pending = {w: v for w, v in matcher.pending.items() if w not in ("long", "press", "hold")}
@@ -186,6 +216,13 @@ class HeuristicLlm:
         if pending_texts and screen.keyboard is not None:
             text = pending_texts[0]
             return Text(text), "the keyboard is open, so I type the text the task asks for", f'type "{text}"'
+        if memory.just_typed and not pending_texts:
+            sent = self._submit(elements, prompt)
+            if sent is not None:
+                return sent
+        guess = None if long_press else self._icon_guess(roles, memory, elements, prompt, pending_texts)
+        if guess is not None:
+            return guess
 
         candidates = [c for c in (matcher.score(e) for e in elements) if c.score >= self.min_score]
         if pending_texts:  # typing comes first: a field the task names wins, the send button waits
@@ -200,8 +237,9 @@ class HeuristicLlm:
         if best is not None and best.score >= self.strong_score:
             return self._touch(best.element, prompt, long_press,
                                f"it says {', '.join(sorted(best.matched))}, which the task asks for")
-        if task.ordinal is not None and not memory.ordinal_done:
-            chosen = self._ordinal(task, elements, matcher, prompt, long_press)
+        text_first = pending_texts and 0 <= task.text_at < task.ordinal_at
+        if task.ordinal is not None and not memory.ordinal_done and not text_first:
+            chosen = self._ordinal(task, elements, matcher, prompt, long_press, roles, memory)
             if chosen is not None:
                 return chosen
         step = self._example_step(prompt.example, memory)
@@ -230,13 +268,60 @@ class HeuristicLlm:
         return (Finish(), f"nothing matched after {memory.trailing_scrolls} scrolls (the last moved {moved}); "
                           f"nothing is left to try", "finish")
 
+    def _submit(self, elements: list[Element], prompt: Prompt):
+        """After typing: the button that says send (or search, post...), else the icon at the right
+        of the field (a paper plane), else the keyboard's enter key."""
+        screen = prompt.screen
+        button = next((e for e in elements if e.cls != "EditText" and words(e.content)
+                       and set(words(e.content)) <= FINAL_WORDS | {"now"}), None)
+        if button is not None:
+            return self._touch(button, prompt, False, "the text is typed, so I send it")
+        fields = [e for e in elements if e.cls == "EditText"]
+        beside = [i for f in fields for i in elements if i.cls == "Icon" and not i.content
+                  and i.box.x0 >= f.box.x1 - 10 and abs(i.box.center.y - f.box.center.y) < max(f.box.height, 40)]
+        if beside:
+            return self._touch(min(beside, key=lambda i: i.box.x0), prompt, False,
+                               "the text is typed and the icon beside the field is its send button")
+        if screen.keyboard is not None:
+            return Text("\n"), "the text is typed, so I press the keyboard's enter key to submit it", "press enter"
+        return None
+
+    def _icon_guess(self, roles: dict[str, str], memory: Memory, elements: list[Element], prompt: Prompt,
+                    pending_texts: list[str]):
+        """An icon-only button the task names by meaning (cart, menu, new...), found by where such
+        buttons sit, when no text or label on screen says the word."""
+        screen = prompt.screen
+        said = {w for e in elements for w in words(e.content)}
+        for word, role in roles.items():
+            if role == "item" or word in memory.touched or word in said:
+                continue
+            if word == "search" and (screen.keyboard is not None or any(e.cls == "EditText" for e in elements)):
+                continue
+            if word == "search" and not pending_texts:
+                continue
+            tried = memory.guessed.get(word, 0)
+            options = guesses(role, word, screen)[tried:]
+            if options:
+                return self._touch(options[0], prompt, False, f"no text on screen says {word}; an icon there "
+                                   f"is where a {word} button usually sits", guess=(tried, word))
+        return None
+
     def _ordinal(self, task: TaskWords, elements: list[Element], matcher: Matcher, prompt: Prompt,
-                 long_press: bool):
+                 long_press: bool, roles: dict[str, str] | None = None, memory: Memory | None = None):
         """The n-th item of the list, or what inside it matches the task (its like button)."""
         picked = _nth_item(elements, task.ordinal, task.ordinal_noun, horizontal=task.row)
         if picked is None:
             return None
         item, position = picked
+        said = {w for e in item.walk() for w in words(e.content)}
+        for word, role in (roles or {}).items():
+            if role != "item" or memory is None or word in memory.touched or word in said:
+                continue
+            tried = memory.guessed.get(word, 0)
+            icons = item_icons(item)[tried:]
+            if icons and not long_press:
+                return self._touch(icons[0], prompt, False, f"item {position} of the list has an icon where "
+                                   f"its {word} button usually sits", guess=(tried, word))
         inside = [c for c in (matcher.score(e) for e in item.walk() if e is not item) if c.score >= self.min_score]
         if inside:
             best = max(inside, key=lambda c: c.score)
@@ -274,7 +359,7 @@ class HeuristicLlm:
         return None
 
     def _touch(self, element: Element, prompt: Prompt, long_press: bool, reason: str,
-               position: int | None = None) -> tuple[Action, str, str]:
+               position: int | None = None, guess: tuple[int, str] | None = None) -> tuple[Action, str, str]:
         target = element.id
         if self.targets == "point" or (self.targets == "auto" and "grid cell" in prompt.text):
             centre = element.box.center
@@ -283,6 +368,8 @@ class HeuristicLlm:
         where = f" item {position} of the list" if position is not None else ""
         content = _content_of(element).replace('"', "'")
         action = LongPress(target) if long_press else Tap(target)
+        if guess is not None:
+            return action, f"I tap element {element.id} because {reason}", f'tap icon guess {guess[0]} for "{guess[1]}"'
         return action, f"I {verb} element {element.id} because {reason}", f'{verb}{where} "{content}"'
 
     # ------------------------------------------------------------------ the reply
@@ -296,6 +383,24 @@ class HeuristicLlm:
                 f"Thought: {why}.\n"
                 f"Action: {said}\n"
                 f"Function: {format_action(action)}")
+
+
+def _is_heading(element: Element) -> bool:
+    """A section heading in capitals ("LATEST"), or a list item that is only one: not a control."""
+    texts = [e.text for e in element.walk() if e.text]
+    if element.cls not in ("Text", "ListItem") or len(texts) != 1 or len(list(element.walk())) > 2:
+        return False
+    text = texts[0]
+    return len(text) >= 3 and text.isupper() and len(text.split()) <= 3
+
+
+def _guess_confirmed(word: str, screen: Screen) -> bool:
+    """Whether the screen after an icon guess shows what the icon was for."""
+    if word == "search":
+        return screen.keyboard is not None or any(e.cls == "EditText" for e in screen.walk())
+    if word in {"more", "option", "share", "filter"}:
+        return True
+    return any(expand(word) & set(words(e.content)) for e in screen.walk() if e.cls not in SKIPPED_CLASSES)
 
 
 def _prefer_touchable(element: Element) -> int:
@@ -340,6 +445,7 @@ def _nth_item(elements: list[Element], ordinal: int, noun: str,
         items = [e for e in elements if e.cls == "Image"]
     else:
         return None
+    items = [e for e in items if not _is_heading(e)]
     rank = {e.id: i for i, e in enumerate(elements)}
     items.sort(key=lambda e: rank.get(e.id, 0))
     if not items or ordinal > len(items) or ordinal == 0:

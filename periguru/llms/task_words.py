@@ -20,7 +20,7 @@ read watch study listen
 # Words that name the last touch after typing (they wait until the text is typed).
 FINAL_WORDS = frozenset("send search submit post save ok done confirm reply comment publish go enter apply".split())
 
-ORDINALS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7,
+ORDINALS = {"top": 1, "first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7,
             "eighth": 8, "ninth": 9, "tenth": 10, "last": -1}
 _ORDINAL_NUMBER = re.compile(r"^(\d+)(?:st|nd|rd|th)$")
 def _plural(word: str) -> str:
@@ -87,7 +87,7 @@ for _head, _others in SYNONYMS.items():
         _EXPANSIONS.setdefault(_word, set()).update(_group - {_word})
 
 # "... to your wishlist": where the thing goes, usually reached by a button on the thing itself.
-_DESTINATION = re.compile(r"\b(?:to|into)\s+(?:my|your|the)\s+([\w' -]+?)\s*[.!]?$", re.IGNORECASE)
+_DESTINATION = re.compile(r"\b(?:to|into|in)\s+(?:my|your|the)\s+([\w' -]+?)\s*[.!]?$", re.IGNORECASE)
 _SEARCH_FOR = re.compile(r"\bsearch(?:\s+\w+)?\s+for\s+(?:news\s+about\s+|the\s+)?([\w' -]+?)(?=\s+and\b|\s+then\b|[,.;]|$)",
                          re.IGNORECASE)
 _THEN = re.compile(r",?\s+(?:and\s+)?then\s+", re.IGNORECASE)
@@ -126,6 +126,9 @@ class TaskWords:
     content: set[str] = field(default_factory=set)
     row: bool = False
     positions: dict[str, int] = field(default_factory=dict)
+    places: set[str] = field(default_factory=set)
+    ordinal_at: int = -1   # where the ordinal's word starts in the instruction
+    text_at: int = -1      # where the first text to type is named in the instruction
 
     @classmethod
     def of(cls, instruction: str) -> "TaskWords":
@@ -163,5 +166,13 @@ class TaskWords:
         positions: dict[str, int] = {}
         for index, (token, _) in enumerate(tagged):
             positions.setdefault(token, index)
+        ordinal_at = -1
+        if ordinal is not None:
+            spelled = [w for w, n in ORDINALS.items() if n == ordinal] + [rf"{ordinal}(?:st|nd|rd|th)"]
+            found = re.search(rf"\b(?:{'|'.join(spelled)})\b", instruction, re.IGNORECASE)
+            ordinal_at = found.start() if found else -1
+        text_at = instruction.find(texts[0]) if texts else -1
+        if texts and unquoted_query(instruction) == texts[:1]:
+            text_at = max(0, instruction.lower().find("search"))
         return cls(instruction, texts, ordinal, noun, weights, content, row=" row" in instruction.lower(),
-                   positions=positions)
+                   positions=positions, places=places, ordinal_at=ordinal_at, text_at=text_at)
