@@ -14,6 +14,7 @@ from ..geometry import Box
 
 DP_ACROSS = 411.0
 STATUS_BAR_DP, NAV_BAR_DP, TOOLBAR_DP, LARGE_TOOLBAR_DP = 24, 48, 64, 112
+HEADLINE_SIZE = 1.35  # a large bar's headline is this much taller than the screen's usual line
 
 
 def dp(size: tuple[int, int]) -> float:
@@ -66,8 +67,11 @@ def app_bar(elements: list[Element], size: tuple[int, int], top: float) -> Eleme
     if not any(_anchored(e, width, unit) for e in in_row):
         return None
     bottom = top + TOOLBAR_DP * unit
+    texts = [e.box.height for e in elements if e.cls == "Text"]
+    large = HEADLINE_SIZE * median(texts) if texts else 0.0  # not the first line of a list under the bar
     headline = [e for e in elements if e.cls == "Text" and abs(e.box.x0 - 16 * unit) <= 8 * unit
-                and bottom < e.box.y1 <= top + (LARGE_TOOLBAR_DP - 8) * unit and e.box.y0 >= bottom - 8 * unit]
+                and bottom < e.box.y1 <= top + (LARGE_TOOLBAR_DP - 8) * unit and e.box.y0 >= bottom - 8 * unit
+                and e.box.height >= large]
     if headline:
         bottom = top + LARGE_TOOLBAR_DP * unit
     return Element(0, "UpperTaskBar", Box(0, top, width, bottom), source="chrome")

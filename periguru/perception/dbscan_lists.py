@@ -1,17 +1,24 @@
 """Clusterers `dbscan` (lists as List/ListItem containers) and `none`.
 
 A list is a repetition: in every item the same things sit at the same place. So
-1. DBSCAN (scikit-learn) finds columns: elements aligned on their left (or right) edge with about
-   the same height, in coordinates divided by the screen's shorter side (resolution-independent);
+1. DBSCAN (scikit-learn) finds columns: elements of one kind (a glyph or a picture; a card or a
+   chip; a text ...) aligned on their left (or right) edge with about the same height, in
+   coordinates divided by the screen's shorter side (resolution-independent);
 2. a column splits into tracks: members one period apart (a column may hold a title and a
-   subtitle per item, and things that merely share its edge); a column of same-sized pictures or
-   icons is a track even when the gaps vary (a feed of posts of different lengths);
-3. tracks of the same period over the same span form one list; tracks that are copies of each
-   other side by side (same kind, same size) make it a grid, whose cells are items;
+   subtitle per item, and things that merely share its edge), each in the same kind of holder (a
+   title in every card); a column of same-sized pictures or icons at comparable gaps is a track
+   even when the gaps vary (a feed of posts of different lengths);
+3. tracks of the same period (or of every other item) over the same span form one list; tracks
+   that are copies of each other side by side (same kind, same size, nothing reaching across the
+   middle between them) make it a grid, whose cells are items;
 4. the longest track's members (or every cell of a grid) seed the items; everything else within
    the list joins the nearest seed; items of a list meet halfway across the gaps between them;
-5. repair: each track votes its majority class onto its members, and a block that holds a grid
-   cell's contents is that cell (a chip in a grid of categories).
+5. repair: each track votes its majority class onto its members, a row whose seed was missed but
+   whose other parts are there is a row, a block that holds a grid cell's contents is that cell
+   (a chip in a grid of categories), and an item cut by the edge of the view (a bar, the
+   keyboard) is kept when what it shows lines up with the items next to it;
+6. what the lists left: two items alone (their third is off screen) when at least PAIR_TRACKS of
+   their parts repeat, then lists of one by their shape (`lone_items`).
 The same runs across the screen (rows of stories, chips) on what the vertical pass left.
 """
 from __future__ import annotations
@@ -28,6 +35,7 @@ from ..elements import Element
 from ..errors import PluginError
 from ..geometry import Box
 from .hints import BLOCK
+from .lone_items import lone_items
 
 LIST_MEMBER_CLASSES = ("Text", "Icon", "Image", "TextButton", "EditText", "CheckedTextView", "Switch",
                        "PageIndicator", BLOCK)
@@ -39,6 +47,7 @@ SAME_SIZE = 0.15
 GRID_TRACK = 2  # a grid may show two rows (or columns) only
 UNEVEN_STEPS = 2.5  # a feed's posts differ in length, but not by more than this
 PAIR_TRACKS = 3  # two items alone show their likeness in this many parts (title, picture, ...)
+BUTTON_HEIGHT = 0.14  # of the shorter side (56 dp): a block this tall is a button or a chip, not a card
 
 
 def _transposed(box: Box) -> Box:
@@ -51,6 +60,25 @@ class _Item:
     def __init__(self, element: Element, box: Box):
         self.element, self.box = element, box
         self.pos = box.center.y
+        self.holder = ""  # the class of the smallest thing holding it (a card, a chip), if any
+
+
+HOLDERS = ("TextButton", "EditText", "CheckedTextView", "Image", BLOCK)
+
+
+def _find_holders(items: list[_Item]) -> None:
+    for item in items:
+        around = [o for o in items if o is not item and o.element.cls in HOLDERS
+                  and o.box.area > item.box.area and o.box.ioa(item.box) >= 0.8]
+        if around:
+            item.holder = kind(min(around, key=lambda o: o.box.area).element.cls)
+
+
+def _alike(track: "_Track") -> bool:
+    """The same part of every item sits in the same kind of thing: a title in each card, not a
+    chip's label, a card's title and a tab's label that happen to line up."""
+    holders = Counter(m.holder for m in track.members)
+    return holders.most_common(1)[0][1] >= 2 / 3 * len(track.members)
 
 
 @dataclass
@@ -152,10 +180,29 @@ def _uniform_track(column: list[_Item], min_items: int) -> _Track | None:
 
 
 def _tracks(column: list[_Item], unit: float, min_items: int, tol_share: float,
-            horizontal: bool = False) -> list[_Track]:
+            horizontal: bool = False, both: bool = False) -> list[_Track]:
+    """The column's tracks. Along a row, labels are centred under their icons or start where their
+    cards start: both are tried, and the better kept (`both`: both kept, for pairs to choose)."""
     uniform = _uniform_track(column, min_items)
     if uniform is not None:
         return [uniform]
+    if not (horizontal and any(m.element.cls == "Text" for m in column)):
+        return _periodic(column, unit, min_items, tol_share, horizontal)
+    variants = []
+    for start in (False, True):
+        for m in column:
+            m.pos = m.box.y0 if start else m.box.center.y
+        found = _periodic(sorted(column, key=lambda m: m.pos), unit, min_items, tol_share, horizontal)
+        variants.append((sum(len(t.members) for t in found), start, found))
+    best = max(variants, key=lambda v: v[0])  # the first (centred) on a tie
+    chosen = {id(m) for t in best[2] for m in t.members}
+    for m in column:
+        m.pos = m.box.y0 if best[1] and id(m) in chosen else m.box.center.y
+    return [t for v in variants for t in v[2]] if both else best[2]
+
+
+def _periodic(column: list[_Item], unit: float, min_items: int, tol_share: float,
+              horizontal: bool) -> list[_Track]:
     tracks = []
     remaining = list(column)
     lines = not horizontal and any(m.element.cls == "Text" for m in column)
@@ -262,8 +309,9 @@ def _pairs(short: list[_Track], placed: set[int], tol_share: float, horizontal: 
     part one period from its copy (the rows of a list whose third item is off screen)."""
     candidates, seen = [], set()
     for track in short:
-        key = frozenset(id(m) for m in track.members)
-        if len(track.members) == 2 and key not in seen and not key & placed:
+        members = frozenset(id(m) for m in track.members)
+        key = (members, round(track.period))
+        if len(track.members) == 2 and key not in seen and not members & placed:
             seen.add(key)
             candidates.append(track)
     groups: list[list[_Track]] = []
@@ -282,7 +330,16 @@ def _pairs(short: list[_Track], placed: set[int], tol_share: float, horizontal: 
 
 
 def _same_rows(group: list[_Track], track: _Track) -> bool:
-    """The track's two members lie in the group's two rows, one after the other."""
+    """The track's two members lie in the group's two rows, one after the other (and pictures
+    beside the group's pictures, not across from them, are a further row of a grid)."""
+    (c0, c1) = track.cross
+
+    def further_row(t: _Track) -> bool:
+        return kind(t.cls) == kind(track.cls) and (t.cross[1] <= c0 or c1 <= t.cross[0]) \
+            and _close(t.size[1], track.size[1]) \
+            and all(abs(a.pos - b.pos) <= 0.1 * t.period for a, b in zip(t.members, track.members))
+    if track.cls in VOTING_CLASSES + BLOCK_CLASSES and any(further_row(t) for t in group):
+        return False
     rows = [Box.union_all(t.members[k].box for t in group) for k in (0, 1)]
     first, second = (m.box for m in track.members)
     return (first.y0 < rows[0].y1 and rows[0].y0 < first.y1 and second.y0 < rows[1].y1 and rows[1].y0 < second.y1
@@ -416,7 +473,51 @@ def _with_missed_rows(seeds: list[_Item], others: list[_Track], period: float) -
     return sorted(seeds, key=lambda m: (m.pos, m.box.x0))
 
 
-def _layout(group: list[_Track], items: list[_Item], horizontal: bool, reach: float) -> _Found:
+def _cut_ends(groups: list[list[_Item]], items: list[_Item], period: float, reach: float) -> None:
+    """Rows of a list cut by the edge of its view (a bar, the keyboard) after its last row or before
+    its first: a part lining up with the same part of the row next to it (a title under the titles)
+    within half a period is one more row."""
+    known = {id(m) for g in groups for m in g}
+    free = [i for i in items if id(i) not in known]
+    for end in (len(groups) - 1, 0):
+        row = groups[end]
+        band = Box.union_all(m.box for m in row)
+
+        def partner(item: _Item) -> bool:
+            return any(kind(m.element.cls) == kind(item.element.cls) and abs(m.box.x0 - item.box.x0) <= reach
+                       and item.box.height <= (1 + SAME_SIZE) * m.box.height for m in row)
+
+        if end:
+            near = [i for i in free if band.y1 <= i.box.y0 <= band.y1 + 0.5 * period and partner(i)]
+        else:
+            near = [i for i in free if band.y0 - 0.5 * period <= i.box.y1 <= band.y0 and partner(i)]
+        if near:
+            cut = min(near, key=lambda i: abs(i.pos - band.center.y))
+            (groups.append([cut]) if end else groups.insert(0, [cut]))
+            free.remove(cut)
+
+
+def _cut_row(groups: list[list[_Item]], items: list[_Item], reach: float) -> list[_Item]:
+    """Under a row of items (across the screen), a second row cut by the edge of the view: a copy
+    of each item's picture or card right under it, as wide and no taller, makes a grid (the
+    cells show only their tops). Coordinates are the list's: across the screen runs along y."""
+    known = {id(m) for g in groups for m in g}
+    below = []
+    for group in groups:
+        seed = group[0].box
+        if kind(group[0].element.cls) not in (kind("Image"), kind(BLOCK)):
+            return []
+        cell = next((i for i in items if id(i) not in known and kind(i.element.cls) == kind(group[0].element.cls)
+                     and abs(i.box.y0 - seed.y0) <= reach and abs(i.box.y1 - seed.y1) <= reach
+                     and seed.x1 <= i.box.x0 <= seed.x1 + 0.5 * seed.width
+                     and i.box.width <= (1 + SAME_SIZE) * seed.width), None)
+        if cell is None:
+            return []
+        below.append(cell)
+    return below
+
+
+def _layout(group: list[_Track], items: list[_Item], horizontal: bool, unit: float, reach: float) -> _Found:
     in_tracks = {id(m) for t in group for m in t.members}
     for track in group:
         _extended(track, [i for i in items if id(i) not in in_tracks], reach)
@@ -436,14 +537,21 @@ def _layout(group: list[_Track], items: list[_Item], horizontal: bool, reach: fl
         seeds = _with_missed_rows(seeds, others, anchor.period)
     known = {id(m) for m in seeds}
     tracked = [m for t in others for m in t.members if id(m) not in known]
-    groups = _grouped(seeds, tracked, items, grid, horizontal)
+    below = _cut_row([[m] for m in seeds], items, reach) if horizontal and not grid else []
+    cut = {id(b) for b in below}
+    groups = _grouped(seeds, tracked, [i for i in items if id(i) not in cut], grid, horizontal)
+    if not grid:
+        _cut_ends(groups, items, anchor.period, reach)
     members = [m for g in groups for m in g]
     cards = anchor.cls in BLOCK_CLASSES and all(
-        len(g) > 1 and g[0].box.area >= 0.8 * Box.union_all(m.box for m in g).area for g in groups)
+        len(g) > 1 and g[0].box.area >= 0.8 * Box.union_all(m.box for m in g).area
+        and g[0].element.box.height > BUTTON_HEIGHT * unit for g in groups)  # chips stay buttons
     if cards and (grid or anchor.cls == BLOCK):  # the blocks are the items; what they hold stands inside
         return _Found([g[0].box for g in groups], members, [g[0].element for g in groups], exact=True)
     if not grid:
-        return _Found(_tiled([Box.union_all(m.box for m in g) for g in groups]), members, [])
+        rows = _tiled([Box.union_all(m.box for m in g) for g in groups])
+        members += below
+        return _Found(rows + [b.box for b in below], members, [])
     return _Found([Box.union_all(m.box for m in g) for g in groups], members, [], exact=True)
 
 
@@ -453,24 +561,23 @@ def find_lists(elements: list[Element], size: tuple[int, int], direction: str, e
     unit = float(min(size))
     flip = direction == "horizontal"
     items = [_Item(e, _transposed(e.box) if flip else e.box) for e in elements]
+    _find_holders(items)
     tracks = [t for column in _columns(items, unit, eps, min_items)
-              for t in _tracks(column, unit, min_items, tol_share, flip)]
+              for t in _tracks(column, unit, min_items, tol_share, flip) if _alike(t)]
     if GRID_TRACK < min_items:  # short columns count only as the columns of a grid
         short = [t for column in _columns(items, unit, eps, GRID_TRACK)
-                 for t in _tracks(column, unit, GRID_TRACK, tol_share, flip) if len(t.members) < min_items]
+                 for t in _tracks(column, unit, GRID_TRACK, tol_share, flip, both=True)
+                 if len(t.members) < min_items and _alike(t)]
         tracks += _grid_columns(short, tol_share, items)
     else:
         short = []
     groups = sorted(_lists(tracks, tol_share, flip, min_items), key=lambda g: -sum(len(t.members) for t in g))
-    placed = {id(m) for g in groups for t in g for m in t.members}
-    groups += _pairs(short, placed, tol_share, flip)
     lists, members, blocks = [], set(), []
     taken: set[int] = set()
-    for group in groups:
+
+    def lay_out(group: list[_Track]) -> None:
         free = [i for i in items if id(i) not in taken]
-        if any(id(m) in taken for t in group for m in t.members):
-            continue
-        found = _layout(group, free, flip, eps * unit)
+        found = _layout(group, free, flip, unit, eps * unit)
         taken.update(id(m) for m in found.members)
         if flip:
             boxes = [_transposed(b) for b in found.items]
@@ -482,6 +589,13 @@ def find_lists(elements: list[Element], size: tuple[int, int], direction: str, e
         lists.append(Element(0, "List", Box.union_all(boxes), source="dbscan", children=children))
         members.update(id(m.element) for m in found.members)
         blocks.extend(found.blocks)
+
+    for group in groups:
+        group = [t for t in group if not any(id(m) in taken for m in t.members)]  # a list took them
+        if group and (len(group) > 1 or len(group[0].members) >= min_items):
+            lay_out(group)
+    for group in _pairs(short, taken, tol_share, flip):  # what the longer lists left
+        lay_out(group)
     return lists, members, blocks
 
 
@@ -505,6 +619,7 @@ class DbscanClusterer:
             containers.extend(lists)
             absorbed.update(id(b) for b in blocks)
             candidates = [e for e in candidates if id(e) not in members]
+        containers.extend(lone_items(candidates, size))
         flat = [c for lst in containers for c in (lst, *lst.children)]
         for container in flat:
             container.children = []

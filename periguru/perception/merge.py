@@ -19,6 +19,7 @@ GLYPH_INSIDE_TEXT = 0.7
 DUPLICATE_IOU = 0.9
 SYMBOL_WIDTH = 0.14  # of the screen's shorter side
 BADGE_SIDE = 0.06    # a count badge is at most this big (of the shorter side), ~24 dp
+LINE_HEIGHT = 0.1    # of the shorter side: a line of text is never this tall (~40 dp)
 TEXT_BEARING = ("TextButton", "EditText", "CheckedTextView")
 
 
@@ -63,6 +64,8 @@ def _icon_misreads(texts: list[Element], widgets: list[Element], size) -> list[E
     badge = BADGE_SIDE * min(size)
     kept = []
     for text in texts:
+        if len(text.text.strip()) <= 2 and text.box.height > LINE_HEIGHT * min(size):
+            continue  # a picture read as a character or two ("0" for a phone case)
         _strip_icon_prefix(text, widgets)
         letters = sum(ch.isalnum() and ch < "\u2e80" for ch in text.text)  # CJK here is a misread glyph
         widget = next((w for w in widgets if _covers(w, text)), None)

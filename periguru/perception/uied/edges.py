@@ -41,7 +41,7 @@ def bar_tops(image: np.ndarray, depth: int) -> list[int]:
 
     ys = np.arange(3, len(flat) - depth)
     sides = np.minimum(other(pixels[ys - 3, 0], middle[ys]), other(pixels[ys - 3, -1], middle[ys]))
-    start = flat[ys] & other(middle[ys], page) & other(middle[ys - 1], middle[ys]) & sides
+    start = flat[ys] & other(middle[ys], page) & ~(flat[ys - 1] & ~other(middle[ys - 1], middle[ys])) & sides
     tops = []
     for y in ys[start]:
         if all(flat[y + k] and not other(middle[y + k], middle[y]) for k in range(1, depth)):
