@@ -92,15 +92,20 @@ def _badge_text(ctx, item, ins) -> str:
 
 # ---------------------------------------------------------------- vertical lists
 
+def _list_node(ctx, widget, android_class: str, bounds: Box, **extra) -> Node:
+    """The ground-truth node of a list or grid; its items become its children."""
+    list_id = widget.props.get("id")
+    return ctx.canvas.node(Node(android_class, "List", bounds, resource_id=ctx.resource_id(list_id),
+                                key=widget.key, list_id=list_id or "", **extra))
+
+
 def place_list(ctx, widget, x, y, width, ns):
     if widget.props.get("orientation") == "horizontal":
         return _horizontal_list(ctx, widget, x, y, width, ns)
     p = widget.props
     rows = items_of(ctx, widget, ns)
     style = p.get("style", "plain")
-    node = ctx.canvas.node(Node("androidx.recyclerview.widget.RecyclerView", "List", Box(x, y, x + width, y + 1),
-                                resource_id=ctx.resource_id(p.get("id")), key=widget.key,
-                                list_id=p.get("id") or ""))
+    node = _list_node(ctx, widget, "androidx.recyclerview.widget.RecyclerView", Box(x, y, x + width, y + 1))
     top = y
     with ctx.canvas.parent(node):
         if not rows:
@@ -273,9 +278,8 @@ def _horizontal_list(ctx, widget, x, y, width, ns):
     extent = 2 * pad + len(rows) * cell_w + max(0, len(rows) - 1) * gap
     offset = min(max(0.0, _scroll_offset(ctx, widget.key)), max(0.0, extent - width))
     ctx.canvas.scroll_areas.append(ScrollArea(widget.key, viewport, "x", extent, offset))
-    node = ctx.canvas.node(Node("androidx.recyclerview.widget.RecyclerView", "List", viewport,
-                                resource_id=ctx.resource_id(p.get("id")), key=widget.key,
-                                list_id=p.get("id") or "", scrollable=extent > width))
+    node = _list_node(ctx, widget, "androidx.recyclerview.widget.RecyclerView", viewport,
+                      scrollable=extent > width)
     with ctx.canvas.clipped(viewport), ctx.canvas.parent(node):
         cx = x + pad - offset
         for ins, m in zip(rows, title_m):
@@ -308,9 +312,7 @@ def place_grid(ctx, widget, x, y, width, ns):
     cols = max(1, p.get("columns", 2))
     pad, gap = ctx.px(PAD_DP), ctx.px(12)
     cell_w = (width - 2 * pad - (cols - 1) * gap) / cols
-    node = ctx.canvas.node(Node("android.widget.GridView", "List", Box(x, y, x + width, y + 1),
-                                resource_id=ctx.resource_id(p.get("id")), key=widget.key,
-                                list_id=p.get("id") or ""))
+    node = _list_node(ctx, widget, "android.widget.GridView", Box(x, y, x + width, y + 1))
     top = y
     with ctx.canvas.parent(node):
         if not rows:
