@@ -22,6 +22,14 @@ def dp(size: tuple[int, int]) -> float:
     return min(size) / DP_ACROSS
 
 
+def bar_scale(status_bottom: float, size: tuple[int, int]) -> float:
+    """The display's size setting (compact, large), read from the status bar's height: bars and
+    tabs scale with it."""
+    if status_bottom <= 0:
+        return 1.0
+    return min(1.2, max(0.85, status_bottom / (STATUS_BAR_DP * dp(size))))
+
+
 def status_bar_bottom(elements: list[Element], size: tuple[int, int]) -> float:
     """The status bar's contents are centred in it: its bottom lies at twice their centre line."""
     unit = dp(size)
@@ -58,10 +66,11 @@ def _anchored(element: Element, width: float, unit: float) -> bool:
     return False
 
 
-def app_bar(elements: list[Element], size: tuple[int, int], top: float) -> Element | None:
-    """An `UpperTaskBar` when icons or a title sit where a toolbar puts them, right under `top`."""
+def app_bar(elements: list[Element], size: tuple[int, int], top: float, scale: float = 1.0) -> Element | None:
+    """An `UpperTaskBar` when icons or a title sit where a toolbar puts them, right under `top`
+    (sizes in dp times `scale`, the display's size setting)."""
     width, _ = size
-    unit = dp(size)
+    unit = dp(size) * scale
     row = top + TOOLBAR_DP / 2 * unit
     in_row = [e for e in elements if abs(e.box.center.y - row) <= 8 * unit and e.box.height <= 40 * unit]
     if not any(_anchored(e, width, unit) for e in in_row):
@@ -80,12 +89,12 @@ def app_bar(elements: list[Element], size: tuple[int, int], top: float) -> Eleme
 TABS_DP = 48
 
 
-def tab_row(elements: list[Element], size: tuple[int, int], top: float) -> float:
+def tab_row(elements: list[Element], size: tuple[int, int], top: float, scale: float = 1.0) -> float:
     """Texts on one line in the 48 dp band under the bars are tabs: `TextButton`s filling their cells,
     equal cells when the labels sit at equal steps (fixed tabs), else each label plus 16 dp a side.
     Returns the bottom of the tabs (`top` when there are none)."""
     width, _ = size
-    unit = dp(size)
+    unit = dp(size) * scale
     row = top + TABS_DP / 2 * unit
     band = [e for e in elements if top - 4 * unit < e.box.center.y < top + (TABS_DP + 4) * unit]
     labels = sorted((e for e in band if e.cls == "Text" and abs(e.box.center.y - row) <= 6 * unit),

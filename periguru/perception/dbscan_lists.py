@@ -254,11 +254,12 @@ def _bridged(a: _Track, b: _Track, items: list[_Item]) -> bool:
 
 def _grid_columns(short: list[_Track], tol_share: float, items: list[_Item]) -> list[_Track]:
     """Of the short tracks, those that have a copy beside them at the same rows: a small grid."""
-    def aligned(a: _Track, b: _Track) -> bool:
+    def aligned(a: _Track, b: _Track) -> bool:  # the cheap tests first
+        if not (_close(a.period, b.period, tol_share)
+                and all(abs(x.pos - y.pos) <= 0.1 * a.period for x, y in zip(a.members, b.members))):
+            return False
         across = abs(a.cross[0] + a.cross[1] - b.cross[0] - b.cross[1]) / 2
-        return _copies(a, b) and _close(a.period, b.period, tol_share) and a.period <= 2 * across and \
-            all(abs(x.pos - y.pos) <= 0.1 * a.period for x, y in zip(a.members, b.members)) and \
-            not _bridged(a, b, items)
+        return a.period <= 2 * across and _copies(a, b) and not _bridged(a, b, items)
     return [t for t in short if any(o is not t and aligned(t, o) for o in short)]
 
 

@@ -14,7 +14,7 @@ import numpy as np
 from ..elements import Element
 from ..geometry import Box
 from ..screen import Screen
-from .chrome import app_bar, nav_bar_top, status_bar_bottom, tab_row, within
+from .chrome import app_bar, bar_scale, nav_bar_top, status_bar_bottom, tab_row, within
 from .hints import without_hints
 from .image_checks import checked_image
 from .keyboard import find_keyboard, keyboard_element, outside_keyboard
@@ -50,8 +50,9 @@ class Perception:
         texts = outside_keyboard(within(texts, top, bottom), keyboard)
         elements = timed("merge", merge_text_and_widgets, widgets, texts, size)
 
-        toolbar = app_bar(elements, size, top)
-        body_top = tab_row(elements, size, toolbar.box.y1 if toolbar else top)
+        scale = bar_scale(top, size)
+        toolbar = app_bar(elements, size, top, scale)
+        body_top = tab_row(elements, size, toolbar.box.y1 if toolbar else top, scale)
         elements = promote_text_buttons(image, elements, size)
         elements = timed("icon_labeller", self.icon_labeller.label, image, elements)
         chrome = [e for e in elements if e.box.center.y < body_top]  # no lists in the bars

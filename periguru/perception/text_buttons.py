@@ -12,6 +12,7 @@ from .ocr_boxes import ink_colour
 
 MIN_CHROMA = 40        # grey levels between the strongest and the weakest channel
 MIN_SATURATION = 0.2
+OVERLINE_MARGIN_DP = 24  # a section's overline starts at the screen's margin (16 dp)
 
 
 def accent(colour) -> bool:
@@ -21,11 +22,13 @@ def accent(colour) -> bool:
     return high - low >= MIN_CHROMA and (high - low) / max(high, 1.0) >= MIN_SATURATION
 
 
-def _label_like(text: str) -> bool:
-    """Button labels start with a letter (not "$59.99", "3 of 8") and are not multi-word capitals
-    (section overlines such as "DAILY LIMITS")."""
+def _label_like(text: str, box: Box, unit: float) -> bool:
+    """Button labels start with a letter (not "$59.99", "3 of 8") and are not section overlines:
+    multi-word capitals ("DAILY LIMITS"), or capitals at the left margin ("NOTIFICATIONS" above
+    its settings)."""
     words = text.split()
-    return bool(words) and text[0].isalpha() and not (len(words) > 1 and text.isupper())
+    overline = text.isupper() and (len(words) > 1 or box.x0 <= OVERLINE_MARGIN_DP * unit)
+    return bool(words) and text[0].isalpha() and not overline
 
 
 def _leading_icon(label: Element, elements: list[Element], unit: float) -> Element | None:
@@ -43,7 +46,7 @@ def promote_text_buttons(image: np.ndarray, elements: list[Element], size: tuple
     absorbed: set[int] = set()
     blocks = [e for e in elements if e.cls in ("TextButton", "EditText", "CheckedTextView")]
     for label in elements:
-        if label.cls != "Text" or len(label.text) < 2 or not _label_like(label.text) \
+        if label.cls != "Text" or len(label.text) < 2 or not _label_like(label.text, label.box, unit) \
                 or any(b.box.ioa(label.box) >= 0.8 for b in blocks) \
                 or not accent(ink_colour(image, label.box)):
             continue
