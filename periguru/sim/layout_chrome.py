@@ -118,9 +118,10 @@ def toolbar(ctx: LayoutContext, spec: dict | None, y: float, transparent: bool =
     return h
 
 
-def _const(text: str):
+def _const(value):
+    """A fixed value where the spec expects an expression or template."""
     from .spec import Const
-    return Const(text)
+    return Const(value)
 
 
 def tabs(ctx: LayoutContext, spec: dict | None, y: float) -> float:
@@ -154,7 +155,7 @@ def tabs(ctx: LayoutContext, spec: dict | None, y: float) -> float:
             if selected:
                 ctx.canvas.rect(Box(tb.x0 - ctx.px(2), box.y1 - ctx.px(3), tb.x1 + ctx.px(2), box.y1), t.primary,
                                 ctx.px(1.5))
-            effects = [Effect("set", {spec["var"]: _const_value(item["value"])})] + \
+            effects = [Effect("set", {spec["var"]: _const(item["value"])})] + \
                 (item.get("on_tap") or []) + (spec.get("on_tap") or [])
             tap = handler(ctx, effects)
             tab = Node("android.widget.TextView", "TextButton", cell, text=" ".join(m.lines), selected=selected,
@@ -163,11 +164,6 @@ def tabs(ctx: LayoutContext, spec: dict | None, y: float) -> float:
             ctx.canvas.target(cell, tap, None, tab)
             x += w
     return h
-
-
-def _const_value(value):
-    from .spec import Const
-    return Const(value)
 
 
 def bottom_nav(ctx: LayoutContext, spec: dict | None, bottom: float) -> float:
@@ -194,7 +190,7 @@ def bottom_nav(ctx: LayoutContext, spec: dict | None, bottom: float) -> float:
             if item.get("screen"):
                 effects.append(Effect("switch", item["screen"]))
             if spec.get("var") and "value" in item:
-                effects.append(Effect("set", {spec["var"]: _const_value(item["value"])}))
+                effects.append(Effect("set", {spec["var"]: _const(item["value"])}))
             effects += item.get("on_tap") or []
             tap = handler(ctx, effects)
             label = ctx.text_of(item["label"])
