@@ -18,13 +18,9 @@ import time
 import yaml
 
 from periguru.perception.pipeline import Perception
-from periguru.perception.scoring import score_screen, summary, truths_from_nodes
+from periguru.perception.scoring import HELD_OUT_THEMES, score_screen, summary, truths_from_nodes
 from periguru.plugins import get_registry
 
-# Tuned on light, dark, ocean, ocean-dark, and on the failures seen in forest, rose-dark, sand,
-# grape, slate-dark-compact and sunset-dark-large; these themes were never looked at while tuning.
-HELD_OUT_THEMES = ("forest-dark", "rose", "sand-dark", "sunset", "grape-dark", "slate", "light-compact",
-                   "dark-large")
 STAGES = ("detector", "ocr", "icon_labeller", "clusterer", "sorter")
 DEFAULTS = {"detector": "uied", "ocr": "rapidocr", "icon_labeller": "none", "clusterer": "dbscan",
             "sorter": "xycut"}

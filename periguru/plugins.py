@@ -35,6 +35,7 @@ DEFAULT_PLUGINS = (
     "periguru.cameras.screenshot",
     "periguru.rectifiers.identity",
     "periguru.perception.uied",
+    "periguru.perception.yolo",
     "periguru.perception.rapidocr_reader",
     "periguru.perception.tesseract_reader",
     "periguru.perception.paddleocr_reader",
@@ -59,7 +60,7 @@ PROVIDED_ELSEWHERE = {
     ("llm", "local"): "periguru-llamacpp (bash plugins/llamacpp/setup-hook.sh && pip install -e plugins/llamacpp)",
 }
 # Names DESIGN.md plans that no distribution provides yet.
-PLANNED = {("detector", "yolov5"), ("icon_labeller", "classifier"), ("icon_labeller", "vlm"),
+PLANNED = {("icon_labeller", "classifier"), ("icon_labeller", "vlm"),
            ("camera", "mujoco"), ("actuator", "mujoco"), ("actuator", "dofbot"), ("actuator", "adb"),
            ("camera", "adb"), ("camera", "webcam"), ("camera", "files"), ("rectifier", "markers"),
            ("rectifier", "contour")}

@@ -19,7 +19,7 @@ fi
 
 PIP="python3 -m pip"
 export PIP_DISABLE_PIP_VERSION_CHECK=1
-$PIP install -q -e ".[test,sweep,report]"
+$PIP install -q -e ".[test,sweep,report,train]"
 for plugin in plugins/*/; do
   [ -f "$plugin/pyproject.toml" ] || continue
   [ -f "$plugin/setup-hook.sh" ] && bash "$plugin/setup-hook.sh"

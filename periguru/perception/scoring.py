@@ -10,6 +10,11 @@ from ..geometry import Box
 from ..screen import Screen
 
 GROUPS = ("List", "ListItem", "Keyboard")
+# Perception was tuned on light, dark, ocean, ocean-dark, and on the failures seen in forest, rose-dark,
+# sand, grape, slate-dark-compact and sunset-dark-large; these themes were never looked at while
+# tuning, and learned models never train on them.
+HELD_OUT_THEMES = ("forest-dark", "rose", "sand-dark", "sunset", "grape-dark", "slate", "light-compact",
+                   "dark-large")
 
 
 @dataclass
@@ -31,6 +36,7 @@ class ScreenScore:
     char_errors: int = 0
     list_items: int = 0
     list_items_found: int = 0
+    list_items_predicted: int = 0
     tau: float | None = None
     missed: list = field(default_factory=list)         # truths unmatched at IoU 0.5
     spurious: list = field(default_factory=list)       # predictions unmatched at IoU 0.5
@@ -114,13 +120,14 @@ def score_screen(screen: Screen, truths: list[Truth], list_items: list[Box],
         score.chars += chars
         score.char_errors += errors
     predicted_items = [e.box for e in screen.walk() if e.cls == "ListItem"]
-    score.list_items = len(list_items)
+    score.list_items, score.list_items_predicted = len(list_items), len(predicted_items)
     score.list_items_found = len(match(list_items, predicted_items, 0.5))
     return score
 
 
 def summary(scores: list[ScreenScore]) -> dict:
-    """Precision, recall and F1 at each IoU threshold, character accuracy, list recall, mean tau."""
+    """Precision, recall and F1 at each IoU threshold, character accuracy, list item recall and
+    precision, mean tau."""
     out: dict = {}
     truths = sum(s.truths for s in scores)
     predictions = sum(s.predictions for s in scores)
@@ -135,7 +142,9 @@ def summary(scores: list[ScreenScore]) -> dict:
     chars = sum(s.chars for s in scores)
     out["ocr_char_accuracy"] = round(1 - sum(s.char_errors for s in scores) / chars, 4) if chars else None
     items = sum(s.list_items for s in scores)
-    out["list_recall"] = round(sum(s.list_items_found for s in scores) / items, 4) if items else None
+    found, predicted = sum(s.list_items_found for s in scores), sum(s.list_items_predicted for s in scores)
+    out["list_recall"] = round(found / items, 4) if items else None
+    out["list_precision"] = round(found / predicted, 4) if predicted else None
     taus = [s.tau for s in scores if s.tau is not None]
     out["order_kendall_tau"] = round(sum(taus) / len(taus), 4) if taus else None
     return out

@@ -6,25 +6,23 @@ from functools import lru_cache
 from pathlib import Path
 
 from ..errors import PeriguruError
+from .search_path import SearchPath
 from .spec import AppSpec
 from .spec_loader import load_app_file
 
 BUILTIN_DIR = Path(__file__).parent / "apps"
 APPS_PATH_VARIABLE = "PERIGURU_APPS_PATH"
-_extra_dirs: list[Path] = []
+_search = SearchPath(BUILTIN_DIR, APPS_PATH_VARIABLE)
 
 
 def add_app_dir(path) -> None:
     """Also look for `<id>.yaml` app files in this folder."""
-    path = Path(path)
-    if path not in _extra_dirs:
-        _extra_dirs.append(path)
+    _search.add(path)
     _index.cache_clear()
 
 
 def app_dirs() -> list[Path]:
-    env = [Path(p) for p in os.environ.get(APPS_PATH_VARIABLE, "").split(os.pathsep) if p]
-    return [BUILTIN_DIR, *_extra_dirs, *env]
+    return _search.folders()
 
 
 @lru_cache(maxsize=1)

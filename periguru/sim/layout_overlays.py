@@ -55,20 +55,10 @@ def drawer(ctx: LayoutContext, spec: dict, top: float, bottom: float) -> None:
             label = ctx.text_of(item["label"])
             effects = [Effect("drawer", "close")] + (item.get("on_tap") or [])
             tap = lambda effects=effects: ctx.ctl.run(effects)
-            row_node = ctx.canvas.node(Node("android.widget.LinearLayout", "", row, clickable=True, selected=selected,
-                                            resource_id=ctx.resource_id(item.get("id")), on_tap=tap))
-            ctx.canvas.target(row, tap, None, row_node)
-            with ctx.canvas.parent(row_node):
-                x = pad
-                if item.get("icon") is not None:
-                    s = ctx.px(24)
-                    ib = Box(x, row.center.y - s / 2, x + s, row.center.y + s / 2)
-                    ctx.canvas.icon(ib, ctx.text_of(item["icon"]), t.on_primary_container if selected else t.muted)
-                    ctx.canvas.node(Node("android.widget.ImageView", "Icon", ib, content_desc=label))
-                    x += s + ctx.px(16)
-                m = ctx.measure(label, "label", w - x - pad, 1)
-                tb = ctx.draw_text(m, x, row.center.y - m.height / 2, t.on_primary_container if selected else t.on_surface)
-                ctx.canvas.node(Node("android.widget.CheckedTextView", "Text", tb, text=label))
+            icon = ctx.text_of(item["icon"]) if item.get("icon") is not None else None
+            colors = (t.on_primary_container, t.on_primary_container) if selected else (t.muted, t.on_surface)
+            _icon_and_label_row(ctx, row, tap, pad, w - pad, icon, label, "label", colors,
+                                "android.widget.CheckedTextView", ctx.resource_id(item.get("id")), selected)
             y += h
 
 
@@ -140,20 +130,9 @@ def _modal_content(ctx: LayoutContext, spec: dict, ns: dict, x0: float, y0: floa
         row = Box(x0 + (0 if style == "menu" else pad - ctx.px(8)), y, x0 + w - (0 if style == "menu" else pad - ctx.px(8)), y + h)
         label = ctx.text_of(option["label"], ns)
         tap = (lambda option=option: ctx.ctl.choose(option.get("on_tap") or [], context))
-        row_node = ctx.canvas.node(Node("android.widget.LinearLayout", "", row, clickable=True, on_tap=tap,
-                                        resource_id=ctx.resource_id(option.get("id"))))
-        ctx.canvas.target(row, tap, None, row_node)
-        with ctx.canvas.parent(row_node):
-            x = tx
-            if option.get("icon") is not None:
-                s = ctx.px(24)
-                ib = Box(x, row.center.y - s / 2, x + s, row.center.y + s / 2)
-                ctx.canvas.icon(ib, ctx.text_of(option["icon"], ns), t.muted)
-                ctx.canvas.node(Node("android.widget.ImageView", "Icon", ib, content_desc=label))
-                x += s + ctx.px(16)
-            m = ctx.measure(label, "item_title", x0 + w - x - ctx.px(16), 1)
-            tb = ctx.draw_text(m, x, row.center.y - m.height / 2, t.on_surface)
-            ctx.canvas.node(Node("android.widget.TextView", "Text", tb, text=label))
+        icon = ctx.text_of(option["icon"], ns) if option.get("icon") is not None else None
+        _icon_and_label_row(ctx, row, tap, tx, x0 + w - ctx.px(16), icon, label, "item_title", (t.muted, t.on_surface),
+                            "android.widget.TextView", ctx.resource_id(option.get("id")))
         y += h
     buttons = spec.get("buttons") or []
     if buttons:
@@ -182,6 +161,25 @@ def _modal_content(ctx: LayoutContext, spec: dict, ns: dict, x0: float, y0: floa
         y += h
     y += ctx.px(8) if style == "menu" else pad
     return y - y0
+
+
+def _icon_and_label_row(ctx: LayoutContext, row: Box, tap, x: float, right: float, icon: str | None, label: str,
+                        style: str, colors: tuple, label_class: str, resource_id: str, selected: bool = False) -> None:
+    """One tappable row of a drawer or a pop-up menu: an optional icon, then its label up to `right`."""
+    icon_color, text_color = colors
+    row_node = ctx.canvas.node(Node("android.widget.LinearLayout", "", row, clickable=True, selected=selected,
+                                    resource_id=resource_id, on_tap=tap))
+    ctx.canvas.target(row, tap, None, row_node)
+    with ctx.canvas.parent(row_node):
+        if icon is not None:
+            s = ctx.px(24)
+            ib = Box(x, row.center.y - s / 2, x + s, row.center.y + s / 2)
+            ctx.canvas.icon(ib, icon, icon_color)
+            ctx.canvas.node(Node("android.widget.ImageView", "Icon", ib, content_desc=label))
+            x += s + ctx.px(16)
+        m = ctx.measure(label, style, right - x, 1)
+        tb = ctx.draw_text(m, x, row.center.y - m.height / 2, text_color)
+        ctx.canvas.node(Node(label_class, "Text", tb, text=label))
 
 
 def keyboard(ctx: LayoutContext, bottom: float) -> Box:

@@ -9,7 +9,6 @@ Suites: `load_suite("single" | "multi" | "generated" | ...)`; see periguru.sim.s
 """
 from __future__ import annotations
 
-import os
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
@@ -18,6 +17,7 @@ from typing import Iterator, Optional
 from ..errors import PeriguruError
 from .errors import SpecError, TaskError
 from .expressions import Expr, compile_expr
+from .search_path import SearchPath
 from .selectors import check_selector
 from .spec import AppSpec, Effect
 from .spec_loader import compile_value
@@ -26,6 +26,7 @@ from .yaml_loader import SpecList, load_yaml, parse_yaml
 
 BUILTIN_DIR = Path(__file__).parent / "tasks"
 TASKS_PATH_VARIABLE = "PERIGURU_TASKS_PATH"
+_search = SearchPath(BUILTIN_DIR, TASKS_PATH_VARIABLE)
 KINDS = ("single", "multi")
 TAGS = ("list", "icon", "ordinal", "text", "scroll", "long_press", "back", "popup", "tabs", "drawer",
         "switch", "checkbox", "grid", "carousel", "navigation", "search", "toolbar", "generated")
@@ -33,7 +34,6 @@ TASK_KEYS = ("id", "instruction", "kind", "suite", "optimal_steps", "tags", "sta
              "success", "solution", "description")
 STEP_KINDS = ("tap", "long_press", "text", "scroll", "back")
 DIRECTIONS = ("up", "down", "left", "right")
-_extra_dirs: list[Path] = []
 
 
 @dataclass
@@ -102,15 +102,13 @@ class Task:
 
 
 def add_task_dir(path) -> None:
-    path = Path(path)
-    if path not in _extra_dirs:
-        _extra_dirs.append(path)
+    """Also load the task files of this folder."""
+    _search.add(path)
     _all_file_tasks.cache_clear()
 
 
 def task_dirs() -> list[Path]:
-    env = [Path(p) for p in os.environ.get(TASKS_PATH_VARIABLE, "").split(os.pathsep) if p]
-    return [BUILTIN_DIR, *_extra_dirs, *env]
+    return _search.folders()
 
 
 def _fail(message: str, file: str, line: int):

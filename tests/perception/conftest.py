@@ -31,3 +31,8 @@ def painted_keyboard():
 @pytest.fixture(scope="session")
 def perceived(perception, painted):
     return perception.perceive(painted.image)
+
+
+@pytest.fixture(scope="session")
+def yolo_perception() -> Perception:
+    return build_perception(detector="yolov5")

@@ -35,6 +35,7 @@ def test_elements_lists_texts_and_order_match_the_ground_truth(scores):
     assert result["element_f1_50"] >= 0.85
     assert result["ocr_char_accuracy"] >= 0.97
     assert result["list_recall"] >= 0.8
+    assert result["list_precision"] >= 0.5
     assert result["order_kendall_tau"] >= 0.9
 
 
@@ -68,7 +69,16 @@ def test_the_benchmark_prints_its_figures_as_one_json_line():
     result = json.loads(done.stdout.strip().splitlines()[-1])
     assert result["screens"] == 2
     for key in ("element_precision_50", "element_recall_50", "element_f1_50", "element_f1_75",
-                "ocr_char_accuracy", "list_recall", "order_kendall_tau", "latency_ms_p50", "latency_ms_p95",
+                "ocr_char_accuracy", "list_recall", "list_precision", "order_kendall_tau", "latency_ms_p50", "latency_ms_p95",
                 "stage_ms_p50"):
         assert key in result
     assert 0 < result["element_f1_50"] <= 1 and result["stage_ms_p50"]["ocr"] > 0
+
+
+def test_the_detector_benchmark_scores_both_detectors_at_three_ious():
+    done = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "detector.py"), "--json", "--limit", "2",
+                           "--detectors", "uied"], capture_output=True, text=True, timeout=300, cwd=ROOT)
+    assert done.returncode == 0, done.stderr[-2000:]
+    result = json.loads(done.stdout.strip().splitlines()[-1])
+    assert result["screens"] == 2 and set(result["uied"]) == {"0.5", "0.75", "0.95", "latency_ms_p50"}
+    assert 0 < result["uied"]["0.5"]["f1"] <= 1 and result["paper_yolov5"]["0.5"] == [0.788, 0.863, 0.824]

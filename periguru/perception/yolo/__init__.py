@@ -1,0 +1,65 @@
+"""Detector `yolov5`: a YOLOv5-family network trained here on the simulated phone's screens
+(`python -m periguru.perception.yolo.train`, see weights/TRAINING.md), run by onnxruntime."""
+from __future__ import annotations
+
+from functools import lru_cache
+from pathlib import Path
+
+import numpy as np
+
+from ... import hookimpl
+from ...elements import Element
+from ...errors import PluginError
+from ...geometry import Box
+from .classes import CLASSES, REPORTED_AS
+from .decode import detections
+from .letterbox import letterbox
+
+WEIGHTS = Path(__file__).parent / "weights" / "gui-yolov5.onnx"
+
+
+@lru_cache(maxsize=4)
+def _session(path: str):
+    """One onnxruntime session per model file and process."""
+    import onnxruntime
+
+    options = onnxruntime.SessionOptions()
+    options.log_severity_level = 3
+    try:
+        return onnxruntime.InferenceSession(path, options, providers=["CPUExecutionProvider"])
+    except Exception as exc:  # a truncated or foreign file
+        raise PluginError(f"detector 'yolov5': cannot load the model {path}: {exc}") from None
+
+
+class Yolov5Detector:
+    def __init__(self, model: str = "", confidence: float = 0.3, overlap: float = 0.6):
+        path = Path(model).expanduser() if model else WEIGHTS
+        if not path.is_file():
+            raise PluginError(f"detector 'yolov5': no model file at {path}; train one with "
+                              "`python -m periguru.perception.yolo.train` or set detector.model")
+        if not 0 < confidence < 1 or not 0 < overlap <= 1:
+            raise PluginError("detector 'yolov5': confidence must lie in (0, 1) and overlap in (0, 1], "
+                              f"got {confidence} and {overlap}")
+        self.session = _session(str(path))
+        shape = self.session.get_inputs()[0].shape  # (1, 3, height, width)
+        self.input_size = (int(shape[3]), int(shape[2]))
+        self.confidence, self.overlap = confidence, overlap
+
+    def detect(self, image: np.ndarray) -> list[Element]:
+        fitted, scale = letterbox(image, self.input_size)
+        batch = np.ascontiguousarray(fitted.transpose(2, 0, 1)[None], dtype=np.float32) / 255.0
+        rows = self.session.run(None, {self.session.get_inputs()[0].name: batch})[0][0]
+        boxes, _, classes = detections(rows, self.confidence, self.overlap)
+        height, width = image.shape[:2]
+        found = []
+        for box, k in zip(boxes / scale, classes):
+            name = CLASSES[int(k)]
+            clipped = Box(*box.tolist()).clipped(width, height)
+            if clipped.width >= 1 and clipped.height >= 1:
+                found.append(Element(0, REPORTED_AS.get(name, name), clipped, source="yolov5"))
+        return found
+
+
+@hookimpl
+def register_detectors(register):
+    register("yolov5", Yolov5Detector)

@@ -1,0 +1,191 @@
+"""Train the `yolov5` detector on simulated screens and export it to ONNX.
+
+    pip install -e .[train]
+    python -m periguru.perception.yolo.train --images 2400 --epochs 24 --seed 0
+
+Writes <out>/gui-yolov5.onnx, <out>/metrics.json (the command, seed, anchors, per-epoch losses and
+the held-out scores) and keeps the best epoch by F1 on validation screens in held-out themes."""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import random
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+DEFAULT_OUT = Path(__file__).resolve().parents[1] / "weights"
+
+
+def _arguments(argv):
+    parser = argparse.ArgumentParser(prog="python -m periguru.perception.yolo.train",
+                                     description=__doc__.splitlines()[0])
+    parser.add_argument("--images", type=int, default=2400, help="training screens")
+    parser.add_argument("--val", type=int, default=120, help="validation screens (held-out themes)")
+    parser.add_argument("--epochs", type=int, default=24)
+    parser.add_argument("--batch", type=int, default=16)
+    parser.add_argument("--lr", type=float, default=3e-3)
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--input", type=int, nargs=2, default=(320, 704), metavar=("WIDTH", "HEIGHT"))
+    parser.add_argument("--widths", type=int, nargs=5, default=(16, 24, 48, 96, 160))
+    parser.add_argument("--threads", type=int, default=0, help="torch threads (0: all cores)")
+    parser.add_argument("--out", type=Path, default=DEFAULT_OUT)
+    args = parser.parse_args(argv)
+    if any(v % 32 for v in args.input):
+        parser.error(f"--input sides must be multiples of 32, got {args.input}")
+    if args.images < args.batch or args.epochs < 1:
+        parser.error("--images must be at least --batch, and --epochs at least 1")
+    return args
+
+
+def _dataset(count: int, seed: int, size, validation: bool):
+    from tqdm import tqdm
+
+    from .data import samples
+    from .validation import validation_samples
+
+    source = validation_samples(count, seed, size) if validation else samples(count, seed, size)
+    made = list(tqdm(source, total=count, desc="validation screens" if validation else "training screens",
+                     unit="screen", file=sys.stderr))
+    return np.stack([s.image for s in made]), [s.labels for s in made]
+
+
+def _batches(images, labels, batch, rng):
+    import torch
+
+    order = list(range(len(images)))
+    rng.shuffle(order)
+    for start in range(0, len(order) - batch + 1, batch):
+        picked = order[start:start + batch]
+        x = torch.from_numpy(images[picked]).permute(0, 3, 1, 2).float() / 255.0
+        x = _jittered(x, rng)
+        rows = []
+        for i, k in enumerate(picked):
+            lab = labels[k]
+            if len(lab):
+                cxcy = (lab[:, 1:3] + lab[:, 3:5]) / 2
+                wh = lab[:, 3:5] - lab[:, 1:3]
+                rows.append(np.column_stack((np.full(len(lab), i), lab[:, 0], cxcy, wh)))
+        targets = torch.from_numpy(np.concatenate(rows).astype(np.float32)) if rows else torch.zeros(0, 6)
+        yield x, targets
+
+
+def _jittered(x, rng):
+    """Colour changes a theme might make: channel order, brightness, contrast."""
+    import torch
+
+    for i in range(len(x)):
+        if rng.random() < 0.3:
+            x[i] = x[i][torch.randperm(3, generator=torch.Generator().manual_seed(rng.randrange(1 << 30)))]
+        gain, bias = rng.uniform(0.75, 1.25), rng.uniform(-0.1, 0.1)
+        x[i] = ((x[i] - 0.5) * gain + 0.5 + bias).clamp(0, 1)
+    return x
+
+
+def _decoded(model, images, batch=16):
+    import torch
+
+    model.eval()
+    model.decode = True
+    out = []
+    with torch.no_grad():
+        for start in range(0, len(images), batch):
+            x = torch.from_numpy(images[start:start + batch]).permute(0, 3, 1, 2).float() / 255.0
+            out.extend(model(x).numpy())
+    model.decode = False
+    model.train()
+    return out
+
+
+def main(argv=None) -> int:
+    args = _arguments(argv)
+    try:
+        import torch
+    except ImportError:
+        print("training needs torch: pip install -e .[train]  (torch==2.13.0, the CPU wheel)", file=sys.stderr)
+        return 2
+    from tqdm import tqdm
+
+    from ..classes import CLASSES
+    from .anchors import best_possible_recall, fit_anchors
+    from .ema import ModelEma
+    from .evaluate import detector_scores
+    from .export import export_onnx
+    from .loss import YoloLoss
+    from .model import Yolo
+
+    started = time.time()
+    random.seed(args.seed)
+    np.random.seed(args.seed)
+    torch.manual_seed(args.seed)
+    if args.threads:
+        torch.set_num_threads(args.threads)
+    size = tuple(args.input)
+    images, labels = _dataset(args.images, args.seed, size, validation=False)
+    val_images, val_labels = _dataset(args.val, args.seed, size, validation=True)
+    wh = np.concatenate([lab[:, 3:5] - lab[:, 1:3] for lab in labels])
+    anchors = fit_anchors(wh, args.seed)
+    bpr = best_possible_recall(wh, anchors)
+    print(f"{len(wh)} training boxes; anchors reach {bpr:.3f} of them", file=sys.stderr)
+
+    model = Yolo(len(CLASSES), anchors, tuple(args.widths))
+    model.init_biases(float(np.mean([len(lab) for lab in labels])), size)
+    criterion = YoloLoss(model.anchors, len(CLASSES))
+    decay, plain = [], []
+    for name, p in model.named_parameters():
+        (decay if p.ndim > 1 else plain).append(p)
+    optimiser = torch.optim.AdamW([{"params": decay, "weight_decay": 5e-4}, {"params": plain, "weight_decay": 0.0}],
+                                  lr=args.lr, betas=(0.937, 0.999))
+    steps_per_epoch = len(images) // args.batch
+    total, warmup = steps_per_epoch * args.epochs, max(steps_per_epoch, 100)
+    schedule = lambda step: (step + 1) / warmup if step < warmup else \
+        0.02 + 0.98 * 0.5 * (1 + math.cos(math.pi * (step - warmup) / max(total - warmup, 1)))
+    scheduler = torch.optim.lr_scheduler.LambdaLR(optimiser, schedule)
+    ema = ModelEma(model, tau=max(100, total // 10))
+    rng = random.Random(args.seed)
+    history, best, best_state = [], -1.0, None
+    for epoch in range(args.epochs):
+        sums, bar = {"box": 0.0, "obj": 0.0, "cls": 0.0}, tqdm(
+            _batches(images, labels, args.batch, rng), total=steps_per_epoch, desc=f"epoch {epoch + 1}/{args.epochs}",
+            unit="batch", file=sys.stderr)
+        for x, targets in bar:
+            loss, parts = criterion(model(x), targets)
+            optimiser.zero_grad(set_to_none=True)
+            loss.backward()
+            torch.nn.utils.clip_grad_norm_(model.parameters(), 10.0)
+            optimiser.step()
+            scheduler.step()
+            ema.update(model)
+            for k in sums:
+                sums[k] += parts[k]
+            bar.set_postfix({k: f"{v:.3f}" for k, v in parts.items()})
+        scores = detector_scores(_decoded(ema.model, val_images), val_labels, 0.3, 0.6)
+        history.append({"epoch": epoch + 1, **{k: round(v / steps_per_epoch, 4) for k, v in sums.items()}, **scores})
+        print(json.dumps(history[-1]), file=sys.stderr)
+        if scores["f1_50"] > best:
+            best, best_state = scores["f1_50"], {k: v.clone() for k, v in ema.model.state_dict().items()}
+
+    model.load_state_dict(best_state)
+    args.out.mkdir(parents=True, exist_ok=True)
+    onnx_path = export_onnx(model, size, args.out / "gui-yolov5.onnx")
+    best_epoch = max(history, key=lambda h: h["f1_50"])
+    report = {"command": "python -m periguru.perception.yolo.train " + " ".join(argv if argv is not None else sys.argv[1:]),
+              "seed": args.seed, "images": args.images, "validation_images": args.val,
+              "validation": "held-out themes (periguru.perception.scoring.HELD_OUT_THEMES), detector alone",
+              "input": list(size), "widths": list(args.widths), "epochs": args.epochs, "batch": args.batch,
+              "classes": list(CLASSES), "anchors": np.round(anchors, 2).tolist(), "anchor_recall": round(bpr, 4),
+              "parameters": sum(p.numel() for p in model.parameters()), "best": best_epoch, "history": history,
+              "onnx_bytes": onnx_path.stat().st_size, "train_minutes": round((time.time() - started) / 60, 1),
+              "torch": torch.__version__}
+    (args.out / "metrics.json").write_text(json.dumps(report, indent=1) + "\n")
+    print(json.dumps({"onnx": str(onnx_path), **{k: best_epoch[k] for k in ("epoch", "precision_50", "recall_50",
+                                                                             "f1_50", "class_f1_50")},
+                      "train_minutes": report["train_minutes"]}))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,103 @@
+"""Training screens for the detector, drawn by the simulated phone with their ground truth.
+
+Half are the ten apps' screens (as they open, scrolled, with the keyboard up, one item opened), half
+procedurally generated screens; every one in a random training theme (never a held-out one) at
+1080x2340 or 720x1600. The same seed gives the same screens."""
+from __future__ import annotations
+
+import random
+from dataclasses import dataclass
+
+import numpy as np
+
+from ...scoring import HELD_OUT_THEMES
+from ..classes import CLASSES, training_class
+from ..letterbox import letterbox
+
+SIZES = ((1080, 2340), (720, 1600))
+MIN_DP = 4.0  # as the perception benchmark: thinner nodes are not elements
+
+
+@dataclass
+class Sample:
+    image: np.ndarray   # letterboxed, (height, width, 3) uint8
+    labels: np.ndarray  # (n, 5) float32: class, x0, y0, x1, y1 in the letterboxed image's pixels
+    name: str
+
+
+def training_themes() -> list[str]:
+    from ....sim.themes import theme_names
+    return [t for t in theme_names() if t not in HELD_OUT_THEMES]
+
+
+def labels_of(phone, scale: float) -> np.ndarray:
+    least = MIN_DP * phone.width / 411.43
+    rows = []
+
+    def visit(nodes):
+        for node in nodes:
+            cls = training_class(node)
+            box = node.bounds
+            if cls is not None and box.width >= least and box.height >= least:
+                rows.append((CLASSES.index(cls), box.x0 * scale, box.y0 * scale, box.x1 * scale, box.y1 * scale))
+            visit(node.children)
+
+    visit(phone.hierarchy())
+    return np.asarray(rows, np.float32).reshape(-1, 5)
+
+
+def _app_phone(rng: random.Random, theme: str, size):
+    from ....sim.apps import app_ids, get_app
+    from ....sim.phone import Phone
+
+    app = rng.choice(app_ids())
+    screen = rng.choice(list(get_app(app).screens))
+    phone = Phone(app, theme=theme, size=size, seed=rng.randrange(1000), start=screen)
+    phone.screenshot()
+    move = rng.random()
+    nodes = phone.nodes()
+    if move < 0.25:
+        field = next((n for n in nodes if n.vins == "EditText" and n.on_tap), None)
+        if field is not None:
+            phone.tap(field.bounds.center.x, field.bounds.center.y)
+    elif move < 0.5:
+        item = next((n for n in nodes if n.vins == "ListItem" and n.on_tap), None)
+        if item is not None:
+            phone.tap(item.bounds.center.x, item.bounds.center.y)
+    elif move < 0.75:
+        x, y = phone.width / 2, phone.height * 0.7
+        phone.swipe(x, y, x, y - rng.uniform(0.1, 0.5) * phone.height, duration=0.4)
+    return phone
+
+
+def _generated_phone(rng: random.Random, theme: str, size, index: int):
+    from ....sim.generated.screens import generate_screen
+    from ....sim.phone import Phone
+    from ....sim.spec_loader import build_app
+
+    app_id = f"train{index:05d}"
+    raw, _ = generate_screen(rng, app_id, dark="dark" in theme.split("-"))
+    return Phone(build_app(raw, f"<training screen {index}>"), theme=theme, size=size, seed=rng.randrange(1000))
+
+
+def samples(count: int, seed: int, input_size: tuple[int, int]):
+    """`count` samples; screens that cannot be drawn are replaced by others."""
+    rng = random.Random(f"periguru-yolo:{seed}")
+    themes = training_themes()
+    made = attempts = 0
+    while made < count:
+        attempts += 1
+        if attempts > 3 * count + 10:
+            raise RuntimeError(f"only {made} of {count} training screens could be drawn")
+        theme, size = rng.choice(themes), rng.choice(SIZES)
+        try:
+            if made % 2 == 0:
+                phone, name = _app_phone(rng, theme, size), "app"
+            else:
+                phone, name = _generated_phone(rng, theme, size, made), "generated"
+            pixels = phone.screenshot()
+        except Exception:  # a screen that needs state it was not given
+            continue
+        image, scale = letterbox(pixels, input_size)
+        yield Sample(image, labels_of(phone, scale), f"{name}/{phone.app.id}/{phone.screen_name}/{theme}")
+        made += 1
