@@ -1,5 +1,5 @@
 """Detectors alone against the phone's atomic widgets (text, icons, images, buttons, fields, keys,
-system-bar contents), on the perception benchmark's screens in held-out themes: precision / recall /
+system-bar contents; not the hints to list grouping), on the perception benchmark's screens in held-out themes: precision / recall /
 F1 at IoU 0.5, 0.75 and 0.95, as the paper's detection table, which is printed beside.
 
     python benchmarks/detector.py --json                  # uied and yolov5
@@ -16,7 +16,9 @@ import time
 from perception import samples  # the perception benchmark's screens, next to this file
 
 from periguru.geometry import Box
+from periguru.perception.hints import HINTS
 from periguru.perception.scoring import HELD_OUT_THEMES, match
+from periguru.perception.yolo.classes import CLASSES
 from periguru.perception.yolo.train.data import labels_of
 from periguru.plugins import get_registry
 
@@ -44,10 +46,10 @@ def main(argv=None) -> int:
     screens = 0
     for _, phone in samples(None, args.themes, 2, (1080, 2340), 0, True):
         image = phone.screenshot()
-        truths = [Box(*row[1:5]) for row in labels_of(phone, 1.0).tolist()]
+        truths = [Box(*row[1:5]) for row in labels_of(phone, 1.0).tolist() if CLASSES[int(row[0])] not in HINTS]
         for name, detector in detectors.items():
             start = time.perf_counter()
-            found = [e.box for e in detector.detect(image)]
+            found = [e.box for e in detector.detect(image) if e.cls not in HINTS]
             times[name].append((time.perf_counter() - start) * 1000)
             for t in THRESHOLDS:
                 c = counts[name][t]

@@ -40,6 +40,7 @@ DEFAULT_PLUGINS = (
     "periguru.perception.tesseract_reader",
     "periguru.perception.paddleocr_reader",
     "periguru.perception.icon_labels",
+    "periguru.perception.icons",
     "periguru.perception.dbscan_lists",
     "periguru.perception.sorters",
     "periguru.formatters.document",
@@ -60,7 +61,7 @@ PROVIDED_ELSEWHERE = {
     ("llm", "local"): "periguru-llamacpp (bash plugins/llamacpp/setup-hook.sh && pip install -e plugins/llamacpp)",
 }
 # Names DESIGN.md plans that no distribution provides yet.
-PLANNED = {("icon_labeller", "classifier"), ("icon_labeller", "vlm"),
+PLANNED = {("icon_labeller", "vlm"),
            ("camera", "mujoco"), ("actuator", "mujoco"), ("actuator", "dofbot"), ("actuator", "adb"),
            ("camera", "adb"), ("camera", "webcam"), ("camera", "files"), ("rectifier", "markers"),
            ("rectifier", "contour")}

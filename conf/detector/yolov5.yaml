@@ -2,5 +2,5 @@
 # TRAINING.md); runs on onnxruntime. model: another ONNX file ("" = the shipped one).
 name: yolov5
 model: ""
-confidence: 0.3
+confidence: 0.65
 overlap: 0.6

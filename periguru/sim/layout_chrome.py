@@ -208,7 +208,7 @@ def bottom_nav(ctx: LayoutContext, spec: dict | None, bottom: float) -> float:
                 ib = Box(cx - s / 2, iy + ctx.px(4), cx + s / 2, iy + ctx.px(4) + s)
                 name = ctx.text_of(item["icon"])
                 ctx.canvas.icon(ib, name, t.on_primary_container if selected else t.muted)
-                ctx.canvas.node(Node("android.widget.ImageView", "Icon", ib, content_desc=label))
+                ctx.canvas.node(Node("android.widget.ImageView", "Icon", ib, content_desc=label, icon=name))
                 badge = ctx.text_of(item.get("badge")) if item.get("badge") is not None else ""
                 if badge and badge not in ("0", "None", "False"):
                     draw_badge(ctx, badge, ib.x1, ib.y0 - ctx.px(4))
@@ -240,7 +240,7 @@ def fab(ctx: LayoutContext, spec: dict | None, bottom: float) -> None:
     desc = ctx.text_of(spec.get("desc")) if spec.get("desc") is not None else (label or icon.replace("_", " "))
     node = Node("android.widget.Button" if m else "android.widget.ImageButton", "TextButton" if m else "Icon",
                 box, text=label, content_desc=desc, clickable=tap is not None, on_tap=tap,
-                resource_id=ctx.resource_id("fab"))
+                resource_id=ctx.resource_id("fab"), icon=icon)
     ctx.canvas.node(node)
     if tap:
         ctx.canvas.target(box, tap, None, node)

@@ -80,7 +80,7 @@ def _leading(ctx, item: dict, ins: dict, x: float, cy: float, size_dp: float, ki
         box = Box(x + ctx.px(8), cy - s / 2, x + ctx.px(8) + s, cy + s / 2)
         name = _item_text(ctx, item, "icon", ins)
         ctx.canvas.icon(box, name, t.muted)
-        ctx.canvas.node(Node("android.widget.ImageView", "Icon", box, content_desc=name.replace("_", " ")))
+        ctx.canvas.node(Node("android.widget.ImageView", "Icon", box, content_desc=name.replace("_", " "), icon=name))
         return ctx.px(40)
     return 0.0
 
@@ -343,7 +343,8 @@ def place_grid(ctx, widget, x, y, width, ns):
                             s = ctx.px(32)
                             ib = Box(cx + ctx.px(8), y + ctx.px(12), cx + ctx.px(8) + s, y + ctx.px(12) + s)
                             ctx.canvas.icon(ib, name, t.primary)
-                            ctx.canvas.node(Node("android.widget.ImageView", "Icon", ib, content_desc=spoken_name(name)))
+                            ctx.canvas.node(Node("android.widget.ImageView", "Icon", ib,
+                                                 content_desc=spoken_name(name), icon=name))
                     elif image_h:
                         ib = Box(cx, y, cx + cell_w, y + image_h)
                         ctx.canvas.image(ib, _item_text(ctx, item, "image", ins), "top_rounded", ctx.radius(12))

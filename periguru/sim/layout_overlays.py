@@ -175,7 +175,7 @@ def _icon_and_label_row(ctx: LayoutContext, row: Box, tap, x: float, right: floa
             s = ctx.px(24)
             ib = Box(x, row.center.y - s / 2, x + s, row.center.y + s / 2)
             ctx.canvas.icon(ib, icon, icon_color)
-            ctx.canvas.node(Node("android.widget.ImageView", "Icon", ib, content_desc=label))
+            ctx.canvas.node(Node("android.widget.ImageView", "Icon", ib, content_desc=label, icon=icon))
             x += s + ctx.px(16)
         m = ctx.measure(label, style, right - x, 1)
         tb = ctx.draw_text(m, x, row.center.y - m.height / 2, text_color)

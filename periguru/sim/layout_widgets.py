@@ -129,7 +129,7 @@ def place_icon(ctx, widget, x, y, width, ns):
     ctx.canvas.icon(box, name, ctx.theme.color(p.get("color", "default")))
     hit = Box(x, y, x + outer, y + outer)
     node = make_node(ctx, widget, "android.widget.ImageButton" if clickable else "android.widget.ImageView",
-                     "Icon", box, ns, hit=hit)
+                     "Icon", box, ns, hit=hit, icon=name)
     if not node.content_desc:
         node.content_desc = spoken_name(name)
     return outer
@@ -149,7 +149,7 @@ def icon_button(ctx: LayoutContext, spec: dict, cx: float, cy: float, ns: dict, 
     hit = Box(cx - target / 2, cy - target / 2, cx + target / 2, cy + target / 2)
     node = Node("android.widget.ImageButton", "Icon", box, content_desc=desc,
                 resource_id=ctx.resource_id(spec.get("id") or resource), clickable=tap is not None,
-                on_tap=tap, hit=hit)
+                on_tap=tap, hit=hit, icon=name)
     ctx.canvas.node(node)
     if tap is not None:
         ctx.canvas.target(hit, tap, None, node)

@@ -28,12 +28,14 @@ class Node:
     index: Optional[int] = None
     key: str = ""
     children: list["Node"] = field(default_factory=list)
-    # Internal to the phone: how a touch is handled and where the node may be clipped.
+    # Internal to the phone (not in to_dict): how a touch is handled, where the node may be clipped,
+    # which glyph an icon shows.
     on_tap: Optional[Callable] = field(default=None, repr=False)
     on_long_press: Optional[Callable] = field(default=None, repr=False)
     hit: Optional[Box] = field(default=None, repr=False)
     clip: Optional[Box] = field(default=None, repr=False)
     full: Optional[Box] = field(default=None, repr=False)    # the bounds before clipping
+    icon: str = field(default="", repr=False)                # Material Icons name, for training labellers
 
     @property
     def fully_visible(self) -> bool:

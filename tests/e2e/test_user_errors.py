@@ -14,7 +14,7 @@ def test_a_plugin_of_another_package_names_that_package(periguru):
 
 
 def test_a_planned_plugin_says_it_is_not_built_yet(periguru):
-    result = periguru("icon_labeller.name=classifier")
+    result = periguru("icon_labeller.name=vlm")
     assert result.returncode == 2 and "not built yet" in result.stderr
 
 

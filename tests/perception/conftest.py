@@ -36,3 +36,8 @@ def perceived(perception, painted):
 @pytest.fixture(scope="session")
 def yolo_perception() -> Perception:
     return build_perception(detector="yolov5")
+
+
+@pytest.fixture(scope="session")
+def classifier_perception() -> Perception:
+    return build_perception(icon_labeller="classifier")

@@ -82,6 +82,8 @@ def test_a_short_training_run_lowers_the_loss_and_exports_a_model_the_plugin_run
     losses = [h["box"] + h["obj"] + h["cls"] for h in report["history"]]
     assert losses[-1] < losses[0]
     assert report["seed"] == 1 and report["classes"] == list(CLASSES) and "--images 16" in report["command"]
+    note = (out / "TRAINING.md").read_text()
+    assert report["command"] in note and f"F1 {report['best']['f1_50']:.3f}" in note
     detector = Yolov5Detector(model=str(out / "gui-yolov5.onnx"), confidence=0.01)
     assert detector.input_size == SIZE
     image = Phone("headlines", theme="ocean").screenshot()

@@ -12,7 +12,7 @@ from ...elements import Element
 from ...errors import PluginError
 from ...geometry import Box
 from .classes import CLASSES, REPORTED_AS
-from .decode import detections
+from .decode import CONFIDENCE, OVERLAP, detections
 from .letterbox import letterbox
 
 WEIGHTS = Path(__file__).parent / "weights" / "gui-yolov5.onnx"
@@ -32,7 +32,7 @@ def _session(path: str):
 
 
 class Yolov5Detector:
-    def __init__(self, model: str = "", confidence: float = 0.3, overlap: float = 0.6):
+    def __init__(self, model: str = "", confidence: float = CONFIDENCE, overlap: float = OVERLAP):
         path = Path(model).expanduser() if model else WEIGHTS
         if not path.is_file():
             raise PluginError(f"detector 'yolov5': no model file at {path}; train one with "
@@ -43,6 +43,10 @@ class Yolov5Detector:
         self.session = _session(str(path))
         shape = self.session.get_inputs()[0].shape  # (1, 3, height, width)
         self.input_size = (int(shape[3]), int(shape[2]))
+        classes = int(self.session.get_outputs()[0].shape[-1]) - 5
+        if not 1 <= classes <= len(CLASSES):
+            raise PluginError(f"detector 'yolov5': {path} predicts {classes} classes; this version knows "
+                              f"{len(CLASSES)} ({', '.join(CLASSES)})")
         self.confidence, self.overlap = confidence, overlap
 
     def detect(self, image: np.ndarray) -> list[Element]:

@@ -5,6 +5,11 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
+# Chosen on the training themes (benchmarks/detector.py over light, dark, ocean): objectness learns
+# the IoU, so a right box scores ~0.7-0.9 and a doubtful one ~0.3-0.5.
+CONFIDENCE = 0.65
+OVERLAP = 0.6
+
 
 def detections(rows: np.ndarray, confidence: float, overlap: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """`rows` (n, 5 + classes): cx, cy, w, h, objectness, class scores. Returns (boxes (k, 4) as

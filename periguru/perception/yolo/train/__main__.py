@@ -110,12 +110,14 @@ def main(argv=None) -> int:
     from tqdm import tqdm
 
     from ..classes import CLASSES
+    from ..decode import CONFIDENCE, OVERLAP
     from .anchors import best_possible_recall, fit_anchors
     from .ema import ModelEma
     from .evaluate import detector_scores
     from .export import export_onnx
     from .loss import YoloLoss
     from .model import Yolo
+    from .note import training_note
 
     started = time.time()
     random.seed(args.seed)
@@ -162,7 +164,7 @@ def main(argv=None) -> int:
             for k in sums:
                 sums[k] += parts[k]
             bar.set_postfix({k: f"{v:.3f}" for k, v in parts.items()})
-        scores = detector_scores(_decoded(ema.model, val_images), val_labels, 0.3, 0.6)
+        scores = detector_scores(_decoded(ema.model, val_images), val_labels, CONFIDENCE, OVERLAP)
         history.append({"epoch": epoch + 1, **{k: round(v / steps_per_epoch, 4) for k, v in sums.items()}, **scores})
         print(json.dumps(history[-1]), file=sys.stderr)
         if scores["f1_50"] > best:
@@ -176,11 +178,12 @@ def main(argv=None) -> int:
               "seed": args.seed, "images": args.images, "validation_images": args.val,
               "validation": "held-out themes (periguru.perception.scoring.HELD_OUT_THEMES), detector alone",
               "input": list(size), "widths": list(args.widths), "epochs": args.epochs, "batch": args.batch,
-              "classes": list(CLASSES), "anchors": np.round(anchors, 2).tolist(), "anchor_recall": round(bpr, 4),
+              "classes": list(CLASSES), "confidence": CONFIDENCE, "overlap": OVERLAP, "anchors": np.round(anchors, 2).tolist(), "anchor_recall": round(bpr, 4),
               "parameters": sum(p.numel() for p in model.parameters()), "best": best_epoch, "history": history,
               "onnx_bytes": onnx_path.stat().st_size, "train_minutes": round((time.time() - started) / 60, 1),
               "torch": torch.__version__}
     (args.out / "metrics.json").write_text(json.dumps(report, indent=1) + "\n")
+    (args.out / "TRAINING.md").write_text(training_note(report))
     print(json.dumps({"onnx": str(onnx_path), **{k: best_epoch[k] for k in ("epoch", "precision_50", "recall_50",
                                                                              "f1_50", "class_f1_50")},
                       "train_minutes": report["train_minutes"]}))

@@ -10,12 +10,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ...hints import BLOCK
 from ...scoring import HELD_OUT_THEMES
 from ..classes import CLASSES, training_class
 from ..letterbox import letterbox
 
 SIZES = ((1080, 2340), (720, 1600))
-MIN_DP = 4.0  # as the perception benchmark: thinner nodes are not elements
+MIN_DP = 4.0  # as the perception benchmark: thinner nodes are not elements, and list items
+MIN_ITEM_DP = 16.0  # scrolled almost out of sight are not items
 
 
 @dataclass
@@ -38,7 +40,8 @@ def labels_of(phone, scale: float) -> np.ndarray:
         for node in nodes:
             cls = training_class(node)
             box = node.bounds
-            if cls is not None and box.width >= least and box.height >= least:
+            smallest = MIN_ITEM_DP * phone.width / 411.43 if cls == BLOCK else least
+            if cls is not None and box.width >= smallest and box.height >= smallest:
                 rows.append((CLASSES.index(cls), box.x0 * scale, box.y0 * scale, box.x1 * scale, box.y1 * scale))
             visit(node.children)
 

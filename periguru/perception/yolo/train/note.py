@@ -1,0 +1,31 @@
+"""TRAINING.md beside the weights: how they were made and what they reached, from metrics.json."""
+from __future__ import annotations
+
+
+def training_note(report: dict) -> str:
+    best = report["best"]
+    return f"""# The `yolov5` detector's weights
+
+`gui-yolov5.onnx` was trained on this project's simulated phone, on {report["train_minutes"]} minutes of CPU
+(torch {report["torch"]}), with:
+
+```bash
+pip install -e .[train]
+{report["command"]}
+```
+
+- Data: `periguru/perception/yolo/train/data.py` — {report["images"]} screens, half the ten apps' screens (as
+  they open, scrolled, with the keyboard up, an item opened), half procedurally generated screens, each in
+  a random training theme at 1080x2340 or 720x1600; seed {report["seed"]}. Labels: the ground truth's atomic
+  widgets ({", ".join(report["classes"])}); a `Key` is reported as `TextButton`.
+- Model: `train/model.py`, YOLOv5 v6 layout (C3, SPPF, PAN, 3 anchor heads), widths {report["widths"]},
+  {report["parameters"]:,} parameters, input {report["input"][0]}x{report["input"][1]} (letterboxed), anchors
+  k-means-fitted to the training boxes (they reach {report["anchor_recall"]:.3f} of them).
+- Training: AdamW, {report["epochs"]} epochs of batch {report["batch"]}, warm-up then cosine, weight EMA; the
+  epoch kept is the best by F1 on {report["validation_images"]} validation screens in held-out themes.
+
+Reached (epoch {best["epoch"]}, {report["validation"]}, confidence {report["confidence"]}): precision {best["precision_50"]:.3f},
+recall {best["recall_50"]:.3f}, F1 {best["f1_50"]:.3f} at IoU 0.5 ({best["class_f1_50"]:.3f} with the class
+right). Per-epoch losses and scores: `metrics.json`. Whole-pipeline figures: `benchmarks/perception.py
+--detector yolov5`, `benchmarks/detector.py`.
+"""
