@@ -19,6 +19,8 @@ from pathlib import Path
 
 import numpy as np
 
+from ...training import seed_everything, torch_or_explain
+
 DEFAULT_OUT = Path(__file__).resolve().parents[1] / "weights"
 # held-out crops: Icon nodes at their boxes, the detector's boxes on glyphs, its boxes on no glyph
 HELD_OUT_PARTS = ("at_nodes", "at_detections", "not_icons")
@@ -116,10 +118,8 @@ def _confusions(model, images, classes, labels, top: int = 12) -> list[str]:
 
 def main(argv=None) -> int:
     args = _arguments(argv)
-    try:
-        import torch
-    except ImportError:
-        print("training needs torch: pip install -e .[train]  (torch==2.13.0, the CPU wheel)", file=sys.stderr)
+    torch = torch_or_explain()
+    if torch is None:
         return 2
     from tqdm import tqdm
 
@@ -129,10 +129,7 @@ def main(argv=None) -> int:
     from .notes import training_notes
 
     started = time.time()
-    random.seed(args.seed)
-    np.random.seed(args.seed)
-    torch.manual_seed(args.seed)
-    torch.set_num_threads(args.threads)
+    seed_everything(torch, args.seed, args.threads)
     classes = icon_classes()
     labels = classes.labels
     drawn, real, held_out = _data(args, classes)

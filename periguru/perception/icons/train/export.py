@@ -2,10 +2,11 @@
 from __future__ import annotations
 
 import copy
-import warnings
 from pathlib import Path
 
 import torch
+
+from ...training import export_onnx_file
 
 
 class _Probabilities(torch.nn.Module):
@@ -19,12 +20,5 @@ class _Probabilities(torch.nn.Module):
 
 def export_onnx(model: torch.nn.Module, side: int, path: Path) -> Path:
     net = _Probabilities(copy.deepcopy(model).eval()).eval()
-    partial = path.with_suffix(".onnx.partial")
-    with warnings.catch_warnings():  # the TorchScript exporter needs no onnxscript; torch calls it legacy
-        warnings.simplefilter("ignore", DeprecationWarning)
-        torch.onnx.export(net, torch.zeros(2, 1, side, side), str(partial), input_names=["crops"],
-                          output_names=["probabilities"], dynamic_axes={"crops": {0: "batch"},
-                                                                         "probabilities": {0: "batch"}},
-                          opset_version=17, dynamo=False)
-    partial.replace(path)
-    return path
+    return export_onnx_file(net, torch.zeros(2, 1, side, side), path, ["crops"], ["probabilities"],
+                            {"crops": {0: "batch"}, "probabilities": {0: "batch"}})

@@ -17,6 +17,8 @@ from pathlib import Path
 
 import numpy as np
 
+from ...training import seed_everything, torch_or_explain
+
 DEFAULT_OUT = Path(__file__).resolve().parents[1] / "weights"
 
 
@@ -102,10 +104,8 @@ def _decoded(model, images, batch=16):
 
 def main(argv=None) -> int:
     args = _arguments(argv)
-    try:
-        import torch
-    except ImportError:
-        print("training needs torch: pip install -e .[train]  (torch==2.13.0, the CPU wheel)", file=sys.stderr)
+    torch = torch_or_explain()
+    if torch is None:
         return 2
     from tqdm import tqdm
 
@@ -120,11 +120,7 @@ def main(argv=None) -> int:
     from .note import training_note
 
     started = time.time()
-    random.seed(args.seed)
-    np.random.seed(args.seed)
-    torch.manual_seed(args.seed)
-    if args.threads:
-        torch.set_num_threads(args.threads)
+    seed_everything(torch, args.seed, args.threads)
     size = tuple(args.input)
     images, labels = _dataset(args.images, args.seed, size, validation=False)
     val_images, val_labels = _dataset(args.val, args.seed, size, validation=True)
