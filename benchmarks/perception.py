@@ -22,7 +22,7 @@ from periguru.perception.scoring import HELD_OUT_THEMES, score_screen, summary, 
 from periguru.plugins import get_registry
 
 STAGES = ("detector", "ocr", "icon_labeller", "clusterer", "sorter")
-DEFAULTS = {"detector": "uied", "ocr": "rapidocr", "icon_labeller": "none", "clusterer": "dbscan",
+DEFAULTS = {"detector": "uied", "ocr": "rapidocr", "icon_labeller": "classifier", "clusterer": "dbscan",
             "sorter": "xycut"}
 
 

@@ -31,7 +31,7 @@ camera: {name: screenshot}
 rectifier: {name: identity}
 detector: {name: uied}
 ocr: {name: rapidocr}
-icon_labeller: {name: none}
+icon_labeller: {name: classifier}
 clusterer: {name: dbscan}
 sorter: {name: xycut}
 formatter: {name: document}

@@ -11,6 +11,7 @@ from __future__ import annotations
 import math
 import re
 from dataclasses import dataclass, field
+from typing import Callable
 
 from .. import hookimpl
 from ..actions import Action, Back, Finish, LongPress, Scroll, Tap, Text, format_action
@@ -20,7 +21,7 @@ from ..geometry import Point
 from ..screen import Screen
 from ..stages import Example, Prompt, Reply
 from ..retrievers.case_steps import parse_case_step
-from .icon_roles import guesses, item_icons, roles_of
+from .icon_roles import guesses, item_icons, label_says, roles_of
 from .task_words import FINAL_WORDS, TaskWords, expand, words
 
 SKIPPED_CLASSES = ("Keyboard",)
@@ -52,6 +53,8 @@ class Memory:
     guessed: dict[str, int] = field(default_factory=dict)   # icon word -> guesses made so far
     last_guess: tuple[str, int, bool] | None = None         # (word, index, changed the screen)
     accepted: set[str] = field(default_factory=set)         # icon words whose guess was kept
+    last_tapped: set[str] = field(default_factory=set)      # what the last tap touched (or guessed), in words
+    before_last: set[str] | None = None                     # the texts of the screen that tap was made on
 
     @classmethod
     def of(cls, prompt: Prompt) -> "Memory":
@@ -92,6 +95,12 @@ class Memory:
         if guess and isinstance(last.action, Tap) and last.outcome.ok:
             changed = "nothing changed" not in (last.outcome.feedback or "")
             memory.last_guess = (guess.group(2), int(guess.group(1)), changed)
+        if last is not None and last.outcome.ok and isinstance(last.action, Tap):
+            match = _ACTION_LINE.search(last.reply or "")
+            tapped = guess.group(2) if guess else match.group(2) if match else ""
+            memory.last_tapped = set(words(tapped or ""))
+            if last.screen is not None:
+                memory.before_last = {e.text for e in Screen.from_dict(last.screen).walk() if e.text}
         if last is not None and not last.outcome.ok and isinstance(last.action, (Tap, LongPress)) \
                 and isinstance(last.action.target, int):
             memory.failed_ids = {last.action.target}
@@ -191,7 +200,7 @@ class HeuristicLlm:
         memory = Memory.of(prompt)
         screen = prompt.screen
         elements = [e for e in _leaves_and_items(screen) if e.id not in memory.failed_ids and not _is_heading(e)]
-        pending_texts = [t for t in task.texts if t not in memory.typed]
+        pending_texts = [t for t in task.texts if t not in memory.typed and not set(words(t)) <= memory.touched]
         long_press = bool(_LONG.search(prompt.task))
         if long_press and memory.long_pressed:
             return Finish(), "the long press the task asks for is done", "finish"
@@ -220,9 +229,16 @@ class HeuristicLlm:
             sent = self._submit(elements, prompt)
             if sent is not None:
                 return sent
+        confirm = _confirmation(roles, memory, elements)
+        if confirm is not None:
+            return self._touch(confirm, prompt, False, "it confirms the action I just started, as the task asks")
         guess = None if long_press else self._icon_guess(roles, memory, elements, prompt, pending_texts)
         if guess is not None:
             return guess
+        if not long_press and (task.ordinal is None or memory.ordinal_done):
+            action = self._named_item_action(roles, memory, elements, matcher, prompt)
+            if action is not None:
+                return action
 
         candidates = [c for c in (matcher.score(e) for e in elements) if c.score >= self.min_score]
         if pending_texts:  # typing comes first: a field the task names wins, the send button waits
@@ -234,11 +250,14 @@ class HeuristicLlm:
         best = candidates[0] if candidates else None
         edit_texts = [e for e in elements if e.cls == "EditText"]
 
-        if best is not None and best.score >= self.strong_score:
+        text_first = pending_texts and 0 <= task.text_at < task.ordinal_at
+        ordinal_pending = task.ordinal is not None and not memory.ordinal_done and not text_first
+        ordinal_says_which = ordinal_pending and best is not None \
+            and _repeated_in_nth_item(best, _pick_item(task, elements, roles, memory), matcher)
+        if best is not None and best.score >= self.strong_score and not ordinal_says_which:
             return self._touch(best.element, prompt, long_press,
                                f"it says {', '.join(sorted(best.matched))}, which the task asks for")
-        text_first = pending_texts and 0 <= task.text_at < task.ordinal_at
-        if task.ordinal is not None and not memory.ordinal_done and not text_first:
+        if ordinal_pending:
             chosen = self._ordinal(task, elements, matcher, prompt, long_press, roles, memory)
             if chosen is not None:
                 return chosen
@@ -289,36 +308,74 @@ class HeuristicLlm:
     def _icon_guess(self, roles: dict[str, str], memory: Memory, elements: list[Element], prompt: Prompt,
                     pending_texts: list[str]):
         """An icon-only button the task names by meaning (cart, menu, new...), found by where such
-        buttons sit, when no text or label on screen says the word."""
+        buttons sit: the one there labelled for it, else a guess when no text or label says the word."""
         screen = prompt.screen
         said = {w for e in elements for w in words(e.content)}
         for word, role in roles.items():
-            if role == "item" or word in memory.touched or word in said:
+            if role == "item" or word in memory.touched:
                 continue
             if word == "search" and (screen.keyboard is not None or any(e.cls == "EditText" for e in elements)):
                 continue
             if word == "search" and not pending_texts:
                 continue
             tried = memory.guessed.get(word, 0)
-            options = guesses(role, word, screen)[tried:]
+            options = guesses(role, word, screen)
+            if options and label_says(options[0], word):
+                if _done(word, memory):
+                    continue
+                return self._touch(options[0], prompt, False, f"it is labelled {options[0].label}, which means "
+                                   f"{word}, where a {word} button usually sits")
+            if word in said:
+                continue
+            options = options[tried:]
             if options:
                 return self._touch(options[0], prompt, False, f"no text on screen says {word}; an icon there "
                                    f"is where a {word} button usually sits", guess=(tried, word))
         return None
 
+    def _named_item_action(self, roles: dict[str, str], memory: Memory, elements: list[Element], matcher: Matcher,
+                           prompt: Prompt):
+        """A per-item action ("remove the milk", "star 'la manzana'"): the icon labelled for it inside
+        the one list item whose text names what the task names."""
+        actions = [w for w, role in roles.items() if role == "item" and not _done(w, memory)]
+        meant = {m for w in actions for m in expand(w)}
+
+        def names(text: Element) -> float:
+            if text.text.casefold() in matcher.quoted:
+                return 1.0
+            candidate = matcher.score(text)
+            return candidate.score if candidate.matched - meant else 0.0
+
+        found = []  # (how well its text names it, that text, the action's icon) per item
+        for item in (e for e in elements if e.cls == "ListItem"):
+            icons = [icon for word in actions for icon in item_icons(item, word)[:1] if label_says(icon, word)]
+            texts = [e for e in item.walk() if e.text and e.cls != "Icon"]
+            if icons and texts:
+                name = max(texts, key=names)
+                found.append((names(name), name.text, icons[0]))
+        found.sort(key=lambda f: -f[0])
+        if not found or found[0][0] < self.min_score or (len(found) > 1 and found[1][0] == found[0][0]):
+            return None
+        _, name, icon = found[0]
+        return self._touch(icon, prompt, False, f"it is labelled {icon.label} inside the item that says {name}",
+                           within=name)
+
     def _ordinal(self, task: TaskWords, elements: list[Element], matcher: Matcher, prompt: Prompt,
                  long_press: bool, roles: dict[str, str] | None = None, memory: Memory | None = None):
         """The n-th item of the list, or what inside it matches the task (its like button)."""
-        picked = _nth_item(elements, task.ordinal, task.ordinal_noun, horizontal=task.row)
+        picked = _pick_item(task, elements, roles or {}, memory)
         if picked is None:
             return None
         item, position = picked
-        said = {w for e in item.walk() for w in words(e.content)}
+        said = {w for e in item.walk() for w in words(e.text)}
         for word, role in (roles or {}).items():
             if role != "item" or memory is None or word in memory.touched or word in said:
                 continue
             tried = memory.guessed.get(word, 0)
-            icons = item_icons(item)[tried:]
+            icons = item_icons(item, word)[tried:]
+            if icons and not long_press and label_says(icons[0], word):
+                return self._touch(icons[0], prompt, False, f"its icon inside item {position} of the list "
+                                   f"is labelled {icons[0].label}, which means {word}", position)
             if icons and not long_press:
                 return self._touch(icons[0], prompt, False, f"item {position} of the list has an icon where "
                                    f"its {word} button usually sits", guess=(tried, word))
@@ -358,8 +415,8 @@ class HeuristicLlm:
                 return self._touch(element, prompt, step.verb == "Long_press" or long_press, reason)
         return None
 
-    def _touch(self, element: Element, prompt: Prompt, long_press: bool, reason: str,
-               position: int | None = None, guess: tuple[int, str] | None = None) -> tuple[Action, str, str]:
+    def _touch(self, element: Element, prompt: Prompt, long_press: bool, reason: str, position: int | None = None,
+               guess: tuple[int, str] | None = None, within: str = "") -> tuple[Action, str, str]:
         target = element.id
         if self.targets == "point" or (self.targets == "auto" and "grid cell" in prompt.text):
             centre = element.box.center
@@ -370,7 +427,9 @@ class HeuristicLlm:
         action = LongPress(target) if long_press else Tap(target)
         if guess is not None:
             return action, f"I tap element {element.id} because {reason}", f'tap icon guess {guess[0]} for "{guess[1]}"'
-        return action, f"I {verb} element {element.id} because {reason}", f'{verb}{where} "{content}"'
+        # "tap "bin" in "Whole milk"": the history counts the item's words as touched too
+        inside = ' in "{}"'.format(within.replace('"', "'")) if within else ""
+        return action, f"I {verb} element {element.id} because {reason}", f'{verb}{where} "{content}"{inside}'
 
     # ------------------------------------------------------------------ the reply
 
@@ -392,6 +451,47 @@ def _is_heading(element: Element) -> bool:
         return False
     text = texts[0]
     return len(text) >= 3 and text.isupper() and len(text.split()) <= 3
+
+
+def _pick_item(task: TaskWords, elements: list[Element], roles: dict[str, str],
+               memory: Memory | None) -> tuple[Element, int] | None:
+    """The list item the task's ordinal points at; with a per-item action to do ("bookmark the third
+    story"), counting only the items that have an icon labelled for it when some do."""
+    actions = [w for w, role in roles.items() if role == "item" and (memory is None or not _done(w, memory))]
+
+    def has_action_icon(item: Element) -> bool:
+        return any(label_says(e, word) for e in item.walk() for word in actions)
+
+    return _nth_item(elements, task.ordinal, task.ordinal_noun, horizontal=task.row,
+                     wanted=has_action_icon if actions else None)
+
+
+def _repeated_in_nth_item(best: Candidate, picked: tuple[Element, int] | None, matcher: Matcher) -> bool:
+    """Whether what the best match says (a bookmark icon) is also inside the item the task's ordinal
+    points at, and the best match is not: then the ordinal says which one."""
+    if picked is None or any(e is best.element for e in picked[0].walk()):
+        return False
+    return any(matcher.score(e).matched & best.matched for e in picked[0].walk() if e is not picked[0])
+
+
+def _done(word: str, memory: Memory) -> bool:
+    """Whether an icon word was touched, itself or through a label's synonym ("mail" for inbox)."""
+    return bool(expand(word) & memory.touched)
+
+
+def _confirmation(roles: dict[str, str], memory: Memory, elements: list[Element]) -> Element | None:
+    """The button of a dialog that the last tap opened to confirm a per-item action ("Remove" after
+    the bin icon): it says the action's word, and it was not on the screen before that tap."""
+    for word, role in roles.items():
+        meant = expand(word)
+        if role != "item" or not meant & memory.last_tapped:
+            continue
+        for element in elements:
+            said = set(words(element.text))
+            new = memory.before_last is None or element.text not in memory.before_last
+            if element.cls == "TextButton" and said and said <= meant and new:
+                return element
+    return None
 
 
 def _guess_confirmed(word: str, screen: Screen) -> bool:
@@ -424,28 +524,33 @@ def _mostly_done(task: TaskWords, matcher: Matcher) -> bool:
     return 2 * len(untouched) <= len(task.content)
 
 
-def _nth_item(elements: list[Element], ordinal: int, noun: str,
-              horizontal: bool = False) -> tuple[Element, int] | None:
+def _nth_item(elements: list[Element], ordinal: int, noun: str, horizontal: bool = False,
+              wanted: Callable[[Element], bool] | None = None) -> tuple[Element, int] | None:
     lists = [e for e in elements if e.cls == "List" and any(c.cls == "ListItem" for c in e.children)]
     if lists:
         position = {e.id: i for i, e in enumerate(elements)}
 
-        def named_then_orientation_then_size(element: Element) -> tuple[bool, bool, float]:
-            """A list whose heading (the element just before it) names the noun comes first."""
+        def long_enough_then_named_then_orientation_then_size(element: Element) -> tuple[bool, bool, bool, float]:
+            """A list with as many items as the ordinal counts comes first, then one whose heading
+            (the element just before it) names the noun."""
+            enough = sum(c.cls == "ListItem" and not _is_heading(c) for c in element.children) >= ordinal
             before = position[element.id] - 1
             heading = elements[before].content if before >= 0 and elements[before] not in element.walk() else ""
             named = bool(noun) and noun in words(heading)
             rows = [c.box.center.y for c in element.children]
             columns = [c.box.center.x for c in element.children]
             vertical = max(rows) - min(rows) >= max(columns) - min(columns)
-            return named, vertical != horizontal, element.box.area
+            return enough, named, vertical != horizontal, element.box.area
 
-        items = [c for c in max(lists, key=named_then_orientation_then_size).children if c.cls == "ListItem"]
+        chosen = max(lists, key=long_enough_then_named_then_orientation_then_size)
+        items = [c for c in chosen.children if c.cls == "ListItem"]
     elif noun in LIST_NOUNS_OF_IMAGES:
         items = [e for e in elements if e.cls == "Image"]
     else:
         return None
     items = [e for e in items if not _is_heading(e)]
+    if wanted is not None and any(wanted(e) for e in items):  # the others are parts of items, or not items
+        items = [e for e in items if wanted(e)]
     rank = {e.id: i for i, e in enumerate(elements)}
     items.sort(key=lambda e: rank.get(e.id, 0))
     if not items or ordinal > len(items) or ordinal == 0:

@@ -41,7 +41,7 @@ def stem(word: str) -> str:
         word = word[:-3]
     elif len(word) >= 5 and word.endswith("ed") and not word.endswith("eed"):
         word = word[:-2]
-    if len(word) >= 4 and word[-1] == word[-2] and word[-1] not in "aeiouls":
+    if len(word) >= 4 and word[-1] == word[-2] and word[-1] not in "aeiouls" and word != "sett":  # settings: not set
         word = word[:-1]
     return word
 
@@ -50,11 +50,11 @@ def stem(word: str) -> str:
 SYNONYMS = {
     "search": {"find", "magnify", "magnifier", "loupe", "lookup"},
     "setting": {"gear", "cog", "preference", "tune", "option", "config"},
-    "menu": {"hamburger", "more", "vert", "drawer", "overflow"},
+    "menu": {"hamburger", "more", "vert", "drawer", "overflow", "option"},
     "add": {"plus", "new", "create", "compose", "write"},
     "edit": {"pencil", "pen", "modify", "rename", "compose"},
     "delete": {"trash", "remove", "bin", "erase", "discard"},
-    "favorite": {"heart", "like", "love", "favourite", "star"},
+    "favorite": {"heart", "like", "love", "favourite", "star", "wishlist"},
     "share": {"forward"},
     "home": {"house", "start"},
     "person": {"profile", "account", "me", "user", "contact", "avatar"},
