@@ -18,7 +18,7 @@ from .. import hookimpl
 from ..elements import Element
 from ..errors import PluginError
 from .ocr_boxes import text_element
-from .onnx_offline import quiet_onnxruntime
+from .onnx_offline import polite_options, quiet_onnxruntime
 from .text_boxes import text_elements
 
 _ENGINES: dict[tuple, object] = {}
@@ -53,16 +53,9 @@ def rapidocr_engine(det_side: int, threads: int, box_thresh: float, unclip_ratio
 
 
 def _polite_session(session, threads: int):
-    """The same model without busy-waiting threads: on a machine shared with a renderer, an arm
-    controller or other users, spinning burns a core for nothing (measured: a third more CPU)."""
-    ort = quiet_onnxruntime()
-    options = ort.SessionOptions()
-    options.graph_optimization_level = ort.GraphOptimizationLevel.ORT_ENABLE_ALL
-    options.log_severity_level = 3
-    options.add_session_config_entry("session.intra_op.allow_spinning", "0")
-    if threads > 0:
-        options.intra_op_num_threads = threads
-    return ort.InferenceSession(session._model_path, options, providers=session.get_providers())
+    """The same model, its threads told not to busy-wait."""
+    return quiet_onnxruntime().InferenceSession(session._model_path, polite_options(threads),
+                                                providers=session.get_providers())
 
 
 class _ReadCrops:

@@ -4,7 +4,6 @@
 from __future__ import annotations
 
 import json
-from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -12,24 +11,11 @@ import numpy as np
 from ... import hookimpl
 from ...elements import Element
 from ...errors import PluginError
+from ..onnx_offline import model_session
 from .preprocess import icon_input
 
 WEIGHTS = Path(__file__).parent / "weights" / "icon-classifier.onnx"
 LABELS_FILE = "labels.json"  # next to the model: glyph names in output order, "" for "not an icon"
-
-
-@lru_cache(maxsize=4)
-def _session(path: str):
-    """One onnxruntime session per model file and process."""
-    import onnxruntime
-
-    options = onnxruntime.SessionOptions()
-    options.log_severity_level = 3
-    options.intra_op_num_threads = 1  # a few dozen 32x32 crops: threads cost more than they give
-    try:
-        return onnxruntime.InferenceSession(path, options, providers=["CPUExecutionProvider"])
-    except Exception as exc:  # a truncated or foreign file
-        raise PluginError(f"icon_labeller 'classifier': cannot load the model {path}: {exc}") from None
 
 
 def _class_names(model: Path) -> list[str]:
@@ -56,7 +42,7 @@ class IconClassifier:
                               "`python -m periguru.perception.icons.train` or set icon_labeller.model")
         if not 0 <= confidence <= 1:
             raise PluginError(f"icon_labeller 'classifier': confidence must lie in [0, 1], got {confidence}")
-        self.session = _session(str(path))
+        self.session = model_session(str(path), "icon_labeller 'classifier'", threads=1)  # a few dozen 32x32 crops
         self.names = _class_names(path)
         node = self.session.get_inputs()[0]  # (batch, 1, side, side)
         self.input_name, self.side = node.name, int(node.shape[-1])

@@ -2,7 +2,6 @@
 (`python -m periguru.perception.yolo.train`, see weights/TRAINING.md), run by onnxruntime."""
 from __future__ import annotations
 
-from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -11,24 +10,12 @@ from ... import hookimpl
 from ...elements import Element
 from ...errors import PluginError
 from ...geometry import Box
+from ..onnx_offline import model_session
 from .classes import CLASSES, REPORTED_AS
 from .decode import CONFIDENCE, OVERLAP, detections
 from .letterbox import letterbox
 
 WEIGHTS = Path(__file__).parent / "weights" / "gui-yolov5.onnx"
-
-
-@lru_cache(maxsize=4)
-def _session(path: str):
-    """One onnxruntime session per model file and process."""
-    import onnxruntime
-
-    options = onnxruntime.SessionOptions()
-    options.log_severity_level = 3
-    try:
-        return onnxruntime.InferenceSession(path, options, providers=["CPUExecutionProvider"])
-    except Exception as exc:  # a truncated or foreign file
-        raise PluginError(f"detector 'yolov5': cannot load the model {path}: {exc}") from None
 
 
 class Yolov5Detector:
@@ -40,7 +27,7 @@ class Yolov5Detector:
         if not 0 < confidence < 1 or not 0 < overlap <= 1:
             raise PluginError("detector 'yolov5': confidence must lie in (0, 1) and overlap in (0, 1], "
                               f"got {confidence} and {overlap}")
-        self.session = _session(str(path))
+        self.session = model_session(str(path), "detector 'yolov5'")
         shape = self.session.get_inputs()[0].shape  # (1, 3, height, width)
         self.input_size = (int(shape[3]), int(shape[2]))
         classes = int(self.session.get_outputs()[0].shape[-1]) - 5
