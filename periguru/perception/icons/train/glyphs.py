@@ -8,7 +8,7 @@ import random
 import numpy as np
 
 from ....geometry import Box
-from ...scoring import HELD_OUT_THEMES
+from ...training_screens import training_themes
 from ..preprocess import icon_input
 from .boxes import detector_like, ink_box
 
@@ -17,9 +17,9 @@ INKS = ("on_surface", "muted", "primary")
 MIN_DISTANCE = 60.0  # colour distance between a glyph and what it is drawn on
 
 
-def training_themes() -> list:
-    from ....sim.themes import parse_theme, theme_names
-    return [parse_theme(t) for t in theme_names() if t not in HELD_OUT_THEMES]
+def training_theme_styles() -> list:
+    from ....sim.themes import parse_theme
+    return [parse_theme(t) for t in training_themes()]
 
 
 def _colours(rng: random.Random, themes) -> tuple[tuple, tuple]:
@@ -71,7 +71,7 @@ def glyph_samples(names: list[str], per_name: int, seed: int, side: int):
     """(crops (n, side, side) uint8, class indices (n,)): `per_name` crops of every name."""
     from ....sim.painter import Painter
 
-    rng, painter, themes = random.Random(f"periguru-icons-glyphs:{seed}"), Painter(seed), training_themes()
+    rng, painter, themes = random.Random(f"periguru-icons-glyphs:{seed}"), Painter(seed), training_theme_styles()
     crops = np.zeros((len(names) * per_name, side, side), np.uint8)
     classes = np.repeat(np.arange(len(names)), per_name)
     for i, k in enumerate(classes):

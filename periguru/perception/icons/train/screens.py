@@ -12,11 +12,10 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ....geometry import Box
-from ...scoring import HELD_OUT_THEMES
+from ...training_screens import SIZES, generated_phone, training_themes
 from ..preprocess import icon_input
 from .boxes import detector_like, ink_box
 
-SIZES = ((1080, 2340), (720, 1600))
 MIN_SIDE = 8           # pixels: smaller icons are not learnt
 COVERED = 0.3          # share of a glyph hidden by something drawn later (a drawer, a dialog)
 NEGATIVES_PER_SCREEN = 4
@@ -116,11 +115,6 @@ def node_crops(image, nodes, index: dict[str, int], rng: random.Random, side: in
             out.add(icon_input(image, detector_like(rng, node.bounds, ink), side), index[node.icon])
 
 
-def training_theme_names() -> list[str]:
-    from ....sim.themes import theme_names
-    return [t for t in theme_names() if t not in HELD_OUT_THEMES]
-
-
 def _app_phone(rng: random.Random, theme: str, size):
     from ....sim.apps import app_ids, get_app
     from ....sim.phone import Phone
@@ -146,15 +140,6 @@ def _app_phone(rng: random.Random, theme: str, size):
     return phone
 
 
-def _generated_phone(rng: random.Random, theme: str, size, index: int):
-    from ....sim.generated.screens import generate_screen
-    from ....sim.phone import Phone
-    from ....sim.spec_loader import build_app
-
-    raw, _ = generate_screen(rng, f"icons{index:05d}", dark="dark" in theme.split("-"))
-    return Phone(build_app(raw, f"<icon training screen {index}>"), theme=theme, size=size, seed=rng.randrange(1000))
-
-
 def screen_crops(count: int, seed: int, classes, side: int, jitter: int = 2, progress=None) -> Crops:
     """Crops from `count` training screens, half the apps' and half generated ones; the same seed
     gives the same crops. `progress` is called once per screen drawn."""
@@ -162,13 +147,16 @@ def screen_crops(count: int, seed: int, classes, side: int, jitter: int = 2, pro
 
     rng = random.Random(f"periguru-icons-screens:{seed}")
     index, background = classes.index, classes.background
-    detector, themes, out = UiedDetector(), training_theme_names(), Crops(side)
+    detector, themes, out = UiedDetector(), training_themes(), Crops(side)
     made = attempts = 0
     while made < count and attempts < 3 * count + 10:
         attempts += 1
         theme, size = rng.choice(themes), rng.choice(SIZES)
         try:
-            phone = _app_phone(rng, theme, size) if made % 2 == 0 else _generated_phone(rng, theme, size, made)
+            if made % 2 == 0:
+                phone = _app_phone(rng, theme, size)
+            else:
+                phone = generated_phone(rng, theme, size, f"icons{made:05d}", f"<icon training screen {made}>")
             image = phone.screenshot()
         except Exception:  # a screen that needs state it was not given
             continue

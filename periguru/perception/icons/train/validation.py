@@ -9,7 +9,8 @@ import random
 
 from ...scoring import HELD_OUT_THEMES
 from ..preprocess import icon_input
-from .screens import SIZES, Crops, _generated_phone, detected_crops, icon_nodes, system_bars, visible_glyphs
+from ...training_screens import SIZES, generated_phone
+from .screens import Crops, detected_crops, icon_nodes, system_bars, visible_glyphs
 
 
 def held_out_phones(per_screen: int = 2, size=(1080, 2340)):
@@ -46,7 +47,9 @@ def held_out_generated(count: int, seed: int):
     while made < count and attempts < 3 * count + 10:
         attempts += 1
         try:
-            phone = _generated_phone(rng, rng.choice(HELD_OUT_THEMES), rng.choice(SIZES), 90000 + attempts)
+            number = 90000 + attempts
+            phone = generated_phone(rng, rng.choice(HELD_OUT_THEMES), rng.choice(SIZES), f"icons{number:05d}",
+                                    f"<icon training screen {number}>")
             phone.screenshot()
         except Exception:
             continue

@@ -11,11 +11,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from ...hints import BLOCK
-from ...scoring import HELD_OUT_THEMES
+from ...training_screens import SIZES, generated_phone, training_themes
 from ..classes import CLASSES, training_class
 from ..letterbox import letterbox
 
-SIZES = ((1080, 2340), (720, 1600))
 MIN_DP = 4.0  # as the perception benchmark: thinner nodes are not elements, and list items
 MIN_ITEM_DP = 16.0  # scrolled almost out of sight are not items
 
@@ -25,11 +24,6 @@ class Sample:
     image: np.ndarray   # letterboxed, (height, width, 3) uint8
     labels: np.ndarray  # (n, 5) float32: class, x0, y0, x1, y1 in the letterboxed image's pixels
     name: str
-
-
-def training_themes() -> list[str]:
-    from ....sim.themes import theme_names
-    return [t for t in theme_names() if t not in HELD_OUT_THEMES]
 
 
 def labels_of(phone, scale: float) -> np.ndarray:
@@ -73,16 +67,6 @@ def _app_phone(rng: random.Random, theme: str, size):
     return phone
 
 
-def _generated_phone(rng: random.Random, theme: str, size, index: int):
-    from ....sim.generated.screens import generate_screen
-    from ....sim.phone import Phone
-    from ....sim.spec_loader import build_app
-
-    app_id = f"train{index:05d}"
-    raw, _ = generate_screen(rng, app_id, dark="dark" in theme.split("-"))
-    return Phone(build_app(raw, f"<training screen {index}>"), theme=theme, size=size, seed=rng.randrange(1000))
-
-
 def samples(count: int, seed: int, input_size: tuple[int, int]):
     """`count` samples; screens that cannot be drawn are replaced by others."""
     rng = random.Random(f"periguru-yolo:{seed}")
@@ -97,7 +81,8 @@ def samples(count: int, seed: int, input_size: tuple[int, int]):
             if made % 2 == 0:
                 phone, name = _app_phone(rng, theme, size), "app"
             else:
-                phone, name = _generated_phone(rng, theme, size, made), "generated"
+                phone = generated_phone(rng, theme, size, f"train{made:05d}", f"<training screen {made}>")
+                name = "generated"
             pixels = phone.screenshot()
         except Exception:  # a screen that needs state it was not given
             continue

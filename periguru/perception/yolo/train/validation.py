@@ -5,8 +5,9 @@ from __future__ import annotations
 import random
 
 from ...scoring import HELD_OUT_THEMES
+from ...training_screens import SIZES
 from ..letterbox import letterbox
-from .data import SIZES, Sample, _app_phone, labels_of
+from .data import Sample, _app_phone, labels_of
 
 
 def validation_samples(count: int, seed: int, input_size):
