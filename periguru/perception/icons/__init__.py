@@ -11,6 +11,7 @@ import numpy as np
 from ... import hookimpl
 from ...elements import Element
 from ...errors import PluginError
+from ...sim.icons import spoken_name  # the glyph's name as the phone's screen reader says it
 from ..onnx_offline import model_session
 from .preprocess import icon_input
 
@@ -27,11 +28,6 @@ def _class_names(model: Path) -> list[str]:
     if not isinstance(names, list) or not all(isinstance(n, str) for n in names):
         raise PluginError(f"icon_labeller 'classifier': {path} must be a JSON list of icon names")
     return names
-
-
-def spoken_name(glyph: str) -> str:
-    """"shopping_cart" -> "shopping cart", as the phone's screen reader says a glyph's name."""
-    return glyph.replace("_", " ").strip()
 
 
 class IconClassifier:
