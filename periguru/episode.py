@@ -7,27 +7,63 @@ from .actions import Action, action_from_dict, action_to_dict
 from .geometry import Point
 
 
+# Why an action failed or did nothing, for backends that read structure instead of prose.
+REASONS = (
+    "",  # nothing to report
+    "unusable_reply",  # the reply held no action that could be parsed
+    "no_element",  # the reply named an element id that is not on the screen
+    "bad_target",  # a target that cannot be touched (a grid cell not resolved, a point off the screen)
+    "nothing_changed",  # the touch landed but the screen stayed the same
+    "touched_nothing",  # the touch landed on nothing that responds
+    "no_keyboard",  # Text() with no soft keyboard on the screen
+    "cannot_type",  # a character the keyboard has no key for, or the keyboard closed while typing
+    "cannot_scroll",  # the swipe moved nothing
+    "unreachable",  # the arm cannot reach the point (outside its workspace, IK failed)
+    "missed",  # the arm's touch did not register on the glass (too light, off target)
+    "calibration",  # no usable calibration for the rig
+    "hardware",  # the rig or device failed
+    "error",  # any other stage error
+)
+
+
 @dataclass
 class Outcome:
-    """What the actuator reports. `feedback` goes into the history the LLM reads next."""
+    """What the actuator reports. `feedback` goes into the history the LLM reads next; `changed`
+    (did the screen change, None when unknown) and `reason` (one of REASONS) say the same for code."""
+
     ok: bool
     feedback: str = ""
     point: Point | None = None
     end_point: Point | None = None
+    changed: bool | None = None
+    reason: str = ""
+
+    def __post_init__(self):
+        if self.reason not in REASONS:
+            raise ValueError(f"unknown outcome reason {self.reason!r}; known: {', '.join(r for r in REASONS if r)}")
 
     def to_dict(self) -> dict:
-        data = {"ok": self.ok, "feedback": self.feedback}
+        data: dict = {"ok": self.ok, "feedback": self.feedback}
         if self.point is not None:
             data["point"] = self.point.to_list()
         if self.end_point is not None:
             data["end_point"] = self.end_point.to_list()
+        if self.changed is not None:
+            data["changed"] = self.changed
+        if self.reason:
+            data["reason"] = self.reason
         return data
 
     @classmethod
     def from_dict(cls, data: dict) -> "Outcome":
-        return cls(ok=bool(data["ok"]), feedback=data.get("feedback", ""),
-                   point=Point.from_list(data["point"]) if data.get("point") else None,
-                   end_point=Point.from_list(data["end_point"]) if data.get("end_point") else None)
+        return cls(
+            ok=bool(data["ok"]),
+            feedback=data.get("feedback", ""),
+            point=Point.from_list(data["point"]) if data.get("point") else None,
+            end_point=Point.from_list(data["end_point"]) if data.get("end_point") else None,
+            changed=data.get("changed"),
+            reason=data.get("reason", ""),
+        )
 
 
 @dataclass
