@@ -13,9 +13,6 @@ bench:
   limit: 0
   progress: true
 
-agent:
-  keep_screens: true
-
 hydra:
   run:
     dir: bench/${bench.name}/${hydra.job.override_dirname}

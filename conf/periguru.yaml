@@ -2,6 +2,7 @@
 # Pick another implementation of a stage with `+STAGE=NAME` (its group file, e.g. +llm=gpt-4o) or
 # `STAGE.name=NAME`; `periguru plugins` lists what is installed.
 defaults:
+  - schema@agent: agent   # periguru.agent.AgentSettings: max_steps, max_failures, use_image, feedback, keep_screens
   - _self_
 
 task:
@@ -13,12 +14,6 @@ phone:
   height: 2340
   seed: 0
 seed: 0
-agent:
-  max_steps: 10
-  max_failures: 5
-  use_image: false
-  feedback: true
-  keep_screens: true
 
 # Every reply is kept on disk under a hash of (backend, model, prompt, image), so that a run can be
 # replayed for free with llm.name=replay (offline backends in `skip` are not cached). Empty dir: $PERIGURU_REPLY_CACHE, else ~/.cache/periguru/replies.

@@ -34,7 +34,7 @@ def register_search_path() -> None:
 
 
 def store_schemas() -> None:
-    """One typed schema per registered plugin in Hydra's ConfigStore, plus whatever plugins add."""
+    """One typed schema per registered plugin in Hydra's ConfigStore, under `schema/<stage>/<name>`."""
     from hydra.core.config_store import ConfigStore
 
     from .plugins import config_schema
@@ -45,7 +45,6 @@ def store_schemas() -> None:
         for registration in entries.values():
             store.store(group=f"schema/{stage}", name=registration.name,
                         node=config_schema(registration.cls), provider=registration.package)
-    get_plugin_manager().hook.register_configs(config_store=store)
 
 
 def fail(message: str) -> None:

@@ -1,78 +1,46 @@
-"""The hooks a plugin implements. Each collecting hook receives `register(name, cls)`.
+"""The hooks a plugin implements: one collecting hook per stage, plus `config_search_paths`.
+
+The collecting hooks are made from `periguru.stages.STAGE_TABLE`, one per row, named
+`register_<stage>s` (`register_cameras` … `register_actuators`). Each receives `register(name, cls)`:
 
     from periguru import hookimpl
 
     @hookimpl
     def register_detectors(register):
         register("mydetector", MyDetector)
+
+docs/architecture.md shows a working example of every hook.
 """
+from __future__ import annotations
+
+from typing import Callable
+
 import pluggy
+
+from .stages import STAGE_TABLE, StageSpec
 
 hookspec = pluggy.HookspecMarker("periguru")
 hookimpl = pluggy.HookimplMarker("periguru")
 
-
-@hookspec
-def register_cameras(register):
-    """Register camera classes: `capture() -> Frame`."""
+Register = Callable[[str, type], None]
+"""What a collecting hook receives: `register(name, cls)` adds `cls` under `name` to its stage."""
 
 
-@hookspec
-def register_rectifiers(register):
-    """Register rectifier classes: `rectify(frame) -> image`."""
+def _collecting_hookspec(stage: StageSpec) -> Callable[[Register], None]:
+    def hook(register: Register) -> None:
+        """Replaced below by the stage's own text."""
+
+    hook.__name__ = hook.__qualname__ = stage.hook
+    hook.__doc__ = stage.hook_doc
+    return hookspec(hook)
 
 
-@hookspec
-def register_detectors(register):
-    """Register widget detector classes: `detect(image) -> [Element]`."""
+COLLECTING_HOOKS: dict[str, StageSpec] = {stage.hook: stage for stage in STAGE_TABLE}
 
-
-@hookspec
-def register_ocrs(register):
-    """Register OCR classes: `read(image) -> [Element]`."""
+for _stage in STAGE_TABLE:
+    globals()[_stage.hook] = _collecting_hookspec(_stage)
 
 
 @hookspec
-def register_icon_labellers(register):
-    """Register icon labeller classes: `label(image, elements) -> [Element]`."""
-
-
-@hookspec
-def register_clusterers(register):
-    """Register list clusterer classes: `group(elements, size) -> [Element]`."""
-
-
-@hookspec
-def register_sorters(register):
-    """Register sorter classes: `arrange(elements, size) -> (tree, order)`."""
-
-
-@hookspec
-def register_formatters(register):
-    """Register formatter classes: `render(screen, history) -> PromptParts`."""
-
-
-@hookspec
-def register_retrievers(register):
-    """Register retriever classes: `nearest(task, app) -> [Example]`."""
-
-
-@hookspec
-def register_llms(register):
-    """Register LLM backend classes: `decide(prompt) -> Reply`."""
-
-
-@hookspec
-def register_actuators(register):
-    """Register actuator classes: `perform(action, screen) -> Outcome`."""
-
-
-@hookspec
-def register_configs(config_store):
-    """Store extra structured configs in Hydra's ConfigStore (the host already stores one typed
-    schema per registered plugin, under `schema/<stage>/<name>`)."""
-
-
-@hookspec
-def config_search_paths():
+def config_search_paths() -> list[str]:  # type: ignore[empty-body]
     """Return Hydra config search paths (e.g. `pkg://my_plugin.conf`) holding your YAML groups."""

@@ -17,22 +17,14 @@ import pluggy
 
 from . import hookspecs
 from .errors import PluginError
-from .stages import PROTOCOLS, STAGES
+from .stages import STAGE_OF, STAGE_TABLE, STAGES
 
 ENTRY_POINT_GROUP = "periguru"
 LOAD_PLUGINS_VARIABLE = "PERIGURU_LOAD_PLUGINS"
 CORE_PACKAGE = "periguru"
 
-HOOK_OF_STAGE = {
-    "camera": "register_cameras", "rectifier": "register_rectifiers",
-    "detector": "register_detectors", "ocr": "register_ocrs",
-    "icon_labeller": "register_icon_labellers", "clusterer": "register_clusterers",
-    "sorter": "register_sorters", "formatter": "register_formatters",
-    "retriever": "register_retrievers", "llm": "register_llms", "actuator": "register_actuators",
-}
-
 DEFAULT_PLUGINS = (
-    "periguru.cameras.screenshot",
+    "periguru.sim.plugins.screenshot",
     "periguru.rectifiers.identity",
     "periguru.perception.uied",
     "periguru.perception.yolo",
@@ -52,7 +44,7 @@ DEFAULT_PLUGINS = (
     "periguru.llms.oracle",
     "periguru.llms.replay",
     "periguru.llms.scripted",
-    "periguru.actuators.direct",
+    "periguru.sim.plugins.direct",
 )
 
 # Names first-party plugin distributions provide, so that an unknown name can say what to install.
@@ -86,11 +78,11 @@ class Registry:
 
     def __init__(self, manager: pluggy.PluginManager, packages: dict[object, str]):
         self.entries: dict[str, dict[str, Registration]] = {stage: {} for stage in STAGES}
-        for stage in STAGES:
-            hook = getattr(manager.hook, HOOK_OF_STAGE[stage])
+        for stage in STAGE_TABLE:
+            hook = getattr(manager.hook, stage.hook)
             for impl in hook.get_hookimpls():
                 package = packages.get(impl.plugin, CORE_PACKAGE)
-                impl.function(register=self._registrar(stage, package))
+                impl.function(register=self._registrar(stage.name, package))
 
     def _registrar(self, stage: str, package: str):
         def register(name: str, cls: type) -> None:
@@ -100,7 +92,7 @@ class Registry:
                 other = self.entries[stage][name].package
                 raise PluginError(f"two plugins register the {stage} {name!r}: {other} and {package}; "
                                   f"uninstall one of them or rename the plugin")
-            method = _method_of(stage)
+            method = STAGE_OF[stage].method
             if not callable(getattr(cls, method, None)):
                 raise PluginError(f"{package} registered {stage} {name!r} as {cls!r}, "
                                   f"which has no {method}() method")
@@ -143,11 +135,6 @@ class Registry:
             raise
         except (ValueError, TypeError, FileNotFoundError, ImportError) as exc:
             raise PluginError(f"{stage} {registration.name!r} ({registration.package}) could not start: {exc}") from exc
-
-
-def _method_of(stage: str) -> str:
-    protocol = PROTOCOLS[stage]
-    return next(n for n, v in vars(protocol).items() if callable(v) and not n.startswith("_"))
 
 
 def _omegaconf_type(annotation):

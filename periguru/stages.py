@@ -1,11 +1,16 @@
 """The stage protocols: one method, one job each. A plugin is any class with that method.
 
+`STAGE_TABLE` at the end is the one list of stages: the config keys, the protocols, the hooks
+(`periguru.hookspecs` makes one `register_<stage>s` hook per row) and the plugin listing all come
+from it.
+
 A plugin's constructor takes its parameters as typed keyword arguments with defaults; the host
 turns that signature into the typed config Hydra checks. A constructor that also names a
 `session` parameter receives the running `Session` (the simulated phone, the task, the run folder).
 """
 from __future__ import annotations
 
+import inspect
 from dataclasses import dataclass, field
 from typing import Protocol, runtime_checkable
 
@@ -15,10 +20,6 @@ from .actions import Action
 from .elements import Element
 from .episode import Outcome, Step, Usage
 from .screen import Frame, Screen
-
-STAGES = ("camera", "rectifier", "detector", "ocr", "icon_labeller", "clusterer", "sorter",
-          "formatter", "retriever", "llm", "actuator")
-
 
 @dataclass
 class Example:
@@ -113,8 +114,55 @@ class Actuator(Protocol):
     def perform(self, action: Action, screen: Screen) -> Outcome: ...
 
 
-PROTOCOLS = {
-    "camera": Camera, "rectifier": Rectifier, "detector": Detector, "ocr": Ocr,
-    "icon_labeller": IconLabeller, "clusterer": Clusterer, "sorter": Sorter,
-    "formatter": Formatter, "retriever": Retriever, "llm": Llm, "actuator": Actuator,
-}
+@runtime_checkable
+class Perceiver(Protocol):
+    """What the agent needs of perception: a structured screen from a picture. Not a stage of its
+    own: `periguru.perception.pipeline.Perception` chains the five perception stages into one."""
+
+    def perceive(self, image: np.ndarray) -> Screen: ...
+
+
+@dataclass(frozen=True)
+class StageSpec:
+    """One stage: its config key, its protocol, the one method a plugin of it must have, and what
+    its plugins are called in prose. Its hook is `register_<name>s`."""
+
+    name: str
+    protocol: type
+    method: str
+    what: str
+
+    @property
+    def hook(self) -> str:
+        return f"register_{self.name}s"
+
+    @property
+    def call(self) -> str:
+        """The method as a plugin writes it, from the protocol: `detect(image: np.ndarray) -> list[Element]`."""
+        signature = inspect.signature(getattr(self.protocol, self.method))
+        params = [f"{p.name}: {p.annotation}" + ("" if p.default is p.empty else f" = {p.default!r}")
+                  for p in signature.parameters.values() if p.name != "self"]
+        return f"{self.method}({', '.join(params)}) -> {signature.return_annotation}"
+
+    @property
+    def hook_doc(self) -> str:
+        return f"Register {self.what} classes, each with `{self.call}`: call `register(name, cls)`."
+
+
+STAGE_TABLE: tuple[StageSpec, ...] = (
+    StageSpec("camera", Camera, "capture", "camera"),
+    StageSpec("rectifier", Rectifier, "rectify", "rectifier"),
+    StageSpec("detector", Detector, "detect", "widget detector"),
+    StageSpec("ocr", Ocr, "read", "OCR"),
+    StageSpec("icon_labeller", IconLabeller, "label", "icon labeller"),
+    StageSpec("clusterer", Clusterer, "group", "list clusterer"),
+    StageSpec("sorter", Sorter, "arrange", "reading-order sorter"),
+    StageSpec("formatter", Formatter, "render", "prompt formatter"),
+    StageSpec("retriever", Retriever, "nearest", "example retriever"),
+    StageSpec("llm", Llm, "decide", "LLM backend"),
+    StageSpec("actuator", Actuator, "perform", "actuator"),
+)
+
+STAGES: tuple[str, ...] = tuple(stage.name for stage in STAGE_TABLE)
+PROTOCOLS: dict[str, type] = {stage.name: stage.protocol for stage in STAGE_TABLE}
+STAGE_OF: dict[str, StageSpec] = {stage.name: stage for stage in STAGE_TABLE}
