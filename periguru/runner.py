@@ -10,6 +10,7 @@ from .agent import Agent
 from .assembly import agent_settings, build_stages
 from .episode import Episode, Step
 from .errors import PeriguruError
+from .logging_policy import quiet_third_party_loggers
 from .recorder import EpisodeRecorder
 from .session import Session
 
@@ -37,6 +38,7 @@ def print_step(step: Step) -> None:
 
 
 def run_task(cfg: DictConfig, run_dir: Path, quiet: bool = False) -> Episode:
+    quiet_third_party_loggers()
     task, phone = open_task(cfg)
     instruction = cfg.get("task", {}).get("instruction") or (task.instruction if task else None)
     if not instruction:

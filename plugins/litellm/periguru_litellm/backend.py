@@ -9,6 +9,7 @@ from periguru.episode import Usage
 from periguru.errors import PeriguruError
 from periguru.llms.action_tools import ACTION_TOOLS, tool_call_text
 from periguru.llms.chat_messages import chat_messages
+from periguru.logging_policy import quiet_third_party_loggers
 from periguru.stages import Prompt, Reply
 
 from .api_keys import key_variable
@@ -29,6 +30,7 @@ def import_litellm():
                             f"install it with: pip install ./plugins/litellm") from None
     litellm.telemetry = False
     litellm.suppress_debug_info = True
+    quiet_third_party_loggers()  # litellm's import adds its own console handler: one line per record
     return litellm
 
 
