@@ -12,6 +12,14 @@ bench:
   apps: []
   limit: 0
   progress: true
+  # Plan SR and Execution SR from one run (periguru/bench/routes.py): `auto` runs each task through the
+  # rig (Execution SR) and again through plan_stages (Plan SR) when the config has a rig (+rig=mujoco),
+  # and only in software otherwise; or a list: [execution, plan], [execution], [plan].
+  routes: auto
+  plan_stages:
+    camera: {name: screenshot}
+    rectifier: {name: identity}
+    actuator: {name: direct, snap_to_interactive: true}
 
 hydra:
   run:

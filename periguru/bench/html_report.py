@@ -64,18 +64,28 @@ def _rate(value) -> str:
 def write_index(folder: Path, results, summary: dict) -> Path:
     folder = Path(folder)
     config = summary.get("config", {})
+    routes = summary.get("routes", ["plan"])
     rows = []
-    for r in sorted(results, key=lambda r: (r.suite, r.task_id)):
+    for r in sorted(results, key=lambda r: (r.suite, r.task_id, routes.index(r.route) if r.route in routes else 9)):
         link = Path(r.episode_dir).relative_to(folder) / "report.html" if r.episode_dir else ""
         rows.append(f"<tr><td><a href='{escape(str(link))}'>{escape(r.task_id)}</a></td><td>{escape(r.suite)}</td>"
-                    f"<td>{_verdict(r.success)}</td><td>{r.steps} / {r.optimal_steps}</td>"
+                    f"<td>{escape(r.route)}</td><td>{_verdict(r.success)}</td><td>{r.steps} / {r.optimal_steps}</td>"
                     f"<td>{escape(r.result)}</td><td>{escape(r.reason[:120])}</td><td>{r.wall_s:.1f}</td></tr>")
+    rates = []
+    for key, name, route in (("plan", "Plan SR", "plan"), ("exec", "Execution SR", "execution")):
+        if route not in routes:
+            continue
+        rates.append(f"{name} " + " · ".join(f"{split} {_rate(summary.get(f'{key}_sr_{split}', summary.get(f'sr_{split}')))}"
+                                              for split in ("multi", "single", "generated")))
+    if "execution" not in routes:
+        rates.append("Execution SR not run (no rig: add +rig=mujoco)")
+    rates = " · ".join(rates)
+    lost = summary.get("lost_in_execution")
     head = (f"<h1>Benchmark: {escape(' · '.join(f'{k}={v}' for k, v in config.items()))}</h1>"
-            f"<div class='sub'>Plan SR multi {_rate(summary.get('sr_multi'))} · single "
-            f"{_rate(summary.get('sr_single'))} · generated {_rate(summary.get('sr_generated'))} · "
-            f"average steps (successful multi) {_rate(summary.get('avg_steps_multi'))} · "
-            f"{summary.get('tasks', 0)} tasks</div>")
-    table = ("<table><tr><th>task</th><th>suite</th><th>result</th><th>steps / optimal</th><th>end</th>"
+            f"<div class='sub'>{escape(rates)} · average steps (successful multi) "
+            f"{_rate(summary.get('avg_steps_multi'))} · {summary.get('tasks', 0)} tasks"
+            + (f" · planned right but failed on the rig: {escape(', '.join(lost))}" if lost else "") + "</div>")
+    table = ("<table><tr><th>task</th><th>suite</th><th>route</th><th>result</th><th>steps / optimal</th><th>end</th>"
              "<th>reason</th><th>s</th></tr>" + "".join(rows) + "</table>")
     path = folder / "index.html"
     path.write_text(_page("PeriGuru benchmark", head + table))

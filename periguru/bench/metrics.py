@@ -34,3 +34,25 @@ def aggregate(results: list[TaskResult]) -> dict:
     summary["wall_s"] = sum(r.wall_s for r in results)
     summary["errors"] = sum(r.result == "error" for r in results)
     return summary
+
+
+ROUTE_PREFIX = {"plan": "plan", "execution": "exec"}
+
+
+def route_summary(results: list[TaskResult], routes: list[str]) -> dict:
+    """The first route's measures as `aggregate` gives them, then Plan SR and Execution SR side by
+    side (`plan_sr_multi`, `exec_sr_multi`, ...; None for a route that was not run), and the tasks
+    planned right whose execution failed."""
+    by_route = {route: [r for r in results if r.route == route] for route in routes}
+    summary = aggregate(by_route[routes[0]])
+    summary["routes"] = list(routes)
+    for route, prefix in ROUTE_PREFIX.items():
+        measured = aggregate(by_route[route]) if route in by_route else {}
+        for split in SPLITS:
+            summary[f"{prefix}_sr_{split}"] = measured.get(f"sr_{split}")
+        summary[f"{prefix}_avg_steps_multi"] = measured.get("avg_steps_multi")
+    if "plan" in by_route and "execution" in by_route:
+        planned = {r.task_id for r in by_route["plan"] if r.success}
+        summary["lost_in_execution"] = sorted(r.task_id for r in by_route["execution"]
+                                              if not r.success and r.task_id in planned)
+    return summary

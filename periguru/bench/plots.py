@@ -29,17 +29,20 @@ def plot_success(rows: list[dict], path: Path) -> Path | None:
 
     splits = [("plan_sr_multi", "multi-step"), ("plan_sr_single", "single-step"),
               ("plan_sr_generated", "generated")]
+    if any(row.get("exec_sr_multi") is not None or row.get("exec_sr_single") is not None for row in rows):
+        splits += [("exec_sr_multi", "multi-step, rig"), ("exec_sr_single", "single-step, rig")]
     x = np.arange(len(rows))
-    width = 0.26
+    width = 0.8 / len(splits)
     figure, axis = plt.subplots(figsize=(max(6, 1.9 * len(rows) + 2), 4.6))
     for i, (key, name) in enumerate(splits):
         values = [row[key] if row[key] is not None else 0 for row in rows]
-        bars = axis.bar(x + (i - 1) * width, values, width, label=name)
+        bars = axis.bar(x + (i - (len(splits) - 1) / 2) * width, values, width, label=name,
+                        hatch="//" if key.startswith("exec") else None)
         axis.bar_label(bars, labels=[f"{v:.2f}" if row[key] is not None else "" for v, row in zip(values, rows)],
                        fontsize=7, padding=2)
     axis.set_xticks(x, _labels(rows), fontsize=7)
     axis.set_ylim(0, 1.08)
-    axis.set_ylabel("Plan success rate")
+    axis.set_ylabel("success rate (Plan SR; hatched: Execution SR)")
     axis.set_title("Success rate per configuration")
     axis.legend(fontsize=8, loc="upper left")
     figure.tight_layout()

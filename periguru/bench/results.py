@@ -1,4 +1,4 @@
-"""One line per finished task, appended and flushed as soon as the task ends."""
+"""One line per finished task and route, appended and flushed as soon as the task ends."""
 from __future__ import annotations
 
 import json
@@ -26,6 +26,7 @@ class TaskResult:
     completion_tokens: int = 0
     cost: float = 0.0
     episode_dir: str = ""
+    route: str = "plan"  # "execution" through a rig, "plan" in software (periguru.bench.routes)
 
     @classmethod
     def from_dict(cls, data: dict) -> "TaskResult":

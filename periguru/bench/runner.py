@@ -1,4 +1,5 @@
-"""Runs every task of the chosen suites under one configuration; resumes where it stopped."""
+"""Runs every task of the chosen suites under one configuration, once per route (Execution SR through
+a rig, Plan SR in software: periguru.bench.routes); resumes where it stopped."""
 from __future__ import annotations
 
 import statistics
@@ -13,8 +14,9 @@ from omegaconf import DictConfig, OmegaConf
 from ..episode import Episode
 from ..errors import PeriguruError
 from ..runner import run_task
-from .metrics import aggregate
+from .metrics import route_summary
 from .results import TaskResult, append_result, load_results
+from .routes import episodes_folder, route_config, routes_of, uses_rig
 
 
 def select_tasks(cfg: DictConfig) -> list:
@@ -42,8 +44,8 @@ def stage_means(episode: Episode) -> dict[str, float]:
     return {stage: statistics.mean(v) for stage, v in values.items()}
 
 
-def result_of(suite: str, task, episode: Episode, wall_s: float, folder: Path) -> TaskResult:
-    return TaskResult(
+def result_of(suite: str, task, episode: Episode, wall_s: float, folder: Path, route: str = "plan") -> TaskResult:
+    return TaskResult(route=route,
         task_id=task.id, suite=suite, kind=task.kind, app=task.app, success=bool(episode.success),
         steps=len(episode.steps), optimal_steps=int(task.optimal_steps), result=episode.result,
         reason=episode.reason, wall_s=wall_s, stage_ms=stage_means(episode),
@@ -59,17 +61,20 @@ def run_benchmark(cfg: DictConfig, out_dir: Path, progress: bool = True) -> dict
 
     out_dir.mkdir(parents=True, exist_ok=True)
     tasks = select_tasks(cfg)
-    finished = {r.task_id for r in load_results(out_dir)}
-    pending = [(suite, task) for suite, task in tasks if task.id not in finished]
+    routes = routes_of(cfg)
+    configs = {route: route_config(cfg, route) for route in routes}
+    runs = [(suite, task, route) for suite, task in tasks for route in routes]
+    finished = {(r.task_id, r.route) for r in load_results(out_dir)}
+    pending = [(suite, task, route) for suite, task, route in runs if (task.id, route) not in finished]
     if finished:
         print(f"bench: {len(finished)} tasks already done in {out_dir}, {len(pending)} to go", flush=True)
     started = time.perf_counter()
-    bar = tqdm(total=len(tasks), initial=len(tasks) - len(pending), desc=str(cfg.bench.name),
+    bar = tqdm(total=len(runs), initial=len(runs) - len(pending), desc=str(cfg.bench.name),
                unit="task", disable=not progress, file=sys.stderr, dynamic_ncols=True)
-    successes = 0
-    for suite, task in pending:
-        folder = out_dir / "episodes" / task.id
-        task_cfg = OmegaConf.merge(cfg, {"task": {"id": task.id, "instruction": None}})
+    successes = {route: 0 for route in routes}
+    for suite, task, route in pending:
+        folder = out_dir / episodes_folder(routes, route) / task.id
+        task_cfg = OmegaConf.merge(configs[route], {"task": {"id": task.id, "instruction": None}})
         begun = time.perf_counter()
         try:
             episode = run_task(task_cfg, folder, quiet=True)
@@ -81,16 +86,16 @@ def run_benchmark(cfg: DictConfig, out_dir: Path, progress: bool = True) -> dict
                               reason=f"{type(error).__name__}: {error}", success=False)
             (folder / "error.txt").parent.mkdir(parents=True, exist_ok=True)
             (folder / "error.txt").write_text(traceback.format_exc())
-        result = result_of(suite, task, episode, time.perf_counter() - begun, folder)
+        result = result_of(suite, task, episode, time.perf_counter() - begun, folder, route)
         append_result(out_dir, result)
         write_episode_report(folder)
-        successes += result.success
+        successes[route] += result.success
         bar.update(1)
-        bar.set_postfix(success=f"{successes}/{bar.n - (len(tasks) - len(pending))}")
+        bar.set_postfix({f"{route} ok": n for route, n in successes.items()})
     bar.close()
     results = load_results(out_dir)
-    summary = aggregate(results)
-    summary["config"] = describe_config(cfg)
+    summary = route_summary(results, routes)
+    summary["config"] = describe_config(cfg, routes)
     summary["wall_s_this_run"] = time.perf_counter() - started
     import json
 
@@ -99,7 +104,7 @@ def run_benchmark(cfg: DictConfig, out_dir: Path, progress: bool = True) -> dict
     return summary
 
 
-def describe_config(cfg: DictConfig) -> dict:
+def describe_config(cfg: DictConfig, routes: list[str] | None = None) -> dict:
     llm = cfg.llm
     return {
         "formatter": str(cfg.formatter.name), "llm": str(llm.name),
@@ -107,5 +112,7 @@ def describe_config(cfg: DictConfig) -> dict:
         "detector": str(cfg.detector.name), "clusterer": str(cfg.clusterer.name),
         "sorter": str(cfg.sorter.name), "retriever": str(cfg.retriever.name),
         "icon_labeller": str(cfg.icon_labeller.name), "feedback": bool(cfg.agent.feedback),
-        "mode": "execution" if str(cfg.actuator.name) == "mujoco" else "plan",
+        "mode": "execution" if "execution" in (routes or routes_of(cfg)) else "plan",
+        "rig": bool(uses_rig(cfg)), "camera": str(cfg.camera.name), "rectifier": str(cfg.rectifier.name),
+        "actuator": str(cfg.actuator.name),
     }

@@ -9,8 +9,8 @@ from .paper import PAPER_TABLE1, paper_row
 
 COLUMNS = ["framework", "prompt", "llm", "image", "detector", "lists", "order", "example", "feedback",
            "plan_sr_multi", "plan_sr_single", "plan_sr_generated", "exec_sr_multi", "exec_sr_single",
-           "avg_steps", "tasks", "paper_plan_sr_multi", "paper_plan_sr_single", "paper_plan_sr_rico",
-           "paper_avg_steps", "folder"]
+           "exec_sr_generated", "avg_steps", "tasks", "paper_plan_sr_multi", "paper_plan_sr_single",
+           "paper_plan_sr_rico", "paper_exec_sr_multi", "paper_exec_sr_single", "paper_avg_steps", "folder"]
 
 
 def load_summaries(sweep_dir: Path) -> list[tuple[Path, dict]]:
@@ -31,9 +31,21 @@ def _fmt(value, digits=3):
     return str(value)
 
 
+def _rates(summary: dict) -> dict:
+    """Plan and Execution SR per split; a summary written before routes existed holds one route's
+    `sr_*`, whose kind its `mode` says."""
+    splits = ("multi", "single", "generated")
+    if any(f"plan_sr_{split}" in summary for split in splits):
+        return {f"{kind}_sr_{split}": summary.get(f"{kind}_sr_{split}") for kind in ("plan", "exec")
+                for split in splits}
+    kind = "plan" if summary.get("config", {}).get("mode", "plan") == "plan" else "exec"
+    rates = {f"{k}_sr_{split}": None for k in ("plan", "exec") for split in splits}
+    rates.update({f"{kind}_sr_{split}": summary.get(f"sr_{split}") for split in splits})
+    return rates
+
+
 def row_of(folder: Path, summary: dict, root: Path) -> dict:
     config = summary.get("config", {})
-    plan = config.get("mode", "plan") == "plan"
     paper = paper_row(config.get("formatter", ""), config.get("model", ""), bool(config.get("image")))
     return {
         "framework": "AppAgent-style" if config.get("formatter") == "grid" else "PeriGuru",
@@ -41,14 +53,11 @@ def row_of(folder: Path, summary: dict, root: Path) -> dict:
         "image": "yes" if config.get("image") else "no", "detector": config.get("detector", ""),
         "lists": config.get("clusterer", ""), "order": config.get("sorter", ""),
         "example": config.get("retriever", ""), "feedback": "yes" if config.get("feedback", True) else "no",
-        "plan_sr_multi": summary.get("sr_multi") if plan else None,
-        "plan_sr_single": summary.get("sr_single") if plan else None,
-        "plan_sr_generated": summary.get("sr_generated") if plan else None,
-        "exec_sr_multi": None if plan else summary.get("sr_multi"),
-        "exec_sr_single": None if plan else summary.get("sr_single"),
+        **_rates(summary),
         "avg_steps": summary.get("avg_steps_multi"), "tasks": summary.get("tasks", 0),
         "paper_plan_sr_multi": paper[4] if paper else None, "paper_plan_sr_single": paper[5] if paper else None,
-        "paper_plan_sr_rico": paper[6] if paper else None, "paper_avg_steps": paper[9] if paper else None,
+        "paper_plan_sr_rico": paper[6] if paper else None, "paper_exec_sr_multi": paper[7] if paper else None,
+        "paper_exec_sr_single": paper[8] if paper else None, "paper_avg_steps": paper[9] if paper else None,
         "folder": str(folder.relative_to(root)) if folder != root else ".",
     }
 
@@ -78,8 +87,11 @@ def write_table(sweep_dir: Path) -> tuple[Path, Path, list[dict]]:
         lines.append("| " + " | ".join([row[0], row[1], row[2], "yes" if row[3] else "no"]
                                        + [_fmt(v, 2 if i == 5 else 3) for i, v in enumerate(row[4:])]) + " |")
     lines.append("")
-    lines.append("Plan SR: planned actions executed in software on the simulated phone (camera `screenshot`, "
-                 "actuator `direct`). Execution SR needs the simulated arm (camera and actuator `mujoco`). "
-                 "Paper columns: PeriGuru paper, Table I (their apps and tasks, not ours).")
+    lines.append("Plan SR: the planned actions executed in software on the nearest interactive element of the "
+                 "simulated phone (camera `screenshot`, actuator `direct`). Execution SR: the same tasks through "
+                 "the rig (`+rig=mujoco`: the camera sees the phone, the arm's stylus touches it); a run with a "
+                 "rig measures both, a run without says \"not run\". Average steps: successful multi-step "
+                 "tasks, through the rig when there is one. Paper columns: PeriGuru paper, Table I (their apps "
+                 "and tasks, a real arm, not ours).")
     md_path.write_text("\n".join(lines) + "\n")
     return md_path, csv_path, rows
