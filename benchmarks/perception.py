@@ -42,8 +42,8 @@ def _tap(phone, node) -> None:
 def samples(apps, themes, per_screen, size, seed, keyboards):
     """(name, phone) for every screen an app starts on, the screen its first list item opens,
     and, with `keyboards`, each of those with its first text field focused."""
-    from periguru.sim.apps import app_ids, get_app
-    from periguru.sim.phone import Phone
+    from periguru.sim.runtime.phone import Phone
+    from periguru.sim.spec.apps import app_ids, get_app
 
     k, seen = 0, set()
     for app in apps or app_ids():

@@ -58,8 +58,8 @@ def screenshots(args) -> list[tuple[str, np.ndarray]]:
 
         files = sorted(Path(args.images).glob("*.png"))
         return [(f.stem, np.asarray(Image.open(f).convert("RGB"))) for f in files]
-    from periguru.sim.apps import app_ids
-    from periguru.sim.phone import Phone
+    from periguru.sim.runtime.phone import Phone
+    from periguru.sim.spec.apps import app_ids
 
     shots = []
     for app in app_ids()[: args.apps]:

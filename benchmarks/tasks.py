@@ -21,7 +21,7 @@ SIZE = (1080, 2340)
 
 def replay_ok(task) -> tuple[bool, str]:
     from periguru.errors import PeriguruError
-    from periguru.sim.replay import replay
+    from periguru.sim.tasks.replay import replay
 
     phone = task.new_phone(size=SIZE)
     if task.is_solved(phone):
@@ -33,9 +33,9 @@ def replay_ok(task) -> tuple[bool, str]:
 
 
 def render_times(repeats: int) -> list[float]:
-    from periguru.sim.apps import app_ids, get_app
-    from periguru.sim.phone import Phone
-    from periguru.sim.themes import theme_names
+    from periguru.sim.spec.apps import app_ids, get_app
+    from periguru.sim.runtime.phone import Phone
+    from periguru.sim.render.themes import theme_names
 
     from periguru.errors import PeriguruError
 
@@ -61,7 +61,7 @@ def render_times(repeats: int) -> list[float]:
 
 
 def measure(repeats: int) -> dict:
-    from periguru.sim.apps import app_ids, get_app
+    from periguru.sim.spec.apps import app_ids, get_app
     from periguru.sim.tasks import load_suite
 
     apps = [get_app(a) for a in app_ids()]

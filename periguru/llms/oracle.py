@@ -72,7 +72,7 @@ class OracleLlm:
         return Reply(text=f"{NOTICE}\nThought: {why}\nFunction: {format_action(action)}", backend="oracle")
 
     def _next(self, prompt: Prompt, done: int) -> tuple[Action, str]:
-        from ..sim.replay import resolve
+        from ..sim.tasks.replay import resolve
 
         if done >= len(self.task.solution):
             return Finish(), f"all {len(self.task.solution)} reference steps are done"

@@ -21,7 +21,7 @@ def _label(node) -> str:
 
 
 def _steps(task) -> tuple[str, ...]:
-    from ..sim.replay import perform, reference_steps
+    from ..sim.tasks.replay import perform, reference_steps
 
     phone = task.new_phone()
     steps = []

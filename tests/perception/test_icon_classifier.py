@@ -10,8 +10,8 @@ from periguru.elements import Element
 from periguru.errors import PluginError
 from periguru.geometry import Box
 from periguru.perception.icons import WEIGHTS, IconClassifier, spoken_name
-from periguru.sim.node import walk_all
-from periguru.sim.phone import Phone
+from periguru.sim.runtime.node import walk_all
+from periguru.sim.runtime.phone import Phone
 
 shipped = pytest.mark.skipif(not WEIGHTS.is_file(), reason="no trained model shipped")
 HELD_OUT_SCREENS = [("headlines", "home", "sunset"), ("bazaar", "home", "slate"), ("chirp", "home", "rose"),

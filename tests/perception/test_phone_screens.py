@@ -8,7 +8,7 @@ import pytest
 
 from periguru.perception.scoring import score_screen, summary, truths_from_nodes
 
-phone_module = pytest.importorskip("periguru.sim.phone")
+phone_module = pytest.importorskip("periguru.sim.runtime.phone")
 ROOT = Path(__file__).resolve().parents[2]
 # tuning themes only: the benchmark's held-out themes stay unseen
 SCREENS = [("messages", "home", "ocean"), ("headlines", "home", "dark"), ("bazaar", "home", "light"),

@@ -4,7 +4,7 @@ import pytest
 
 from periguru.perception.scoring import match
 
-phone_module = pytest.importorskip("periguru.sim.phone")
+phone_module = pytest.importorskip("periguru.sim.runtime.phone")
 SIZE = (1080, 2340)
 
 

@@ -9,7 +9,7 @@ from periguru.perception.scoring import match
 from periguru.perception.yolo.classes import CLASSES
 from periguru.perception.yolo import WEIGHTS, Yolov5Detector
 from periguru.perception.yolo.train.data import labels_of
-from periguru.sim.phone import Phone
+from periguru.sim.runtime.phone import Phone
 
 pytestmark = pytest.mark.skipif(not WEIGHTS.is_file(), reason="no trained model shipped")
 HELD_OUT_SCREENS = [("headlines", "home", "sunset"), ("bazaar", "home", "slate"), ("chirp", "home", "rose")]

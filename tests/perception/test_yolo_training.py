@@ -13,7 +13,7 @@ from periguru.perception.yolo.train import __main__ as trainer  # noqa: E402
 from periguru.perception.yolo.train.anchors import best_possible_recall, fit_anchors  # noqa: E402
 from periguru.perception.yolo.train.data import samples  # noqa: E402
 from periguru.perception.yolo.train.loss import YoloLoss  # noqa: E402
-from periguru.sim.phone import Phone  # noqa: E402
+from periguru.sim.runtime.phone import Phone  # noqa: E402
 
 SIZE = (160, 352)
 

@@ -3,12 +3,12 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from periguru.keyboard_layout import find_key, plan_typing
-from periguru.sim.node import walk_all
-from periguru.sim.phone import Phone
-from periguru.sim.selectors import select
-from periguru.sim.spec_loader import load_app_text
+from periguru.sim.runtime.keyboard import find_key, plan_typing
+from periguru.sim.runtime.node import walk_all
+from periguru.sim.runtime.phone import Phone
+from periguru.sim.spec.loader import load_app_text
 from periguru.sim.tasks import load_task_text
+from periguru.sim.tasks.selectors import select
 
 DOC = Path(__file__).resolve().parents[2] / "docs" / "app-spec.md"
 

@@ -5,7 +5,7 @@ import pytest
 from periguru.errors import PluginError
 from periguru.plugins import get_registry
 from periguru.session import Session
-from periguru.sim.phone import Phone
+from periguru.sim.runtime.phone import Phone
 
 
 def test_the_camera_returns_the_phones_screenshot():

@@ -1,5 +1,6 @@
 """The `direct` actuator: actions become touches on the phone, with clear feedback when they can't."""
 import pytest
+from sim_helpers import find
 
 from periguru.actions import Back, Cell, LongPress, Scroll, Tap, Text
 from periguru.elements import Element
@@ -8,10 +9,8 @@ from periguru.geometry import Box, Point
 from periguru.plugins import get_registry
 from periguru.screen import Screen
 from periguru.session import Session
-from periguru.sim.ground_truth import element_of, ground_truth_screen
-from periguru.sim.phone import Phone
-
-from sim_helpers import find
+from periguru.sim.runtime.ground_truth import element_of, ground_truth_screen
+from periguru.sim.runtime.phone import Phone
 
 
 def actuator_for(phone, **params):

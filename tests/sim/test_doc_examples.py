@@ -1,5 +1,5 @@
 """The examples in docs/app-spec.md load, and their tasks replay as pixel touches."""
-from periguru.sim.replay import replay
+from periguru.sim.tasks.replay import replay
 
 
 def test_the_example_app_loads(notes_app):
@@ -18,8 +18,9 @@ def test_every_example_task_is_false_at_start_and_solved_by_its_reference(notes_
 
 
 def test_the_task_format_block_loads_and_replays(notes_app):
-    from periguru.sim.tasks import load_task_text
     from sim_helpers import doc_block
+
+    from periguru.sim.tasks import load_task_text
     task, = load_task_text(doc_block("Task file"), "notes_tasks.yaml", app=notes_app)
     task.spec = notes_app
     phone = task.new_phone()

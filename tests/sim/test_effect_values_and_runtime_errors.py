@@ -1,14 +1,13 @@
 """Effect values (expression, record literal or template) and what a spec mistake that only shows on a
 running phone says."""
 import pytest
+from sim_helpers import find, tap_node
 
 from periguru.sim.errors import SpecError
-from periguru.sim.expressions import Expr, Template
-from periguru.sim.phone import Phone
-from periguru.sim.spec import Const
-from periguru.sim.spec_loader import compile_value, load_app_text
-
-from sim_helpers import find, tap_node
+from periguru.sim.runtime.phone import Phone
+from periguru.sim.spec.expressions import Expr, Template
+from periguru.sim.spec.loader import compile_value, load_app_text
+from periguru.sim.spec.model import Const
 
 KNOWN = frozenset({"item", "posts", "qty", "n", "draft"})
 
@@ -109,7 +108,7 @@ def test_an_unknown_icon_from_a_template_names_the_screen():
 
 
 def test_every_screen_of_every_app_renders_from_its_initial_state():
-    from periguru.sim.apps import app_ids, get_app
+    from periguru.sim.spec.apps import app_ids, get_app
     for app in app_ids():
         for screen in get_app(app).screens:
             assert Phone(app, start=screen, size=(720, 1600)).hierarchy(), f"{app}/{screen}"

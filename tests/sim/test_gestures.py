@@ -1,8 +1,8 @@
 """Touch semantics: tap, long press, drag by the distance swiped, fling, edge back, carousels."""
-from periguru.sim.gestures import TouchEvent, classify, swipe_events
-from periguru.sim.phone import Phone
-
 from sim_helpers import find, tap_node
+
+from periguru.sim.runtime.gestures import TouchEvent, classify, swipe_events
+from periguru.sim.runtime.phone import Phone
 
 
 def test_classify_tells_taps_from_long_presses_and_drags():

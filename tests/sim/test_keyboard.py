@@ -1,10 +1,10 @@
 """The soft keyboard: it opens on focus and types what its keys are tapped for."""
 import pytest
+from sim_helpers import find, tap_node
+from sim_helpers import type_text as type_keys
 
-from periguru.keyboard_layout import find_key, keyboard_keys, plan_typing
-from periguru.sim.phone import Phone
-
-from sim_helpers import find, tap_node, type_text as type_keys
+from periguru.sim.runtime.keyboard import find_key, keyboard_keys, plan_typing
+from periguru.sim.runtime.phone import Phone
 
 
 def test_plan_typing_uses_shift_for_capitals_and_the_symbols_page():

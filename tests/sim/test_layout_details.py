@@ -2,12 +2,11 @@
 font lacks, icons in grids, subtitles in large toolbars."""
 import numpy as np
 import pytest
-
-from periguru.sim import fonts
-from periguru.sim.phone import Phone
-from periguru.sim.spec_loader import load_app_text
-
 from sim_helpers import all_nodes, find
+
+from periguru.sim.render import fonts
+from periguru.sim.runtime.phone import Phone
+from periguru.sim.spec.loader import load_app_text
 
 PLAIN = """\
 id: plain
@@ -101,7 +100,7 @@ def test_characters_missing_from_the_font_are_drawn_from_dejavu(theme):
         # With the font's empty box for both, the two would be drawn the same; a filled star has
         # more ink than an outlined one.
         assert a.shape == b.shape and a.sum() - b.sum() > 150 * stars, theme
-    from periguru.sim.canvas import TextOp
+    from periguru.sim.render.canvas import TextOp
     size = next(op.size for op in phone.layout().ops if isinstance(op, TextOp) and op.lines == ("★★★",))
     width = fonts.font("dejavu", "regular", size).getlength("★★★")
     assert abs(find(phone, id="full").bounds.width - width) <= 2

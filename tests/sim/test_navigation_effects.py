@@ -1,15 +1,14 @@
 """Leaving screens from effects, closing pop-ups with their keyboard, tasks that start deeper in an
 app (a back stack, values set from expressions) and in their own theme."""
 import pytest
+from sim_helpers import find, tap_node, type_text
 
 from periguru.errors import PeriguruError
 from periguru.sim.errors import SpecError
-from periguru.sim.phone import Phone
-from periguru.sim.replay import replay
-from periguru.sim.spec_loader import load_app_text
+from periguru.sim.runtime.phone import Phone
+from periguru.sim.spec.loader import load_app_text
 from periguru.sim.tasks import Task, load_suite, load_task_text
-
-from sim_helpers import find, tap_node, type_text
+from periguru.sim.tasks.replay import replay
 
 DEEP = """\
 id: deep

@@ -1,7 +1,7 @@
 """What the phone does with touches: navigation, back order, pop-ups, drawers, toasts, state."""
-from periguru.sim.phone import Phone
-
 from sim_helpers import find, tap_node
+
+from periguru.sim.runtime.phone import Phone
 
 
 def test_back_closes_the_modal_then_the_drawer_order_then_the_screen():

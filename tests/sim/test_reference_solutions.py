@@ -2,9 +2,9 @@
 pixel touches through the `direct` actuator — at the default look and under other themes and sizes."""
 import pytest
 
-from periguru.sim.replay import replay
-from periguru.sim.suites import load_suite
 from periguru.sim.tasks import file_tasks
+from periguru.sim.tasks.replay import replay
+from periguru.sim.tasks.suites import load_suite
 
 FILE_TASKS = file_tasks()
 LOOKS = [("dark-large", (1080, 2340)), ("grape-dark-compact", (720, 1600)), ("sand", (720, 1600)),
@@ -34,8 +34,8 @@ def test_reference_solutions_hold_under_other_looks(index):
 
 
 def test_reference_steps_name_ground_truth_nodes():
-    from periguru.sim.replay import perform
     from periguru.sim.tasks import get_task
+    from periguru.sim.tasks.replay import perform
     task = get_task("news.search_mars")
     phone = task.new_phone()
     kinds = []

@@ -1,12 +1,11 @@
 """Rendering: real phone-sized pixels, deterministic for a seed and a theme, different across looks."""
 import numpy as np
 import pytest
+from sim_helpers import all_nodes, find
 
 from periguru.errors import PeriguruError
-from periguru.sim.phone import Phone
-from periguru.sim.themes import parse_theme, theme_names
-
-from sim_helpers import all_nodes, find
+from periguru.sim.render.themes import parse_theme, theme_names
+from periguru.sim.runtime.phone import Phone
 
 
 def test_a_screenshot_is_an_rgb_phone_screen():

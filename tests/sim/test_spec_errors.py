@@ -1,12 +1,11 @@
 """A malformed app or task file fails with the file, the line and what is wrong."""
 import pytest
+from sim_helpers import doc_block
 
 from periguru.errors import PeriguruError
 from periguru.sim.errors import SpecError
-from periguru.sim.spec_loader import load_app_file, load_app_text
+from periguru.sim.spec.loader import load_app_file, load_app_text
 from periguru.sim.tasks import load_task_text
-
-from sim_helpers import doc_block
 
 APP = """\
 id: tiny

@@ -4,9 +4,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from periguru.sim.apps import app_ids, get_app
-from periguru.sim.phone import Phone
-from periguru.sim.themes import theme_names
+from periguru.sim.render.themes import theme_names
+from periguru.sim.runtime.phone import Phone
+from periguru.sim.spec.apps import app_ids, get_app
 
 APPS = app_ids()
 DOMAINS = ("news", "social", "shopping", "learning")

@@ -11,8 +11,8 @@ import pytest
 
 from periguru.sim.generated import make_tasks
 from periguru.sim.generated.maker import KINDS
-from periguru.sim.replay import replay
 from periguru.sim.tasks import get_task, load_suite
+from periguru.sim.tasks.replay import replay
 
 GENERATED = load_suite("generated")
 

@@ -6,9 +6,9 @@ import statistics
 
 import pytest
 
-from periguru.sim.apps import app_ids
-from periguru.sim.replay import replay
+from periguru.sim.spec.apps import app_ids
 from periguru.sim.tasks import load_suite
+from periguru.sim.tasks.replay import replay
 
 SINGLE = load_suite("single")
 MULTI = load_suite("multi")

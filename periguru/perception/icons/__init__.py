@@ -11,7 +11,7 @@ import numpy as np
 from ... import hookimpl
 from ...elements import Element
 from ...errors import PluginError
-from ...sim.icons import spoken_name  # the glyph's name as the phone's screen reader says it
+from ...sim.render.icons import spoken_name  # the glyph's name as the phone's screen reader says it
 from ..onnx_offline import model_session
 from .preprocess import icon_input
 

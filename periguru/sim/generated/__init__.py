@@ -9,8 +9,8 @@ paper's 64 RICO tasks), each with its own layout, content and theme, all from a 
 """
 from __future__ import annotations
 
-from ..suites import register_suite
-from ..tasks import Task
+from ..tasks.loader import Task
+from ..tasks.suites import register_suite
 from .maker import make_task, make_tasks
 
 SUITE_SIZE = 64

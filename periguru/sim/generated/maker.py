@@ -11,9 +11,9 @@ import random
 from typing import Optional
 
 from ...errors import PeriguruError
-from ..spec_loader import build_app
-from ..tasks import Task, build_task
-from ..themes import theme_names
+from ..render.themes import theme_names
+from ..spec.loader import build_app
+from ..tasks.loader import Task, build_task
 from .builder import Candidate
 from .screens import generate_screen
 
@@ -24,13 +24,13 @@ MAX_REVEAL_SCROLLS = 6
 
 
 def _resolved_scroll(number: int):
-    from ..replay import ResolvedStep
+    from ..tasks.replay import ResolvedStep
     return ResolvedStep(number, "scroll", None, direction="down")
 
 
 def _reveal_scrolls(task: Task, selector: dict) -> Optional[int]:
     """How many swipes down bring the selector's node fully into view, or None."""
-    from ..replay import perform, reached
+    from ..tasks.replay import perform, reached
     phone = task.new_phone()
     for scrolls in range(MAX_REVEAL_SCROLLS + 1):
         if reached(phone, selector):
@@ -40,7 +40,7 @@ def _reveal_scrolls(task: Task, selector: dict) -> Optional[int]:
 
 
 def _solves(task: Task) -> bool:
-    from ..replay import replay
+    from ..tasks.replay import replay
     phone = task.new_phone()
     if task.is_solved(phone):
         return False

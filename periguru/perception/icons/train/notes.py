@@ -25,7 +25,7 @@ Retrain (torch, CPU, one thread; {report['train_minutes']} minutes here):
 
 ## Data
 
-- {glyphs} glyph classes, every Material Icons name the ten apps (`periguru/sim/apps/*.yaml`) and the
+- {glyphs} glyph classes, every Material Icons name the ten apps (`periguru/sim/data/apps/*.yaml`) and the
   generated screens use, plus the toolbar's back and drawer glyphs and a search field's magnifier,
   and one class `""` for boxes a detector calls icons that show none of them (labels.json, last).
   Names whose glyphs are drawn exactly alike are learnt as one: {alike}.

@@ -39,7 +39,7 @@ class Crops:
 
 def visible_glyphs(phone) -> list[tuple[Box, str]]:
     """(box, name) of every glyph drawn whole and not hidden by what was drawn after it."""
-    from ....sim.canvas import IconOp, ImageOp, Rect
+    from ....sim.render.canvas import IconOp, ImageOp, Rect
 
     ops = phone.layout().ops
     found = []
@@ -66,7 +66,7 @@ def _drawn(op) -> Box:
 
 def icon_nodes(phone, glyphs) -> list:
     """Icon nodes big enough to learn from whose glyph is on screen inside them."""
-    from ....sim.node import walk_all
+    from ....sim.runtime.node import walk_all
 
     nodes = []
     for node in walk_all(phone.hierarchy()):
@@ -116,8 +116,8 @@ def node_crops(image, nodes, index: dict[str, int], rng: random.Random, side: in
 
 
 def _app_phone(rng: random.Random, theme: str, size):
-    from ....sim.apps import app_ids, get_app
-    from ....sim.phone import Phone
+    from ....sim.runtime.phone import Phone
+    from ....sim.spec.apps import app_ids, get_app
 
     app = rng.choice(app_ids())
     phone = Phone(app, theme=theme, size=size, seed=rng.randrange(1000), start=rng.choice(list(get_app(app).screens)))

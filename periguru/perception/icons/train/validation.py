@@ -8,14 +8,14 @@ import itertools
 import random
 
 from ...scoring import HELD_OUT_THEMES
-from ..preprocess import icon_input
 from ...training_screens import SIZES, generated_phone
+from ..preprocess import icon_input
 from .screens import Crops, detected_crops, icon_nodes, system_bars, visible_glyphs
 
 
 def held_out_phones(per_screen: int = 2, size=(1080, 2340)):
-    from ....sim.apps import app_ids, get_app
-    from ....sim.phone import Phone
+    from ....sim.runtime.phone import Phone
+    from ....sim.spec.apps import app_ids, get_app
 
     k = 0
     for app in app_ids():

@@ -44,8 +44,8 @@ def labels_of(phone, scale: float) -> np.ndarray:
 
 
 def _app_phone(rng: random.Random, theme: str, size):
-    from ....sim.apps import app_ids, get_app
-    from ....sim.phone import Phone
+    from ....sim.runtime.phone import Phone
+    from ....sim.spec.apps import app_ids, get_app
 
     app = rng.choice(app_ids())
     screen = rng.choice(list(get_app(app).screens))

@@ -1,1 +1,0 @@
-"""Actuators: turn an action into touches on a phone (simulated or real)."""

@@ -1,1 +1,0 @@
-"""Cameras: where the picture of the phone comes from."""

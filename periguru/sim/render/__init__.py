@@ -1,0 +1,1 @@
+"""Rendering: the draw list, the painter, fonts, icons, generated pictures and themes."""

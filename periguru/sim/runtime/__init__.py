@@ -1,0 +1,1 @@
+"""The running phone: state, effects, touch gestures, the soft keyboard and the ground truth."""

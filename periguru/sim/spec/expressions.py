@@ -1,0 +1,260 @@
+"""A small, safe subset of Python for conditions and computed values, and `{expr}` templates.
+
+Records are plain dicts; `a.b` reads the field `b` (None when absent, or when `a` is None), so a
+template over a record that is not set yet shows nothing instead of failing.
+"""
+from __future__ import annotations
+
+import ast
+from dataclasses import dataclass, field
+from typing import Any
+
+from ..errors import SpecError
+
+STR_METHODS = frozenset({"lower", "upper", "strip", "startswith", "endswith", "replace", "title"})
+
+_ALLOWED = (
+    ast.Expression, ast.BoolOp, ast.And, ast.Or, ast.UnaryOp, ast.Not, ast.USub, ast.UAdd,
+    ast.BinOp, ast.Add, ast.Sub, ast.Mult, ast.Div, ast.FloorDiv, ast.Mod,
+    ast.Compare, ast.Eq, ast.NotEq, ast.Lt, ast.LtE, ast.Gt, ast.GtE, ast.In, ast.NotIn,
+    ast.Is, ast.IsNot, ast.IfExp, ast.Name, ast.Load, ast.Store, ast.Constant, ast.List, ast.Tuple,
+    ast.Dict, ast.Attribute, ast.Subscript, ast.Slice, ast.Call, ast.ListComp, ast.GeneratorExp,
+    ast.comprehension, ast.keyword,
+)
+
+
+def _contains(haystack, needle) -> bool:
+    if haystack is None or needle is None:
+        return False
+    if isinstance(haystack, (list, tuple)):
+        return any(_contains(h, needle) for h in haystack)
+    return str(needle).strip().lower() in str(haystack).lower()
+
+
+def _count(values, value) -> int:
+    return sum(1 for v in values or [] if v == value)
+
+
+def _ids(records) -> list:
+    return [r.get("id") if isinstance(r, dict) else r for r in records or []]
+
+
+def _find(records, record_id):
+    return next((r for r in records or [] if isinstance(r, dict) and r.get("id") == record_id), None)
+
+
+def _lower(value) -> str:
+    return "" if value is None else str(value).lower()
+
+
+def _upper(value) -> str:
+    return "" if value is None else str(value).upper()
+
+
+def _fmt(value, spec: str = "") -> str:
+    if value is None:
+        return ""
+    return format(value, str(spec))
+
+
+def _join(values, separator: str = ", ") -> str:
+    return str(separator).join("" if v is None else str(v) for v in values or [])
+
+
+FUNCTIONS = {
+    "len": lambda v: 0 if v is None else len(v), "str": str, "int": int, "float": float,
+    "round": round, "min": min, "max": max, "sum": sum, "any": any, "all": all, "sorted": sorted,
+    "lower": _lower, "upper": _upper, "contains": _contains, "count": _count, "ids": _ids,
+    "find": _find, "fmt": _fmt, "join": _join,
+}
+
+# Names every expression may use besides the app's data and state variables.
+CONTEXT_NAMES = frozenset({"item", "index", "row", "screen", "stack", "modal", "drawer", "keyboard",
+                           "focus", "toast", "taps", "value"})
+
+
+def _get(obj, name: str):
+    if obj is None:
+        return None
+    if isinstance(obj, dict):
+        return obj.get(name)
+    if isinstance(obj, str) and name in STR_METHODS:
+        return getattr(obj, name)
+    raise TypeError(f"{type(obj).__name__} has no field {name!r}")
+
+
+class _Rewrite(ast.NodeTransformer):
+    """`a.b` becomes `_get(a, "b")` so that records are dicts and nothing else is reachable."""
+
+    def visit_Attribute(self, node):
+        self.generic_visit(node)
+        return ast.copy_location(
+            ast.Call(func=ast.Name(id="_get", ctx=ast.Load()),
+                     args=[node.value, ast.Constant(node.attr)], keywords=[]), node)
+
+
+def _check(tree: ast.AST, source: str, known: frozenset | None) -> None:
+    local = {n.id for c in ast.walk(tree) if isinstance(c, ast.comprehension)
+             for n in ast.walk(c.target) if isinstance(n, ast.Name)}
+    for node in ast.walk(tree):
+        if not isinstance(node, _ALLOWED):
+            raise ValueError(f"`{type(node).__name__}` is not allowed here")
+        if isinstance(node, ast.Attribute) and node.attr.startswith("_"):
+            raise ValueError(f"no field may start with '_' ({node.attr})")
+        if isinstance(node, ast.Call):
+            func = node.func
+            if isinstance(func, ast.Name):
+                if func.id not in FUNCTIONS:
+                    raise ValueError(f"unknown function {func.id}(); allowed: {', '.join(sorted(FUNCTIONS))}")
+            elif not (isinstance(func, ast.Attribute) and func.attr in STR_METHODS):
+                raise ValueError(f"only the functions {', '.join(sorted(FUNCTIONS))} and the string "
+                                 f"methods {', '.join(sorted(STR_METHODS))} may be called")
+        if isinstance(node, ast.Name) and isinstance(node.ctx, ast.Load):
+            if node.id.startswith("_"):
+                raise ValueError(f"no name may start with '_' ({node.id})")
+            if (known is not None and node.id not in known and node.id not in CONTEXT_NAMES
+                    and node.id not in local and node.id not in FUNCTIONS):
+                raise ValueError(f"unknown name {node.id!r}")
+
+
+@dataclass
+class Expr:
+    """A compiled expression; `evaluate(namespace)` runs it."""
+    source: str
+    file: str = ""
+    line: int = 0
+    code: Any = field(default=None, repr=False, compare=False)
+    names: tuple = field(default=(), repr=False, compare=False)   # the variables it reads
+
+    def evaluate(self, namespace: dict):
+        scope = {"__builtins__": {}, "_get": _get, **FUNCTIONS, **namespace}
+        try:
+            return eval(self.code, scope)  # noqa: S307 - the tree was checked by _check
+        except Exception as exc:  # any failure inside the expression is the spec's fault
+            raise SpecError(f"cannot evaluate `{self.source}`: {type(exc).__name__}: {exc}"
+                            f"{_values_of(self.names, namespace)}", self.file, self.line) from None
+
+    render = evaluate
+
+
+def _values_of(names: tuple, namespace: dict, limit: int = 60) -> str:
+    """` (where a = 1, b = None)`: what the variables of a failed expression held."""
+    shown = []
+    for name in names[:4]:
+        if name in namespace:
+            text = repr(namespace[name])
+            shown.append(f"{name} = {text if len(text) <= limit else text[:limit - 1] + '…'}")
+    return f" (where {', '.join(shown)})" if shown else ""
+
+
+def _read_names(tree: ast.AST) -> tuple:
+    local = {n.id for c in ast.walk(tree) if isinstance(c, ast.comprehension)
+             for n in ast.walk(c.target) if isinstance(n, ast.Name)}
+    names = [n.id for n in ast.walk(tree) if isinstance(n, ast.Name) and isinstance(n.ctx, ast.Load)
+             and n.id not in local and n.id not in FUNCTIONS]
+    return tuple(dict.fromkeys(names))
+
+
+def compile_expr(source, file: str = "", line: int = 0, known: frozenset | None = None) -> Expr:
+    if isinstance(source, bool) or source is None or isinstance(source, (int, float)):
+        source = repr(source)
+    if not isinstance(source, str) or not source.strip():
+        raise SpecError("an expression must be a non-empty string", file, line)
+    try:
+        tree = ast.parse(source.strip(), mode="eval")
+        _check(tree, source, known)
+    except SyntaxError as exc:
+        raise SpecError(f"`{source}` is not a valid expression: {exc.msg}", file, line) from None
+    except ValueError as exc:
+        raise SpecError(f"in `{source}`: {exc}", file, line) from None
+    names = _read_names(tree)
+    tree = ast.fix_missing_locations(_Rewrite().visit(tree))
+    return Expr(source, file, line, compile(tree, f"{file}:{line}", "eval"), names)
+
+
+@dataclass
+class Template:
+    """Text with `{expression}` parts. A template that is a single `{expr}` keeps the value's type."""
+    source: str
+    parts: list = field(default_factory=list)
+
+    @property
+    def is_constant(self) -> bool:
+        return all(isinstance(p, str) for p in self.parts)
+
+    def render(self, namespace: dict):
+        if len(self.parts) == 1 and isinstance(self.parts[0], Expr):
+            return self.parts[0].evaluate(namespace)
+        out = []
+        for part in self.parts:
+            if isinstance(part, str):
+                out.append(part)
+            else:
+                value = part.evaluate(namespace)
+                out.append("" if value is None else _show(value))
+        return "".join(out)
+
+    evaluate = render
+
+    def text(self, namespace: dict) -> str:
+        value = self.render(namespace)
+        return "" if value is None else _show(value)
+
+
+def _show(value) -> str:
+    if isinstance(value, float) and value.is_integer():
+        return str(int(value))
+    return str(value)
+
+
+def _pieces(source: str, file: str, line: int) -> list[tuple[str, str]]:
+    """Split a template into ("text", ...) and ("expr", ...) pieces."""
+    pieces, text, i = [], [], 0
+    while i < len(source):
+        ch = source[i]
+        if ch in "{}" and source[i:i + 2] in ("{{", "}}"):
+            text.append(ch)
+            i += 2
+            continue
+        if ch == "}":
+            raise SpecError(f"unmatched '}}' in {source!r} (write '}}}}' for a literal brace)", file, line)
+        if ch != "{":
+            text.append(ch)
+            i += 1
+            continue
+        depth, j, quote = 1, i + 1, None
+        while j < len(source) and depth:
+            c = source[j]
+            if quote:
+                quote = None if c == quote else quote
+            elif c in "'\"":
+                quote = c
+            elif c == "{":
+                depth += 1
+            elif c == "}":
+                depth -= 1
+            j += 1
+        if depth:
+            raise SpecError(f"unclosed '{{' in {source!r} (write '{{{{' for a literal brace)", file, line)
+        if text:
+            pieces.append(("text", "".join(text)))
+            text = []
+        pieces.append(("expr", source[i + 1:j - 1]))
+        i = j
+    if text:
+        pieces.append(("text", "".join(text)))
+    return pieces
+
+
+def compile_template(source, file: str = "", line: int = 0, known: frozenset | None = None) -> Template:
+    if source is None:
+        source = ""
+    if isinstance(source, bool):
+        source = "true" if source else "false"
+    if isinstance(source, (int, float)):
+        source = _show(source)
+    if not isinstance(source, str):
+        raise SpecError(f"expected text, got {type(source).__name__}", file, line)
+    parts = [value if kind == "text" else compile_expr(value, file, line, known)
+             for kind, value in _pieces(source, file, line)]
+    return Template(source, parts)

@@ -1,0 +1,97 @@
+"""YAML that remembers where each mapping, list and key came from, for error messages."""
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import yaml
+
+from ..errors import SpecError
+
+
+class _Loader(yaml.SafeLoader):
+    """SafeLoader with YAML 1.2 booleans: only true/false, so `on`, `off`, `yes`, `no` stay words."""
+
+
+_Loader.yaml_implicit_resolvers = {
+    first: [(tag, regexp) for tag, regexp in resolvers if tag != "tag:yaml.org,2002:bool"]
+    for first, resolvers in yaml.SafeLoader.yaml_implicit_resolvers.items()
+}
+_Loader.add_implicit_resolver("tag:yaml.org,2002:bool",
+                              re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$"),
+                              list("tTfF"))
+
+
+class SpecMap(dict):
+    """A YAML mapping with `file`, `line` and the line of each key in `key_lines`."""
+    file: str = ""
+    line: int = 0
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.key_lines: dict = {}
+
+    def line_of(self, key) -> int:
+        return self.key_lines.get(key, self.line)
+
+
+class SpecList(list):
+    """A YAML sequence with `file`, `line` and the line of each item in `item_lines`."""
+    file: str = ""
+    line: int = 0
+
+    def __init__(self, *args):
+        super().__init__(*args)
+        self.item_lines: list[int] = []
+
+    def line_of(self, index: int) -> int:
+        return self.item_lines[index] if 0 <= index < len(self.item_lines) else self.line
+
+
+def _convert(node, loader, file: str):
+    if isinstance(node, yaml.MappingNode):
+        loader.flatten_mapping(node)
+        result = SpecMap()
+        result.file, result.line = file, node.start_mark.line + 1
+        for key_node, value_node in node.value:
+            key = loader.construct_object(key_node, deep=True)
+            line = key_node.start_mark.line + 1
+            if not isinstance(key, (str, int, float, bool)):
+                raise SpecError("a mapping key must be a plain word or number", file, line)
+            if key in result:
+                raise SpecError(f"duplicate key {key!r}", file, line)
+            result[key] = _convert(value_node, loader, file)
+            result.key_lines[key] = line
+        return result
+    if isinstance(node, yaml.SequenceNode):
+        result = SpecList()
+        result.file, result.line = file, node.start_mark.line + 1
+        for item in node.value:
+            result.append(_convert(item, loader, file))
+            result.item_lines.append(item.start_mark.line + 1)
+        return result
+    return loader.construct_object(node, deep=True)
+
+
+def parse_yaml(text: str, file: str = "<string>"):
+    loader = _Loader(text)
+    try:
+        node = loader.get_single_node()
+        return None if node is None else _convert(node, loader, file)
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        line = mark.line + 1 if mark else 0
+        raise SpecError(f"not valid YAML: {exc.problem or exc}", file, line) from None
+    except yaml.YAMLError as exc:
+        raise SpecError(f"not valid YAML: {exc}", file) from None
+    finally:
+        loader.dispose()
+
+
+def load_yaml(path) -> object:
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise SpecError(f"cannot read the file: {exc.strerror}", str(path)) from None
+    return parse_yaml(text, str(path))
