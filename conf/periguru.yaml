@@ -1,6 +1,8 @@
 # PeriGuru's embedded defaults: everything runs offline on the simulated phone.
 # Pick another implementation of a stage with `+STAGE=NAME` (its group file, e.g. +llm=gpt-4o) or
-# `STAGE.name=NAME`; `periguru plugins` lists what is installed.
+# `STAGE.name=NAME`; `periguru plugins` lists what is installed. A plugin's defaults live in its
+# constructor: `periguru +detector=yolov5 --cfg job` shows them, and the group files set only what
+# their preset changes.
 defaults:
   - schema@agent: agent   # periguru.agent.AgentSettings: max_steps, max_failures, use_image, feedback, keep_screens
   - _self_

@@ -11,6 +11,7 @@ from .errors import PeriguruError
 from .prompt import build_prompt
 from .recorder import EpisodeRecorder
 from .screen import Screen
+from .stages import Actuator, Camera, Formatter, Llm, Perceiver, Rectifier, Retriever
 
 SAME_BAD_REPLY_LIMIT = 3
 
@@ -26,13 +27,15 @@ class AgentSettings:
 
 @dataclass
 class Stages:
-    camera: Any
-    rectifier: Any
-    perception: Any
-    formatter: Any
-    retriever: Any
-    llm: Any
-    actuator: Any
+    """The built stages of one run, typed by their protocols (periguru.stages): any object with the
+    stage's method fits, so a test can pass small fakes."""
+    camera: Camera
+    rectifier: Rectifier
+    perception: Perceiver
+    formatter: Formatter
+    retriever: Retriever
+    llm: Llm
+    actuator: Actuator
 
 
 @dataclass

@@ -1,6 +1,8 @@
 """Builds the agent's stages from a config: one registry lookup per stage."""
 from __future__ import annotations
 
+from typing import Any
+
 from omegaconf import DictConfig
 
 from .agent import AgentSettings, Stages
@@ -8,14 +10,13 @@ from .errors import PeriguruError
 from .perception.pipeline import Perception
 from .plugins import get_registry
 from .session import Session
-
-PERCEPTION_STAGES = ("detector", "ocr", "icon_labeller", "clusterer", "sorter")
+from .stages import PERCEPTION_STAGES, Llm
 
 
 def build_stages(cfg: DictConfig, session: Session) -> Stages:
     registry = get_registry()
 
-    def make(stage: str):
+    def make(stage: str) -> Any:
         if stage not in cfg:
             raise PeriguruError(f"the config names no {stage}: add `{stage}: {{name: ...}}` or +{stage}=NAME")
         return registry.create(stage, cfg[stage], session)
@@ -26,14 +27,16 @@ def build_stages(cfg: DictConfig, session: Session) -> Stages:
                   llm=with_reply_cache(make("llm"), cfg), actuator=make("actuator"))
 
 
-def with_reply_cache(llm, cfg: DictConfig):
-    """The backend, wrapped so that every reply is stored for `replay` (unless the config says not)."""
+def with_reply_cache(llm: Llm, cfg: DictConfig) -> Llm:
+    """The backend, wrapped so that every reply is stored for `replay` (unless the config says not).
+    Replies are filed under the backend's name and its model, the constructor's default model when
+    the config names none."""
     from .llms.reply_cache import cache_identity, cached
 
     settings = cfg.get("llm_cache") or {}
     if not settings.get("enabled", False) or str(cfg.llm.name) in set(settings.get("skip", [])):
         return llm
-    return cached(llm, settings.get("dir") or None, *cache_identity(cfg.llm))
+    return cached(llm, settings.get("dir") or None, *cache_identity(get_registry().effective("llm", cfg.llm)))
 
 
 def agent_settings(cfg: DictConfig) -> AgentSettings:

@@ -6,7 +6,7 @@ import sys
 from pathlib import Path
 
 from .errors import PeriguruError
-from .plugins import get_plugin_manager, get_registry
+from .plugins import get_registry
 from .stages import STAGES
 
 
@@ -33,20 +33,6 @@ def register_search_path() -> None:
     Plugins.instance().register(PeriguruSearchPathPlugin)
 
 
-def store_schemas() -> None:
-    """One typed schema per registered plugin in Hydra's ConfigStore, under `schema/<stage>/<name>`."""
-    from hydra.core.config_store import ConfigStore
-
-    from .plugins import config_schema
-
-    register_search_path()
-    store = ConfigStore.instance()
-    for stage, entries in get_registry().entries.items():
-        for registration in entries.values():
-            store.store(group=f"schema/{stage}", name=registration.name,
-                        node=config_schema(registration.cls), provider=registration.package)
-
-
 def fail(message: str) -> None:
     print(f"periguru: error: {message}", file=sys.stderr)
     sys.exit(2)
@@ -67,7 +53,10 @@ def run_hydra_app(config_name: str, task_function) -> None:
     """Start a Hydra app over the packaged conf/, with every plugin's typed schema stored first."""
     import hydra
 
+    from .config_store import store_schemas
+
     try:
+        register_search_path()
         store_schemas()
     except PeriguruError as error:
         fail(str(error))

@@ -11,12 +11,14 @@ import types
 import typing
 from dataclasses import dataclass
 from functools import lru_cache
-from typing import Any, Optional
+from typing import Any, Mapping, Optional
 
 import pluggy
 
 from . import hookspecs
 from .errors import PluginError
+from .hookspecs import Register
+from .session import Session
 from .stages import STAGE_OF, STAGE_TABLE, STAGES
 
 ENTRY_POINT_GROUP = "periguru"
@@ -52,7 +54,7 @@ PROVIDED_ELSEWHERE = {
     ("llm", "litellm"): "periguru-litellm (pip install -e plugins/litellm)",
     ("llm", "local"): "periguru-llamacpp (bash plugins/llamacpp/setup-hook.sh && pip install -e plugins/llamacpp)",
 }
-# Names DESIGN.md plans that no distribution provides yet.
+# Names the architecture plans (docs/architecture.md) that no distribution provides yet.
 PLANNED = {("icon_labeller", "vlm"),
            ("camera", "mujoco"), ("actuator", "mujoco"), ("actuator", "dofbot"), ("actuator", "adb"),
            ("camera", "adb"), ("camera", "webcam"), ("camera", "files"), ("rectifier", "markers"),
@@ -67,12 +69,6 @@ class Registration:
     package: str
 
 
-def _distribution_of(module_name: str) -> str:
-    root = module_name.split(".")[0]
-    names = importlib.metadata.packages_distributions().get(root, [])
-    return names[0] if names else root
-
-
 class Registry:
     """Every registered implementation of every stage, with the package that registered it."""
 
@@ -84,7 +80,7 @@ class Registry:
                 package = packages.get(impl.plugin, CORE_PACKAGE)
                 impl.function(register=self._registrar(stage.name, package))
 
-    def _registrar(self, stage: str, package: str):
+    def _registrar(self, stage: str, package: str) -> Register:
         def register(name: str, cls: type) -> None:
             if not isinstance(name, str) or not name:
                 raise PluginError(f"{package} registered a {stage} without a name")
@@ -113,20 +109,14 @@ class Registry:
         hint = PROVIDED_ELSEWHERE.get((stage, name))
         advice = f"; {name!r} is provided by {hint}" if hint else ""
         if (stage, name) in PLANNED:
-            advice = f"; {name!r} is planned (DESIGN.md) but not built yet"
+            advice = f"; {name!r} is planned but not built yet"
         raise PluginError(f"unknown {stage} {name!r}. Installed {stage} plugins: {installed}{advice}")
 
-    def create(self, stage: str, config: typing.Mapping, session=None):
-        """Build a stage from its config node: `name` picks the plugin, the rest are its parameters."""
-        from omegaconf import OmegaConf
-
-        if config is None or "name" not in config:
-            raise PluginError(f"the {stage} config needs a name, e.g. {stage}.name={self.names(stage)[:1]}")
-        registration = self.get(stage, str(config["name"]))
-        params = {k: v for k, v in (OmegaConf.to_container(config, resolve=True)
-                                     if OmegaConf.is_config(config) else dict(config)).items()
-                  if k != "name"}
-        kwargs = validate_params(registration, params)
+    def create(self, stage: str, config: Mapping[str, Any] | None, session: Session | None = None) -> Any:
+        """Build a stage from its config node: `name` picks the plugin, the rest are its parameters.
+        The result has the stage's method (checked when it was registered)."""
+        registration = self._registration_of(stage, config)
+        kwargs = validate_params(registration, _params_of(config))
         if "session" in inspect.signature(registration.cls).parameters:
             kwargs["session"] = session
         try:
@@ -136,8 +126,28 @@ class Registry:
         except (ValueError, TypeError, FileNotFoundError, ImportError) as exc:
             raise PluginError(f"{stage} {registration.name!r} ({registration.package}) could not start: {exc}") from exc
 
+    def effective(self, stage: str, config: Mapping[str, Any] | None) -> dict[str, Any]:
+        """The config node with every parameter the plugin takes, its constructor's default where the
+        node names none: what `create` builds the plugin with."""
+        registration = self._registration_of(stage, config)
+        return {"name": registration.name, **validate_params(registration, _params_of(config))}
 
-def _omegaconf_type(annotation):
+    def _registration_of(self, stage: str, config: Mapping[str, Any] | None) -> Registration:
+        if config is None or "name" not in config:
+            raise PluginError(f"the {stage} config needs a name, e.g. {stage}.name={self.names(stage)[:1]}")
+        return self.get(stage, str(config["name"]))
+
+
+def _params_of(config: Mapping[str, Any] | None) -> dict[str, Any]:
+    from omegaconf import DictConfig, OmegaConf
+
+    values = OmegaConf.to_container(config, resolve=True) if isinstance(config, DictConfig) else dict(config or {})
+    assert isinstance(values, dict)
+    return {str(k): v for k, v in values.items() if k != "name"}
+
+
+def _omegaconf_type(annotation: Any) -> Any:
+    """The nearest type OmegaConf can check for a constructor annotation (Any where it cannot)."""
     if annotation is inspect.Parameter.empty:
         return Any
     origin = typing.get_origin(annotation)
@@ -147,8 +157,8 @@ def _omegaconf_type(annotation):
             return Optional[_omegaconf_type(args[0])]
         return Any
     if origin in (list, tuple):
-        args = typing.get_args(annotation)
-        return list[_omegaconf_type(args[0])] if args and args[0] is not Ellipsis else list[Any]
+        items = typing.get_args(annotation)
+        return list[_omegaconf_type(items[0])] if items and items[0] is not Ellipsis else list[Any]  # type: ignore[misc]
     if origin is dict:
         return dict[str, Any]
     if annotation in (int, float, str, bool) or origin is typing.Literal:
@@ -161,10 +171,10 @@ def config_schema(cls: type) -> type:
     """A dataclass made from the constructor's keyword parameters: the plugin's typed config."""
     signature = inspect.signature(cls)
     try:
-        hints = typing.get_type_hints(cls.__init__)
+        hints = typing.get_type_hints(cls.__init__)  # type: ignore[misc]
     except Exception:
         hints = {}
-    fields = []
+    fields: list[tuple[str, Any] | tuple[str, Any, Any]] = []
     for param in signature.parameters.values():
         if param.name == "session" or param.kind in (param.VAR_POSITIONAL, param.VAR_KEYWORD):
             continue
@@ -181,7 +191,7 @@ def config_schema(cls: type) -> type:
     return dataclasses.make_dataclass(f"{cls.__name__}Config", fields)
 
 
-def validate_params(registration: Registration, params: dict) -> dict:
+def validate_params(registration: Registration, params: dict[str, Any]) -> dict[str, Any]:
     from omegaconf import OmegaConf
     from omegaconf.errors import OmegaConfBaseException
 
@@ -199,7 +209,8 @@ def validate_params(registration: Registration, params: dict) -> dict:
         message = str(exc).splitlines()[0]
         key = getattr(exc, "full_key", "") or "?"
         raise PluginError(f"{where}: bad value for parameter {key!r}: {message}") from None
-    return values
+    assert isinstance(values, dict)
+    return {str(k): v for k, v in values.items()}
 
 
 def _wanted_packages() -> set[str] | None:
@@ -210,7 +221,7 @@ def _wanted_packages() -> set[str] | None:
 
 
 @lru_cache(maxsize=1)
-def _manager_and_packages() -> tuple[pluggy.PluginManager, dict]:
+def _manager_and_packages() -> tuple[pluggy.PluginManager, dict[object, str]]:
     manager = pluggy.PluginManager("periguru")
     manager.add_hookspecs(hookspecs)
     packages: dict[object, str] = {}

@@ -124,13 +124,15 @@ class Perceiver(Protocol):
 
 @dataclass(frozen=True)
 class StageSpec:
-    """One stage: its config key, its protocol, the one method a plugin of it must have, and what
-    its plugins are called in prose. Its hook is `register_<name>s`."""
+    """One stage: its config key, its protocol, the one method a plugin of it must have, what its
+    plugins are called in prose, and the part of the loop it belongs to (observe, perceive, decide,
+    act). Its hook is `register_<name>s`."""
 
     name: str
     protocol: type
     method: str
     what: str
+    part: str
 
     @property
     def hook(self) -> str:
@@ -150,19 +152,21 @@ class StageSpec:
 
 
 STAGE_TABLE: tuple[StageSpec, ...] = (
-    StageSpec("camera", Camera, "capture", "camera"),
-    StageSpec("rectifier", Rectifier, "rectify", "rectifier"),
-    StageSpec("detector", Detector, "detect", "widget detector"),
-    StageSpec("ocr", Ocr, "read", "OCR"),
-    StageSpec("icon_labeller", IconLabeller, "label", "icon labeller"),
-    StageSpec("clusterer", Clusterer, "group", "list clusterer"),
-    StageSpec("sorter", Sorter, "arrange", "reading-order sorter"),
-    StageSpec("formatter", Formatter, "render", "prompt formatter"),
-    StageSpec("retriever", Retriever, "nearest", "example retriever"),
-    StageSpec("llm", Llm, "decide", "LLM backend"),
-    StageSpec("actuator", Actuator, "perform", "actuator"),
+    StageSpec("camera", Camera, "capture", "camera", "observe"),
+    StageSpec("rectifier", Rectifier, "rectify", "rectifier", "observe"),
+    StageSpec("detector", Detector, "detect", "widget detector", "perceive"),
+    StageSpec("ocr", Ocr, "read", "OCR", "perceive"),
+    StageSpec("icon_labeller", IconLabeller, "label", "icon labeller", "perceive"),
+    StageSpec("clusterer", Clusterer, "group", "list clusterer", "perceive"),
+    StageSpec("sorter", Sorter, "arrange", "reading-order sorter", "perceive"),
+    StageSpec("formatter", Formatter, "render", "prompt formatter", "decide"),
+    StageSpec("retriever", Retriever, "nearest", "example retriever", "decide"),
+    StageSpec("llm", Llm, "decide", "LLM backend", "decide"),
+    StageSpec("actuator", Actuator, "perform", "actuator", "act"),
 )
 
 STAGES: tuple[str, ...] = tuple(stage.name for stage in STAGE_TABLE)
 PROTOCOLS: dict[str, type] = {stage.name: stage.protocol for stage in STAGE_TABLE}
 STAGE_OF: dict[str, StageSpec] = {stage.name: stage for stage in STAGE_TABLE}
+PERCEPTION_STAGES: tuple[str, ...] = tuple(stage.name for stage in STAGE_TABLE if stage.part == "perceive")
+"""The stages `periguru.perception.pipeline.Perception` takes, in its constructor's order."""

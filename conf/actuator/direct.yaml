@@ -1,6 +1,3 @@
-name: direct
-snap_to_interactive: true
-tap_hold_s: 0.08
-long_press_s: 0.8
-swipe_s: 0.4
-scroll_fraction: 0.5
+# Software touches on the simulated phone (taps, long presses, swipes, scrolls at pixel points).
+defaults:
+  - /schema/actuator/direct@_here_

@@ -1,1 +1,2 @@
-name: screenshot
+defaults:
+  - /schema/camera/screenshot@_here_

@@ -1,2 +1,3 @@
 # No list grouping.
-name: none
+defaults:
+  - /schema/clusterer/none@_here_

@@ -1,1 +1,3 @@
-name: document
+# The HTML-like document of the perceived screen (PeriGuru's own prompt).
+defaults:
+  - /schema/formatter/document@_here_

@@ -1,2 +1,3 @@
-name: grid
-columns: 6
+# AppAgent's baseline: a numbered grid over the screenshot; the reply names a cell.
+defaults:
+  - /schema/formatter/grid@_here_

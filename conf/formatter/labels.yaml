@@ -1,2 +1,3 @@
-name: labels
-leaves_only: true
+# Numbered element boxes drawn on the screenshot, with a legend of their texts.
+defaults:
+  - /schema/formatter/labels@_here_

@@ -1,2 +1,3 @@
 # Leaves icons unlabelled.
-name: none
+defaults:
+  - /schema/icon_labeller/none@_here_

@@ -1,2 +1,3 @@
 # The frame is already the screenshot (the simulated phone's own pixels).
-name: identity
+defaults:
+  - /schema/rectifier/identity@_here_

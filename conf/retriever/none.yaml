@@ -1,1 +1,3 @@
-name: none
+# No example in the prompt.
+defaults:
+  - /schema/retriever/none@_here_

@@ -1,3 +1,3 @@
 # Lines top to bottom, each left to right.
-name: rows
-nest_ioa: 0.8
+defaults:
+  - /schema/sorter/rows@_here_

@@ -4,6 +4,9 @@ import sys
 import pytest
 from hydra import compose, initialize_config_module
 
+import yaml
+
+from periguru.plugins import get_plugin_manager, get_registry
 from periguru.stages import STAGES
 
 
@@ -19,9 +22,19 @@ def test_the_primary_config_names_every_stage_inline(composed):
     assert cfg.formatter.name == "document"
 
 
-def test_a_group_file_merges_over_the_inline_default(composed):
+def test_a_group_file_merges_over_the_inline_default_with_the_constructor_defaults(composed):
     cfg = composed("+formatter=grid")
-    assert cfg.formatter.name == "grid" and cfg.formatter.columns == 6
+    assert cfg.formatter.name == "grid" and cfg.formatter.columns == 6  # GridFormatter(columns=6)
+    assert composed("+formatter=grid", "formatter.columns=4").formatter.columns == 4
+
+
+def test_a_misspelt_key_of_a_group_file_fails_while_composing(composed):
+    with pytest.raises(Exception, match="colums"):
+        composed("+formatter=grid", "formatter.colums=4")
+
+
+def test_the_effective_config_fills_in_the_constructor_defaults():
+    assert get_registry().effective("formatter", {"name": "grid"}) == {"name": "grid", "columns": 6}
 
 
 def test_the_name_alone_can_be_overridden(composed):
@@ -33,20 +46,45 @@ def test_two_groups_at_once(composed):
     assert cfg.formatter.name == "labels" and cfg.formatter.leaves_only is False
 
 
-def test_every_group_file_names_its_plugin():
+def group_files():
+    """Every stage group file of the core and of the installed plugin packages."""
     from importlib.resources import files
 
-    root = files("periguru.conf")
-    for stage in STAGES:
-        folder = root / stage
-        if not folder.is_dir():
-            continue
-        for entry in folder.iterdir():
-            if entry.name.endswith(".yaml"):
-                import yaml
+    roots = [files("periguru.conf")]
+    for paths in get_plugin_manager().hook.config_search_paths():
+        roots += [files(path.removeprefix("pkg://")) for path in paths or [] if path.startswith("pkg://")]
+    return [(stage, entry) for root in roots for stage in STAGES if (root / stage).is_dir()
+            for entry in (root / stage).iterdir() if entry.name.endswith(".yaml")]
 
-                data = yaml.safe_load(entry.read_text()) or {}
-                assert "name" in data, f"{stage}/{entry.name} names no plugin"
+
+def test_every_group_file_names_its_plugin(composed):
+    for stage, entry in group_files():
+        option = entry.name.removesuffix(".yaml")
+        assert composed(f"+{stage}={option}")[stage].name in get_registry().names(stage), f"{stage}/{entry.name}"
+
+
+def test_group_files_hold_presets_not_copies_of_the_constructor_defaults(composed):
+    """A plugin's defaults live in its constructor; a group file only says what it changes (a preset
+    named after a value, such as llm/gpt-4o.yaml's model, pins it even while it is the default)."""
+    registry = get_registry()
+    for stage, entry in group_files():
+        data = yaml.safe_load(entry.read_text()) or {}
+        option = entry.name.removesuffix(".yaml")
+        defaults = registry.effective(stage, {"name": composed(f"+{stage}={option}")[stage].name})
+        copies = [key for key, value in data.items()
+                  if key not in ("name", "defaults") and defaults.get(key) == value and value != option]
+        assert not copies, f"{stage}/{entry.name} repeats its constructor's defaults for {copies}"
+
+
+def test_the_agent_block_comes_from_the_agent_settings(composed):
+    from dataclasses import asdict
+
+    from periguru.agent import AgentSettings
+
+    assert dict(composed().agent) == asdict(AgentSettings())
+    assert composed("agent.max_steps=3").agent.max_steps == 3
+    with pytest.raises(Exception, match="max_step"):
+        composed("agent.max_step=3")
 
 
 def test_an_unknown_group_option_lists_the_available_ones():

@@ -26,8 +26,28 @@ def test_a_misspelt_parameter_names_the_key_and_the_plugin(periguru):
 
 
 def test_a_wrong_type_names_the_key(periguru):
-    result = periguru("+formatter=grid", "formatter.columns=many")
+    result = periguru("+formatter=grid", "formatter.columns=many")  # refused while Hydra composes
+    assert result.returncode != 0 and "columns" in result.stderr and "Traceback" not in result.stderr
+
+
+def test_a_wrong_type_of_an_inline_stage_names_the_key(periguru):
+    result = periguru("formatter.name=grid", "+formatter.columns=many")  # refused when the stage is built
     assert result.returncode == 2 and "columns" in result.stderr and "Traceback" not in result.stderr
+
+
+def test_a_misspelt_key_of_a_group_file_is_refused_before_the_run(periguru):
+    result = periguru("+formatter=grid", "formatter.colums=4")
+    assert result.returncode != 0 and "colums" in result.stderr and "Traceback" not in result.stderr
+    assert not (periguru.run_dir / "steps.jsonl").exists()
+
+
+def test_a_misspelt_agent_setting_is_refused_before_the_run(periguru):
+    result = periguru("agent.max_step=3")
+    assert result.returncode != 0 and "max_step" in result.stderr and "AgentSettings" in result.stderr
+    assert "Traceback" not in result.stderr
+    result = periguru("+agent.max_step=3")
+    assert result.returncode == 2 and "agent has no setting max_step" in result.stderr
+    assert not (periguru.run_dir / "steps.jsonl").exists()
 
 
 def test_an_unknown_task_says_so(periguru):

@@ -5,7 +5,6 @@ defaults:
   - _self_
 model: gpt-4-vision-preview
 mode: text
-use_image: true
 image_detail: high
 input_cost_per_token: 1.0e-05
 output_cost_per_token: 3.0e-05
