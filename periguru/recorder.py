@@ -1,4 +1,5 @@
-"""Writes an episode to disk as it happens: one JSON line and one annotated picture per step."""
+"""Writes an episode to disk as it happens: one JSON line and one annotated picture per step, and the
+camera's frame of the step where a camera (not the phone's own screenshot) saw the phone."""
 from __future__ import annotations
 
 import json
@@ -11,7 +12,7 @@ from PIL import Image
 from .actions import format_action
 from .annotate import draw_elements, draw_touch
 from .episode import Episode, Step
-from .screen import Screen
+from .screen import Frame, Screen
 
 STEPS_FILE = "steps.jsonl"
 EPISODE_FILE = "episode.json"
@@ -21,6 +22,28 @@ def _write_atomically(path: Path, text: str) -> None:
     temporary = path.with_suffix(path.suffix + ".tmp")
     temporary.write_text(text)
     os.replace(temporary, path)
+
+
+def _save_image(path: Path, image: np.ndarray, **options) -> None:
+    """A picture that a reader (the report, the video) never sees half-written."""
+    temporary = path.with_name(path.name + ".tmp")
+    Image.fromarray(image).save(temporary, format="JPEG" if path.suffix == ".jpg" else "PNG", **options)
+    os.replace(temporary, path)
+
+
+def camera_file(index: int) -> str:
+    return f"step_{index:02d}_camera.jpg"
+
+
+def is_camera_view(frame: Frame | None, screen: Screen | None) -> bool:
+    """The frame is a camera's picture, not the rectified screen itself (as the screenshot camera's is)."""
+    if frame is None or frame.image is None:
+        return False
+    if screen is None or screen.image is None:
+        return True
+    if frame.image is screen.image or frame.image.shape != screen.image.shape:
+        return frame.image is not screen.image
+    return not np.array_equal(frame.image, screen.image)
 
 
 class EpisodeRecorder:
@@ -33,11 +56,13 @@ class EpisodeRecorder:
         self.steps_path.write_text("")
         self.save(episode)
 
-    def record(self, episode: Episode, step: Step, screen: Screen | None) -> None:
+    def record(self, episode: Episode, step: Step, screen: Screen | None, frame: Frame | None = None) -> None:
         if screen is not None and screen.image is not None:
             step.screenshot = f"step_{step.index:02d}.png"
-            Image.fromarray(screen.image).save(self.folder / f"step_{step.index:02d}_raw.png")
-            Image.fromarray(annotated(screen, step)).save(self.folder / step.screenshot)
+            _save_image(self.folder / f"step_{step.index:02d}_raw.png", screen.image)
+            _save_image(self.folder / step.screenshot, annotated(screen, step))
+        if is_camera_view(frame, screen):
+            _save_image(self.folder / camera_file(step.index), frame.image, quality=90)
         with self.steps_path.open("a") as handle:
             handle.write(json.dumps(step.to_dict()) + "\n")
             handle.flush()

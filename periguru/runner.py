@@ -1,6 +1,7 @@
 """One task, start to end: the phone (when simulated), the stages, the agent, the verdict."""
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 
 from omegaconf import DictConfig, OmegaConf
@@ -37,6 +38,19 @@ def print_step(step: Step) -> None:
     print(f"  step {step.index + 1:>2} {mark} {call:<28} {step.outcome.feedback[:70]}  [{took}]", flush=True)
 
 
+def write_video(run_dir: Path, quiet: bool) -> None:
+    """episode.mp4 (agent.video=true): a video that cannot be made is said, never a failed task."""
+    from .video import write_episode_video
+
+    try:
+        path = write_episode_video(run_dir)
+    except PeriguruError as error:
+        print(f"periguru: no video: {error}", file=sys.stderr, flush=True)
+        return
+    if not quiet:
+        print(f"Video: {path}", flush=True)
+
+
 def run_task(cfg: DictConfig, run_dir: Path, quiet: bool = False) -> Episode:
     quiet_third_party_loggers()
     task, phone = open_task(cfg)
@@ -54,6 +68,8 @@ def run_task(cfg: DictConfig, run_dir: Path, quiet: bool = False) -> Episode:
     if task is not None:
         episode.success = bool(task.is_solved(phone))
         agent.recorder.save(episode)
+    if getattr(agent.settings, "video", False):
+        write_video(run_dir, quiet)
     if not quiet:
         verdict = {True: "SUCCESS", False: "FAILURE", None: "(no success check)"}[episode.success]
         print(f"{verdict}: the episode ended ({episode.result}) after {len(episode.steps)} steps: {episode.reason}. "

@@ -6,14 +6,15 @@ from html import escape
 from pathlib import Path
 
 from ..actions import format_action
-from ..recorder import load_episode
+from ..recorder import camera_file, load_episode
 
 STYLE = """
 body{font-family:system-ui,Roboto,sans-serif;margin:24px;color:#1d1d1f;background:#fafafa}
 h1{font-size:22px;margin:0 0 4px} .sub{color:#555;margin-bottom:18px}
 .ok{color:#1a7f37;font-weight:600} .bad{color:#c62828;font-weight:600}
 .step{display:flex;gap:20px;background:#fff;border:1px solid #ddd;border-radius:10px;padding:14px;margin:14px 0}
-.step img{width:300px;border:1px solid #ccc;border-radius:8px}
+.step img{width:300px;border:1px solid #ccc;border-radius:8px} .step img.camera{width:420px;align-self:flex-start}
+figure{margin:0} figcaption{color:#666;font-size:12px;text-align:center} video{max-width:100%;border-radius:8px}
 .step .text{flex:1;min-width:0} pre{white-space:pre-wrap;background:#f3f3f3;padding:8px;border-radius:6px;font-size:12px;max-height:360px;overflow:auto}
 table{border-collapse:collapse;background:#fff} td,th{border:1px solid #ddd;padding:5px 9px;font-size:14px;text-align:left}
 th{background:#f0f0f0} .call{font-family:monospace;font-size:15px;background:#eef4ff;padding:2px 6px;border-radius:4px}
@@ -40,11 +41,17 @@ def write_episode_report(folder: Path) -> Path | None:
              f"<div class='sub'>{escape(episode.task_id)} · app {escape(episode.app)} · "
              f"{_verdict(episode.success)} · {escape(episode.result)}: {escape(episode.reason)} · "
              f"{len(episode.steps)} steps</div>"]
+    if (folder / "episode.mp4").exists():
+        parts.append("<video controls muted src='episode.mp4'></video>")
     for step in episode.steps:
         call = format_action(step.action) if step.action is not None else "(no valid function call)"
         mark = "ok" if step.outcome.ok else "bad"
         took = ", ".join(f"{k} {v:.0f} ms" for k, v in step.timings.items() if "." not in k)
         picture = f"<img src='{escape(step.screenshot)}' alt='step {step.index + 1}'>" if step.screenshot else ""
+        if (folder / camera_file(step.index)).exists():  # a camera saw the phone: its frame beside the screen
+            picture = (f"<figure><img class='camera' src='{camera_file(step.index)}' alt='camera, step "
+                       f"{step.index + 1}'><figcaption>camera</figcaption></figure>"
+                       f"<figure>{picture}<figcaption>rectified screen</figcaption></figure>")
         parts.append(
             f"<div class='step'>{picture}<div class='text'>"
             f"<h3>Step {step.index + 1}: <span class='call'>{escape(call)}</span></h3>"
