@@ -12,7 +12,7 @@ from __future__ import annotations
 import json
 import re
 from dataclasses import dataclass
-from typing import Union
+from typing import Any, Union
 
 from .geometry import Point
 
@@ -109,11 +109,11 @@ def format_action(action: Action) -> str:
 
 # ---------------------------------------------------------------- JSON
 
-def action_to_dict(action: Action) -> dict:
+def action_to_dict(action: Action) -> dict[str, str]:
     return {"call": format_action(action)}
 
 
-def action_from_dict(data: dict) -> Action:
+def action_from_dict(data: dict[str, Any]) -> Action:
     return parse_action(data["call"])
 
 
@@ -328,7 +328,8 @@ def _build(kind: str, raw: str, name: str) -> Action:
 
 def _calls(text: str) -> list[tuple[str, str | None]]:
     """Every call in the text, left to right; a call's arguments are skipped, not searched."""
-    found, pos = [], 0
+    found: list[tuple[str, str | None]] = []
+    pos = 0
     while True:
         match = _CALL.search(text, pos)
         if not match:

@@ -2,7 +2,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Iterator
+from typing import Any, Iterator
 
 from .geometry import Box
 
@@ -37,8 +37,8 @@ class Element:
         for child in self.children:
             yield from child.walk()
 
-    def to_dict(self) -> dict:
-        data = {"id": self.id, "cls": self.cls, "box": self.box.to_list()}
+    def to_dict(self) -> dict[str, Any]:
+        data: dict[str, Any] = {"id": self.id, "cls": self.cls, "box": self.box.to_list()}
         if self.text:
             data["text"] = self.text
         if self.label:
@@ -52,7 +52,7 @@ class Element:
         return data
 
     @classmethod
-    def from_dict(cls, data: dict) -> "Element":
+    def from_dict(cls, data: dict[str, Any]) -> "Element":
         return cls(
             id=int(data["id"]), cls=data["cls"], box=Box.from_list(data["box"]),
             text=data.get("text", ""), label=data.get("label", ""),

@@ -1,6 +1,7 @@
 """Axis-aligned boxes and points in screenshot pixels."""
 from __future__ import annotations
 
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 
@@ -13,7 +14,7 @@ class Point:
         return [self.x, self.y]
 
     @classmethod
-    def from_list(cls, values) -> "Point":
+    def from_list(cls, values: Sequence[float]) -> "Point":
         x, y = values
         return cls(float(x), float(y))
 
@@ -25,7 +26,7 @@ class Box:
     x1: float
     y1: float
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         if self.x1 < self.x0 or self.y1 < self.y0:
             raise ValueError(f"Box corners out of order: {self}")
 
@@ -65,7 +66,7 @@ class Box:
     def distance_to(self, point: Point) -> float:
         dx = max(self.x0 - point.x, 0.0, point.x - self.x1)
         dy = max(self.y0 - point.y, 0.0, point.y - self.y1)
-        return (dx * dx + dy * dy) ** 0.5
+        return float((dx * dx + dy * dy) ** 0.5)
 
     def union(self, other: "Box") -> "Box":
         return Box(min(self.x0, other.x0), min(self.y0, other.y0),
@@ -89,14 +90,14 @@ class Box:
         return [self.x0, self.y0, self.x1, self.y1]
 
     @classmethod
-    def from_list(cls, values) -> "Box":
+    def from_list(cls, values: Sequence[float]) -> "Box":
         x0, y0, x1, y1 = values
         return cls(float(x0), float(y0), float(x1), float(y1))
 
     @classmethod
-    def union_all(cls, boxes) -> "Box":
-        boxes = list(boxes)
-        if not boxes:
+    def union_all(cls, boxes: Iterable["Box"]) -> "Box":
+        listed = list(boxes)
+        if not listed:
             raise ValueError("union_all needs at least one box")
-        return cls(min(b.x0 for b in boxes), min(b.y0 for b in boxes),
-                   max(b.x1 for b in boxes), max(b.y1 for b in boxes))
+        return cls(min(b.x0 for b in listed), min(b.y0 for b in listed),
+                   max(b.x1 for b in listed), max(b.y1 for b in listed))
