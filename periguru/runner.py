@@ -57,7 +57,8 @@ def run_task(cfg: DictConfig, run_dir: Path, quiet: bool = False) -> Episode:
     instruction = cfg.get("task", {}).get("instruction") or (task.instruction if task else None)
     if not instruction:
         raise PeriguruError("no task: pick one with task.id=ID or give task.instruction=\"...\"")
-    session = Session(run_dir=run_dir, phone=phone, task=task, seed=int(cfg.get("seed", 0)))
+    session = Session(run_dir=run_dir, phone=phone, task=task, seed=int(cfg.get("seed", 0)),
+                      rig=OmegaConf.to_container(cfg.rig, resolve=True) if cfg.get("rig") else {})
     stages = build_stages(cfg, session)
     agent = Agent(stages, agent_settings(cfg), EpisodeRecorder(run_dir),
                   on_step=None if quiet else print_step)
