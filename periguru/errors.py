@@ -11,3 +11,22 @@ class PluginError(PeriguruError):
 
 class ImageError(PeriguruError):
     """An image that cannot be used (empty, wrong type, unreadable)."""
+
+
+class ActionError(PeriguruError):
+    """An action that cannot be carried out as asked; `reason` is one of periguru.episode.REASONS,
+    the message is fed back to the LLM."""
+
+    reason = "error"
+
+
+class NoElementError(ActionError):
+    """The action names an element id that is not on the screen."""
+
+    reason = "no_element"
+
+
+class BadTargetError(ActionError):
+    """A target that cannot be touched: a grid cell outside the grid, a cell where ids are elements."""
+
+    reason = "bad_target"

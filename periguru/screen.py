@@ -2,11 +2,12 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Iterator
+from typing import Any, Iterator
 
 import numpy as np
 
 from .elements import Element
+from .errors import NoElementError
 
 
 @dataclass
@@ -42,6 +43,16 @@ class Screen:
     def find(self, element_id: int) -> Element | None:
         return next((e for e in self.walk() if e.id == element_id), None)
 
+    def element(self, element_id: int) -> Element:
+        """The element with this id; NoElementError (which says what the ids are) when there is none.
+        The one check of an element id: the agent's before acting, an actuator's when it looks one up."""
+        found = self.find(element_id)
+        if found is None:
+            ids = self.ids()
+            known = f"ids on this screen run from {min(ids)} to {max(ids)}" if ids else "the screen shows no elements"
+            raise NoElementError(f"there is no element {element_id} on this screen ({known})")
+        return found
+
     def ids(self) -> list[int]:
         return [e.id for e in self.walk()]
 
@@ -49,13 +60,13 @@ class Screen:
     def keyboard(self) -> Element | None:
         return next((e for e in self.walk() if e.cls == "Keyboard"), None)
 
-    def to_dict(self) -> dict:
+    def to_dict(self) -> dict[str, Any]:
         return {"width": self.width, "height": self.height,
                 "elements": [e.to_dict() for e in self.elements],
                 "order": list(self.order), "timings": dict(self.timings)}
 
     @classmethod
-    def from_dict(cls, data: dict, image: np.ndarray | None = None) -> "Screen":
+    def from_dict(cls, data: dict[str, Any], image: np.ndarray | None = None) -> "Screen":
         return cls(image=image, width=int(data["width"]), height=int(data["height"]),
                    elements=[Element.from_dict(e) for e in data.get("elements", [])],
                    order=[int(i) for i in data.get("order", [])],

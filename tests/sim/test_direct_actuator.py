@@ -25,26 +25,28 @@ def test_tap_an_element_by_id_at_its_centre():
     phone = Phone("news")
     box = find(phone, list="articles", index=2).bounds
     outcome = actuator_for(phone).perform(Tap(7), perceived(Element(7, "ListItem", box)))
-    assert outcome.ok and outcome.point == box.center
+    assert outcome.ok and outcome.point == box.center and (outcome.changed, outcome.reason) == (True, "")
     assert phone.state["current"]["id"] == "a3"
 
 
 def test_an_unknown_id_is_feedback_not_a_touch():
     phone = Phone("news")
     outcome = actuator_for(phone).perform(Tap(17), perceived())
-    assert not outcome.ok and outcome.feedback == "there is no element 17 on this screen"
+    assert not outcome.ok and outcome.reason == "no_element" and outcome.changed is False
+    assert outcome.feedback.startswith("there is no element 17 on this screen")
     assert phone.state["taps"] == 0
 
 
 def test_a_grid_cell_is_rejected():
     outcome = actuator_for(Phone("news")).perform(Tap(Cell(3)), perceived())
-    assert not outcome.ok and "grid formatter" in outcome.feedback
+    assert not outcome.ok and "grid formatter" in outcome.feedback and outcome.reason == "bad_target"
 
 
 def test_text_needs_a_keyboard():
     phone = Phone("shop")
     outcome = actuator_for(phone).perform(Text("milk"), perceived())
     assert not outcome.ok and outcome.feedback == "no keyboard on screen: tap a text field first"
+    assert outcome.reason == "no_keyboard"
 
 
 def test_text_types_on_the_keyboard_and_refuses_what_it_cannot_type():
@@ -55,14 +57,14 @@ def test_text_types_on_the_keyboard_and_refuses_what_it_cannot_type():
     assert actuator.perform(Text("Honey 2"), perceived()).ok
     assert phone.state["query"] == "Honey 2"
     outcome = actuator.perform(Text("crème"), perceived())
-    assert not outcome.ok and "'è'" in outcome.feedback
+    assert not outcome.ok and "'è'" in outcome.feedback and outcome.reason == "cannot_type"
 
 
 def test_snapping_moves_a_near_miss_onto_the_nearest_interactive_element():
     near_miss = Point(1075, 150)            # right of the toolbar's cart icon, on nothing clickable
     phone = Phone("shop")
     outcome = actuator_for(phone, snap_to_interactive=False).perform(Tap(near_miss), perceived())
-    assert not outcome.ok and "touched nothing" in outcome.feedback
+    assert not outcome.ok and "touched nothing" in outcome.feedback and outcome.reason == "touched_nothing"
     phone = Phone("shop")
     outcome = actuator_for(phone).perform(Tap(near_miss), perceived())
     assert outcome.ok and phone.screen_name == "cart"
@@ -89,6 +91,7 @@ def test_long_press_scroll_and_back():
     outcome = actuator.perform(Scroll("up"), perceived())
     outcome = actuator.perform(Scroll("up"), perceived())
     assert outcome.ok and "nothing moved" in outcome.feedback
+    assert (outcome.changed, outcome.reason) == (False, "cannot_scroll")
 
 
 def test_scroll_over_a_target_list():

@@ -9,7 +9,7 @@ from __future__ import annotations
 from ... import hookimpl
 from ...actions import Back, Cell, Finish, LongPress, Scroll, Tap, Text
 from ...episode import Outcome
-from ...errors import PluginError
+from ...errors import ActionError, BadTargetError, PluginError
 from ...geometry import Box, Point
 from ...screen import Screen
 from ..runtime.gestures import long_press_events, swipe_events, tap_events
@@ -39,11 +39,12 @@ class DirectActuator:
         if isinstance(action, Scroll):
             return self._scroll(action, screen)
         if isinstance(action, Back):
+            before = self.phone.version
             self.phone.back()
-            return Outcome(True)
+            return Outcome(True, changed=self.phone.version != before)
         if isinstance(action, Finish):
             return Outcome(True)
-        return Outcome(False, f"the direct actuator cannot perform {action!r}")
+        return Outcome(False, f"the direct actuator cannot perform {action!r}", changed=False, reason="error")
 
     # ------------------------------------------------------------------ taps
     def _scale(self, screen: Screen) -> tuple[float, float]:
@@ -51,21 +52,19 @@ class DirectActuator:
         height = screen.height or self.phone.height
         return self.phone.width / width, self.phone.height / height
 
-    def _point_of(self, target, screen: Screen) -> tuple[Point | None, str]:
+    def _point_of(self, target, screen: Screen) -> Point:
+        """Where on the phone to touch; BadTargetError or NoElementError when the target is not one."""
         if isinstance(target, Cell):
-            return None, ("a grid cell is not something the actuator can touch: the grid formatter must turn "
-                          f"cell {target.index} into a point first")
+            raise BadTargetError("a grid cell is not something the actuator can touch: the grid formatter must turn "
+                                 f"cell {target.index} into a point first")
         if isinstance(target, Point):
             sx, sy = self._scale(screen)
-            return Point(target.x * sx, target.y * sy), ""
+            return Point(target.x * sx, target.y * sy)
         if isinstance(target, bool) or not isinstance(target, int):
-            return None, f"cannot touch {target!r}: give an element id"
-        element = screen.find(target)
-        if element is None:
-            return None, f"there is no element {target} on this screen"
+            raise BadTargetError(f"cannot touch {target!r}: give an element id")
         sx, sy = self._scale(screen)
-        c = element.box.center
-        return Point(c.x * sx, c.y * sy), ""
+        c = screen.element(target).box.center
+        return Point(c.x * sx, c.y * sy)
 
     def _snapped(self, point: Point, long: bool) -> Point:
         """The point itself when it lies on something interactive, else the nearest point on the
@@ -85,9 +84,10 @@ class DirectActuator:
 
     def _press(self, action, screen: Screen) -> Outcome:
         long = isinstance(action, LongPress)
-        point, problem = self._point_of(action.target, screen)
-        if point is None:
-            return Outcome(False, problem)
+        try:
+            point = self._point_of(action.target, screen)
+        except ActionError as problem:
+            return Outcome(False, str(problem), changed=False, reason=problem.reason)
         if self.snap:
             point = self._snapped(point, long)
         x = min(max(point.x, 0.0), self.phone.width - 1.0)
@@ -98,29 +98,32 @@ class DirectActuator:
         where = Point(round(x, 1), round(y, 1))
         if self.phone.last_hit is None:
             what = "long press" if long else "tap"
-            return Outcome(False, f"the {what} at ({x:.0f}, {y:.0f}) touched nothing that responds", where)
+            return Outcome(False, f"the {what} at ({x:.0f}, {y:.0f}) touched nothing that responds", where,
+                           changed=self.phone.version != before, reason="touched_nothing")
         if self.phone.version == before:
-            return Outcome(True, "nothing changed on the screen", where)
-        return Outcome(True, "", where)
+            return Outcome(True, "nothing changed on the screen", where, changed=False, reason="nothing_changed")
+        return Outcome(True, "", where, changed=True)
 
     # ------------------------------------------------------------------ typing
     def _type(self, text: str, screen: Screen) -> Outcome:
         if not self.phone.keyboard_visible:
-            return Outcome(False, "no keyboard on screen: tap a text field first")
+            return Outcome(False, "no keyboard on screen: tap a text field first", changed=False, reason="no_keyboard")
         try:
             plan_typing(text)
         except ValueError as exc:
-            return Outcome(False, f"cannot type {text!r}: {exc}")
+            return Outcome(False, f"cannot type {text!r}: {exc}", changed=False, reason="cannot_type")
         last = None
+        before = self.phone.version
         for code in plan_typing(text, self.phone.keyboard_page, self.phone.keyboard_shift):
             key = find_key(self.phone.keyboard_keys(), code)
             if key is None:
                 return Outcome(False, "the keyboard closed while typing" if not self.phone.keyboard_visible
-                               else f"no key for {code!r} on the keyboard")
+                               else f"no key for {code!r} on the keyboard",
+                               changed=self.phone.version != before, reason="cannot_type")
             c = key.box.center
             self.phone.touch(tap_events(c.x, c.y, hold=self.tap_hold_s))
             last = Point(round(c.x, 1), round(c.y, 1))
-        return Outcome(True, "", last)
+        return Outcome(True, "", last, changed=self.phone.version != before)
 
     # ------------------------------------------------------------------ scrolling
     def _scroll(self, action: Scroll, screen: Screen) -> Outcome:
@@ -131,9 +134,10 @@ class DirectActuator:
             bottom = min(k.box.y0 for k in phone.keyboard_keys()) - 8 * dp
         area = Box(0, top, phone.width, max(top + 1, bottom))
         if action.target is not None:
-            element = screen.find(action.target)
-            if element is None:
-                return Outcome(False, f"there is no element {action.target} on this screen to scroll")
+            try:
+                element = screen.element(action.target)
+            except ActionError as problem:
+                return Outcome(False, f"{problem}: nothing to scroll", changed=False, reason=problem.reason)
             sx, sy = self._scale(screen)
             box = element.box.scaled(sx, sy)
             x0, y0 = max(box.x0, area.x0), max(box.y0, area.y0)
@@ -151,9 +155,10 @@ class DirectActuator:
             start, end = Point(cx + sign * half, cy), Point(cx - sign * half, cy)
         before = phone.version
         phone.touch(swipe_events(start.x, start.y, end.x, end.y, self.swipe_s))
-        feedback = "" if phone.version != before else f"nothing moved: the screen cannot scroll {action.direction} here"
+        moved = phone.version != before
+        feedback = "" if moved else f"nothing moved: the screen cannot scroll {action.direction} here"
         return Outcome(True, feedback, Point(round(start.x, 1), round(start.y, 1)),
-                       Point(round(end.x, 1), round(end.y, 1)))
+                       Point(round(end.x, 1), round(end.y, 1)), changed=moved, reason="" if moved else "cannot_scroll")
 
 
 @hookimpl

@@ -83,13 +83,13 @@ def perform(phone, resolved: ResolvedStep, actuator=None) -> Outcome:
     if resolved.kind == "scroll" and resolved.until is not None:
         # Scroll distances differ between sizes and densities: scroll until the target is in view.
         if reached(phone, resolved.until):
-            return Outcome(True, "already in view")
+            return Outcome(True, "already in view", changed=False)
         for _ in range(1 + MAX_EXTRA_SCROLLS):
             outcome = _perform_once(phone, resolved, actuator)
             if not outcome.ok or reached(phone, resolved.until):
                 return outcome
         return Outcome(False, f"scrolled {1 + MAX_EXTRA_SCROLLS} times and {describe(resolved.until)} is still "
-                              f"not in view")
+                              f"not in view", reason="cannot_scroll")
     return _perform_once(phone, resolved, actuator)
 
 
@@ -103,7 +103,8 @@ def _perform_once(phone, resolved: ResolvedStep, actuator) -> Outcome:
         except KeyError:
             again = select(phone.hierarchy(), resolved.step.selector) if resolved.step else None
             if again is None:
-                return Outcome(False, "the addressed element is gone from the screen")
+                return Outcome(False, "the addressed element is gone from the screen", changed=False,
+                               reason="no_element")
             screen, by_id = ground_truth_screen(phone)
             element_id = element_of(by_id, again)
     return actuator.perform(action_of(resolved, element_id), screen)
@@ -126,7 +127,7 @@ def scroll_into_view(task: Task, step: Step, phone, number: int, actuator) -> Re
                     return resolve(task, step, phone, number)
                 except TaskError:
                     pass
-                if outcome.feedback.startswith("nothing moved"):
+                if outcome.reason == "cannot_scroll":  # the swipe moved nothing: this way is exhausted
                     break
         raise missing
 
