@@ -44,6 +44,8 @@ class ArmGeometry:
     upper: tuple[float, ...] = field(default=_deg(90, 90, 135, 120, 90))
     max_speed: tuple[float, ...] = field(default=_deg(90, 90, 90, 90, 120))  # rad/s
     max_tilt: float = math.radians(50)  # how far from vertical the stylus may lean to reach
+    base_radius: float = 0.05  # the base's footprint: the stylus keeps out of it
+    floor: float = 0.0  # the table's height in the arm's frame: nothing below it can be reached
 
     def __post_init__(self):
         for name in ("lower", "upper", "max_speed"):
@@ -147,6 +149,11 @@ def solve(geometry: ArmGeometry, target, current=None, roll: float = 0.0, tilt_s
     if distance > longest:
         raise UnreachableError(f"the point {where} is {distance * 1000:.0f} mm from the shoulder, beyond the arm's "
                                f"reach of {longest * 1000:.0f} mm")
+    if r < geometry.base_radius and z < geometry.shoulder_height:
+        raise UnreachableError(f"the point {where} is within {geometry.base_radius * 1000:.0f} mm of the base's "
+                               f"axis, inside the arm's own base")
+    if z < geometry.floor:
+        raise UnreachableError(f"the point {where} lies below the table the arm stands on")
     roll = min(max(roll, lower[4]), upper[4])
     for tilt in _tilts(geometry.max_tilt, tilt_step):
         candidates = []
