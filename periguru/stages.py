@@ -91,7 +91,10 @@ class Clusterer(Protocol):
 
 @runtime_checkable
 class Sorter(Protocol):
-    def arrange(self, elements: list[Element], size: tuple[int, int]) -> tuple[list[Element], list[int]]: ...
+    """Nest the elements and order every parent's children: the returned roots, walked depth
+    first, are the reading order (the pipeline numbers the ids in that walk)."""
+
+    def arrange(self, elements: list[Element], size: tuple[int, int]) -> list[Element]: ...
 
 
 @runtime_checkable

@@ -61,7 +61,7 @@ class Perception:
         elements = absorb_labels(without_hints(elements))
         elements += [bar for bar in (toolbar, keyboard and keyboard_element(keyboard)) if bar is not None]
 
-        tree, _ = timed("sorter", self.sorter.arrange, elements, size)
+        tree = timed("sorter", self.sorter.arrange, elements, size)
         return Screen(image=image, width=size[0], height=size[1], elements=tree,
                       order=number_in_reading_order(tree), timings=timings)
 

@@ -1,6 +1,7 @@
 """Sorters `xycut` (recursive XY-cut, the paper's reading order) and `rows` (lines, then left to right).
 
-Both nest elements by geometry first, then order every parent's children."""
+Both nest elements by geometry first, then order every parent's children. The arranged tree is the
+reading order: a depth-first walk of it reads the screen (the pipeline numbers the ids that way)."""
 from __future__ import annotations
 
 from .. import hookimpl
@@ -17,16 +18,15 @@ def _order_tree(nodes: list[Element], order_boxes) -> list[Element]:
     return ordered
 
 
-def _arranged(elements, nest_ioa, order_boxes):
-    tree = _order_tree(build_tree(elements, nest_ioa), order_boxes)
-    return tree, [e.id for root in tree for e in root.walk()]
+def _arranged(elements: list[Element], nest_ioa: float, order_boxes) -> list[Element]:
+    return _order_tree(build_tree(elements, nest_ioa), order_boxes)
 
 
 class XyCutSorter:
     def __init__(self, nest_ioa: float = NEST_IOA):
         self.nest_ioa = nest_ioa
 
-    def arrange(self, elements: list[Element], size: tuple[int, int]):
+    def arrange(self, elements: list[Element], size: tuple[int, int]) -> list[Element]:
         return _arranged(elements, self.nest_ioa, xy_cut_order)
 
 
@@ -48,7 +48,7 @@ class RowsSorter:
     def __init__(self, nest_ioa: float = NEST_IOA):
         self.nest_ioa = nest_ioa
 
-    def arrange(self, elements: list[Element], size: tuple[int, int]):
+    def arrange(self, elements: list[Element], size: tuple[int, int]) -> list[Element]:
         return _arranged(elements, self.nest_ioa, rows_order)
 
 

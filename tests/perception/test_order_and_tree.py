@@ -59,6 +59,6 @@ def test_sorters_arrange_a_perceived_screen_consistently(perception, painted):
     screen = perception.perceive(painted.image)
     flat = [e for e in screen.walk()]
     for sorter in (XyCutSorter(), RowsSorter()):
-        tree, order = sorter.arrange([Element(e.id, e.cls, e.box, e.text) for e in flat], (1080, 2340))
+        tree = sorter.arrange([Element(e.id, e.cls, e.box, e.text) for e in flat], (1080, 2340))
         walked = [e.id for root in tree for e in root.walk()]
-        assert walked == order and sorted(order) == sorted(e.id for e in flat)
+        assert sorted(walked) == sorted(e.id for e in flat), "every element once, in one tree"
