@@ -43,7 +43,7 @@ step() {
     echo "$(( $(date +%s) - began )) s"
   else
     echo "failed"
-    tail -n 25 "$LOG" | grep -v "SetuptoolsDeprecationWarning\|^ *!!\|^ *\*\*\*\*" >&2
+    grep -v "^WARNING: Location .* is ignored\|SetuptoolsDeprecationWarning\|^ *!!\|^ *\*\*\*\*" "$LOG" | tail -n 15 >&2
     echo "setup: the whole log is in $LOG" >&2
     exit 1
   fi
