@@ -2,16 +2,20 @@
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
-from typing import Any, Callable
+from collections.abc import Callable
+from dataclasses import dataclass, field, replace
+from typing import Any, TypeVar
 
-from .actions import ActionParseError, Finish, LongPress, Scroll, Tap, format_action, parse_action
+from .actions import Action, ActionParseError, Finish, format_action, parse_action
 from .episode import Episode, Outcome, Step
-from .errors import PeriguruError
+from .errors import ActionError, PeriguruError
 from .prompt import build_prompt
 from .recorder import EpisodeRecorder
-from .screen import Screen
-from .stages import Actuator, Camera, Formatter, Llm, Perceiver, Rectifier, Retriever
+from .screen import Frame, Screen
+from .stages import Actuator, Camera, Example, Formatter, Llm, Perceiver, Rectifier, Retriever, StatefulLlm
+from .targets import Targets
+
+Result = TypeVar("Result")
 
 SAME_BAD_REPLY_LIMIT = 3
 
@@ -22,7 +26,8 @@ class AgentSettings:
     max_failures: int = 5
     use_image: bool = False
     feedback: bool = True
-    keep_screens: bool = True
+    keep_screens: bool = True  # write each step's perceived screen into the record (never read by the loop)
+    video: bool = False  # write episode.mp4: the camera view with each action drawn
 
 
 @dataclass
@@ -39,23 +44,37 @@ class Stages:
 
 
 @dataclass
+class EpisodeMemory:
+    """What the agent keeps while it runs one episode: the retriever's example (asked once, at the
+    first step) and the perceived screen each step was decided on (for backends, through
+    `Prompt.screens`; kept whatever `keep_screens` says, without their pictures)."""
+    examples: list[Example] | None = None
+    screens: list[Screen] = field(default_factory=list)
+
+
+@dataclass
 class Agent:
     stages: Stages
     settings: AgentSettings = field(default_factory=AgentSettings)
     recorder: EpisodeRecorder | None = None
     on_step: Callable[[Step], None] | None = None
+    memory: EpisodeMemory = field(default_factory=EpisodeMemory, repr=False)
 
-    def run(self, task: str, task_id: str = "", app: str = "", config: dict | None = None) -> Episode:
+    def run(self, task: str, task_id: str = "", app: str = "", config: dict[str, Any] | None = None) -> Episode:
         episode = Episode(task=task, task_id=task_id, app=app, config=config or {})
+        self.memory = EpisodeMemory()
         if self.recorder:
             self.recorder.start(episode)
-        failures, bad_replies = 0, []
+        failures = 0
+        bad_replies: list[str] = []
         try:
+            if isinstance(self.stages.llm, StatefulLlm):
+                self.stages.llm.start(task)
             for index in range(self.settings.max_steps):
-                step, screen = self.step(episode, index)
+                step, screen, frame = self.step(episode, index)
                 episode.steps.append(step)
                 if self.recorder:
-                    self.recorder.record(episode, step, screen)
+                    self.recorder.record(episode, step, screen, frame)
                 if self.on_step:
                     self.on_step(step)
                 if isinstance(step.action, Finish):
@@ -81,10 +100,11 @@ class Agent:
             self.recorder.save(episode)
         return episode
 
-    def step(self, episode: Episode, index: int) -> tuple[Step, Screen]:
+    def step(self, episode: Episode, index: int) -> tuple[Step, Screen, Frame]:
+        """One turn of the loop: the step as recorded, the screen it was decided on, the camera's frame."""
         timings: dict[str, float] = {}
 
-        def timed(name, call, *args):
+        def timed(name: str, call: Callable[..., Result], *args: Any) -> Result:
             start = time.perf_counter()
             result = call(*args)
             timings[name] = (time.perf_counter() - start) * 1000
@@ -96,42 +116,44 @@ class Agent:
         screen = timed("perception", s.perception.perceive, image)
         timings.update({f"perception.{k}": v for k, v in screen.timings.items()})
         parts = timed("formatter", s.formatter.render, screen, episode.steps)
-        examples = timed("retriever", s.retriever.nearest, episode.task, episode.app)
+        if self.memory.examples is None:  # the same question every step: asked once per episode
+            self.memory.examples = timed("retriever", s.retriever.nearest, episode.task, episode.app)
+        examples = self.memory.examples
         prompt = build_prompt(episode.task, screen, parts, episode.steps,
                               examples[0] if examples else None,
-                              self.settings.use_image, self.settings.feedback)
+                              self.settings.use_image, self.settings.feedback, self.memory.screens)
         reply = timed("llm", s.llm.decide, prompt)
-        action, outcome = None, None
+        action: Action | None = None
         try:
             action = parse_action(reply.text)
         except ActionParseError as error:
-            outcome = Outcome(False, f"your reply could not be used: {error}")
-        if action is not None:
-            outcome = self._act(action, screen, timings)
+            outcome = Outcome(False, f"your reply could not be used: {error}", reason="unusable_reply")
+        else:
+            outcome = self._act(action, prompt.targets, screen, timings)
+        self.memory.screens.append(replace(screen, image=None))
         step = Step(index=index, prompt=prompt.text, reply=reply.text, action=action, outcome=outcome,
                     timings=timings, usage=reply.usage,
                     screen=screen.to_dict() if self.settings.keep_screens else None)
-        return step, screen
+        return step, screen, frame
 
-    def _act(self, action, screen: Screen, timings: dict) -> Outcome:
-        resolve = getattr(self.stages.formatter, "resolve", None)
+    def _act(self, action: Action, targets: Targets, screen: Screen, timings: dict[str, float]) -> Outcome:
+        """Resolve the reply's target (grid cells become points; an element id must be on the
+        screen), then let the actuator perform it. Every failure says why in `Outcome.reason`."""
         try:
-            concrete = resolve(action, screen) if resolve else action
+            concrete = targets.resolve(action, screen)
+        except ActionError as error:
+            return Outcome(False, str(error), reason=error.reason)
         except PeriguruError as error:
-            return Outcome(False, str(error))
-        target = getattr(concrete, "target", None)
-        if isinstance(concrete, (Tap, LongPress, Scroll)) and isinstance(target, int) \
-                and screen.find(target) is None:
-            ids = screen.ids()
-            known = f"ids on this screen run from {min(ids)} to {max(ids)}" if ids else "the screen shows no elements"
-            return Outcome(False, f"there is no element {target} on this screen ({known})")
+            return Outcome(False, str(error), reason="error")
         if isinstance(concrete, Finish):
             return Outcome(True, "finished")
         start = time.perf_counter()
         try:
             outcome = self.stages.actuator.perform(concrete, screen)
+        except ActionError as error:
+            outcome = Outcome(False, str(error), reason=error.reason)
         except PeriguruError as error:
-            outcome = Outcome(False, str(error))
+            outcome = Outcome(False, str(error), reason="error")
         timings["actuator"] = (time.perf_counter() - start) * 1000
         if outcome.ok and not outcome.feedback:
             outcome.feedback = f"done: {format_action(concrete)}"

@@ -2,10 +2,10 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 from .actions import Action, action_from_dict, action_to_dict
 from .geometry import Point
-
 
 # Why an action failed or did nothing, for backends that read structure instead of prose.
 REASONS = (
@@ -38,12 +38,12 @@ class Outcome:
     changed: bool | None = None
     reason: str = ""
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         if self.reason not in REASONS:
             raise ValueError(f"unknown outcome reason {self.reason!r}; known: {', '.join(r for r in REASONS if r)}")
 
-    def to_dict(self) -> dict:
-        data: dict = {"ok": self.ok, "feedback": self.feedback}
+    def to_dict(self) -> dict[str, Any]:
+        data: dict[str, Any] = {"ok": self.ok, "feedback": self.feedback}
         if self.point is not None:
             data["point"] = self.point.to_list()
         if self.end_point is not None:
@@ -55,7 +55,7 @@ class Outcome:
         return data
 
     @classmethod
-    def from_dict(cls, data: dict) -> "Outcome":
+    def from_dict(cls, data: dict[str, Any]) -> Outcome:
         return cls(
             ok=bool(data["ok"]),
             feedback=data.get("feedback", ""),
@@ -72,12 +72,12 @@ class Usage:
     completion_tokens: int = 0
     cost: float = 0.0
 
-    def to_dict(self) -> dict:
+    def to_dict(self) -> dict[str, Any]:
         return {"prompt_tokens": self.prompt_tokens, "completion_tokens": self.completion_tokens,
                 "cost": self.cost}
 
     @classmethod
-    def from_dict(cls, data: dict) -> "Usage":
+    def from_dict(cls, data: dict[str, Any]) -> Usage:
         return cls(int(data.get("prompt_tokens", 0)), int(data.get("completion_tokens", 0)),
                    float(data.get("cost", 0.0)))
 
@@ -92,16 +92,16 @@ class Step:
     timings: dict[str, float] = field(default_factory=dict)
     usage: Usage = field(default_factory=Usage)
     screenshot: str = ""
-    screen: dict | None = None
+    screen: dict[str, Any] | None = None
 
-    def to_dict(self) -> dict:
+    def to_dict(self) -> dict[str, Any]:
         return {"index": self.index, "prompt": self.prompt, "reply": self.reply,
                 "action": action_to_dict(self.action) if self.action is not None else None,
                 "outcome": self.outcome.to_dict(), "timings": dict(self.timings),
                 "usage": self.usage.to_dict(), "screenshot": self.screenshot, "screen": self.screen}
 
     @classmethod
-    def from_dict(cls, data: dict) -> "Step":
+    def from_dict(cls, data: dict[str, Any]) -> Step:
         return cls(index=int(data["index"]), prompt=data["prompt"], reply=data["reply"],
                    action=action_from_dict(data["action"]) if data.get("action") else None,
                    outcome=Outcome.from_dict(data["outcome"]),
@@ -119,15 +119,15 @@ class Episode:
     result: str = "running"
     reason: str = ""
     success: bool | None = None
-    config: dict = field(default_factory=dict)
+    config: dict[str, Any] = field(default_factory=dict)
 
-    def to_dict(self) -> dict:
+    def to_dict(self) -> dict[str, Any]:
         return {"task": self.task, "task_id": self.task_id, "app": self.app,
                 "steps": [s.to_dict() for s in self.steps], "result": self.result,
                 "reason": self.reason, "success": self.success, "config": self.config}
 
     @classmethod
-    def from_dict(cls, data: dict) -> "Episode":
+    def from_dict(cls, data: dict[str, Any]) -> Episode:
         return cls(task=data["task"], task_id=data.get("task_id", ""), app=data.get("app", ""),
                    steps=[Step.from_dict(s) for s in data.get("steps", [])],
                    result=data.get("result", "running"), reason=data.get("reason", ""),

@@ -2,6 +2,8 @@
 (example), then the answer format Observation / Thought / Action / Function."""
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 from .actions import format_action
 from .episode import Step
 from .screen import Screen
@@ -47,7 +49,9 @@ def describe_example(example: Example) -> str:
 
 def build_prompt(task: str, screen: Screen, parts: PromptParts, history: list[Step],
                  example: Example | None = None, use_image: bool = False,
-                 feedback: bool = True) -> Prompt:
+                 feedback: bool = True, screens: Sequence[Screen] = ()) -> Prompt:
+    """The prompt's text from the formatter's parts, and beside it the structure it was made from:
+    `screens` are the screens the steps of `history` were decided on, one per step."""
     sections = [f"Task: {task}", f"Screen:\n{parts.screen_text}"]
     image = parts.image if use_image else None
     if image is not None:
@@ -63,4 +67,5 @@ def build_prompt(task: str, screen: Screen, parts: PromptParts, history: list[St
     sections.append(functions)
     sections.append(ANSWER_FORMAT)
     return Prompt(system=SYSTEM, text="\n\n".join(sections), task=task, screen=screen,
-                  image=image, history=list(history), example=example)
+                  image=image, history=list(history), example=example, targets=parts.targets,
+                  screens=list(screens))

@@ -20,6 +20,7 @@ from .actions import Action
 from .elements import Element
 from .episode import Outcome, Step, Usage
 from .screen import Frame, Screen
+from .targets import ElementTargets, Targets
 
 @dataclass
 class Example:
@@ -32,16 +33,20 @@ class Example:
 
 @dataclass
 class PromptParts:
-    """What a formatter makes of a screen: the text the LLM reads and, optionally, a picture."""
+    """What a formatter makes of a screen: the text the LLM reads, optionally a picture, and what
+    the ids in a reply address (`targets`: the screen's elements unless the formatter says else)."""
     screen_text: str
     image: np.ndarray | None = None
     legend: str = ""
+    targets: Targets = field(default_factory=ElementTargets)
 
 
 @dataclass
 class Prompt:
     """Everything a backend may use. Text backends read `system` + `text` (+ `image`); offline
-    backends may also look at the structured `screen` the text was made from."""
+    backends read the structure the text was made from: the `screen`, the `targets` its ids address,
+    the `history`, and `screens`, the perceived screen each step of the history was decided on
+    (always there, whatever the recording settings; see `screen_before`)."""
     system: str
     text: str
     task: str
@@ -49,6 +54,12 @@ class Prompt:
     image: np.ndarray | None = None
     history: list[Step] = field(default_factory=list)
     example: Example | None = None
+    targets: Targets = field(default_factory=ElementTargets)
+    screens: list[Screen] = field(default_factory=list)
+
+    def screen_before(self, step: Step) -> Screen | None:
+        """The screen that `step` of the history was decided on, when the prompt carries it."""
+        return self.screens[step.index] if 0 <= step.index < len(self.screens) else None
 
 
 @dataclass
@@ -110,6 +121,16 @@ class Retriever(Protocol):
 @runtime_checkable
 class Llm(Protocol):
     def decide(self, prompt: Prompt) -> Reply: ...
+
+
+@runtime_checkable
+class StatefulLlm(Protocol):
+    """Optional beside `decide`, for a backend that remembers its own decisions between steps: the
+    agent calls `start(task)` before an episode's first step, so that nothing carries over from the
+    episode before. Such a backend keys what it remembers by the step it decided (the history's
+    `index`), never by what a recording setting keeps."""
+
+    def start(self, task: str) -> None: ...
 
 
 @runtime_checkable

@@ -3,31 +3,31 @@ the perceived screen says, follows a retrieved example's steps, types quoted tex
 is up, scrolls when nothing matches and finishes when nothing is left to do. It reads only the
 prompt (task, perceived screen, history, example): the honest non-LLM baseline.
 
-Its reply keeps the answer format; the `Action:` line names what it touched in quotes, which is
-how it remembers, from the history alone, what it has already done.
+Its reply keeps the answer format. What it meant by each reply (the words it touched, the list
+position, an icon guess) it remembers itself, per episode, keyed by the step; what happened it
+reads from the history's structured outcomes and the screens the prompt carries.
 """
 from __future__ import annotations
 
 import math
 import re
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Callable
 
 from .. import hookimpl
 from ..actions import Action, Back, Finish, LongPress, Scroll, Tap, Text, format_action
 from ..elements import Element
 from ..errors import PeriguruError
 from ..geometry import Point
+from ..retrievers.case_steps import parse_case_step
 from ..screen import Screen
 from ..stages import Example, Prompt, Reply
-from ..retrievers.case_steps import parse_case_step
+from ..targets import GridTargets
 from .icon_roles import guesses, item_icons, label_says, roles_of
 from .task_words import FINAL_WORDS, TaskWords, expand, words
 
 SKIPPED_CLASSES = ("Keyboard",)
 LIST_NOUNS_OF_IMAGES = {"photo", "picture", "image", "video", "pic", "thumbnail"}
-_ACTION_LINE = re.compile(r'^Action: (?:tap|long-press|type)(?: item (-?\d+) of the list)?(?: "(.*)")?', re.MULTILINE)
-_GUESS_LINE = re.compile(r'^Action: tap icon guess (\d+) for "(\w+)"', re.MULTILINE)
 _LONG = re.compile(r"\b(long[- ]?press|press and hold|hold down|options for|menu for)\b", re.IGNORECASE)
 
 
@@ -36,6 +36,19 @@ class Candidate:
     element: Element
     score: float
     matched: set[str]
+
+
+@dataclass(frozen=True)
+class Choice:
+    """One decision: the action, the reason in words, the reply's `Action:` line, and what the
+    backend remembers of it for later steps."""
+    action: Action
+    why: str
+    said: str
+    touched: tuple[str, ...] = ()          # the words of what a touch touched (and of the item it was in)
+    position: int | None = None            # the list position an ordinal picked
+    guess: tuple[int, str] | None = None   # (guesses made before, icon word) when a tap was a guess
+    undoes_guess: bool = False             # a Back because the guessed icon did not open what it was for
 
 
 @dataclass
@@ -57,11 +70,15 @@ class Memory:
     before_last: set[str] | None = None                     # the texts of the screen that tap was made on
 
     @classmethod
-    def of(cls, prompt: Prompt) -> "Memory":
+    def of(cls, prompt: Prompt, choices: dict[int, Choice] | None = None) -> Memory:
+        """From the history's actions and outcomes, the screens the prompt carries, and `choices`,
+        what this backend decided at each step (by step index)."""
+        choices = choices or {}
         memory = cls()
         awaiting = None
         for step in prompt.history:
             action = step.action
+            choice = choices.get(step.index)
             if isinstance(action, Scroll):
                 memory.trailing_scrolls += 1
             elif action is not None:
@@ -77,35 +94,34 @@ class Memory:
             if isinstance(action, Back):
                 memory.touched.add("back")
             memory.just_typed = isinstance(action, Text)
-            if awaiting is not None and not (isinstance(action, Back) and "did not open" in (step.reply or "")):
+            if awaiting is not None and not (isinstance(action, Back) and choice is not None and choice.undoes_guess):
                 memory.accepted.add(awaiting)
             awaiting = None
-            guess = _GUESS_LINE.search(step.reply or "")
-            if guess and isinstance(action, Tap) and "nothing changed" not in (step.outcome.feedback or ""):
-                awaiting = guess.group(2)
-            if guess and isinstance(action, Tap):
-                memory.guessed[guess.group(2)] = max(memory.guessed.get(guess.group(2), 0), int(guess.group(1)) + 1)
-            match = _ACTION_LINE.search(step.reply or "")
-            if match and isinstance(action, (Tap, LongPress)):
-                if match.group(1):
+            guess = choice.guess if choice is not None and isinstance(action, Tap) else None
+            if guess and step.outcome.changed is not False:
+                awaiting = guess[1]
+            if guess:
+                memory.guessed[guess[1]] = max(memory.guessed.get(guess[1], 0), guess[0] + 1)
+            if choice is not None and isinstance(action, (Tap, LongPress)):
+                if choice.position is not None:
                     memory.ordinal_done = True
-                memory.touched.update(words(match.group(2) or ""))
+                memory.touched.update(choice.touched)
         last = prompt.history[-1] if prompt.history else None
-        guess = _GUESS_LINE.search(last.reply or "") if last is not None else None
-        if guess and isinstance(last.action, Tap) and last.outcome.ok:
-            changed = "nothing changed" not in (last.outcome.feedback or "")
-            memory.last_guess = (guess.group(2), int(guess.group(1)), changed)
-        if last is not None and last.outcome.ok and isinstance(last.action, Tap):
-            match = _ACTION_LINE.search(last.reply or "")
-            tapped = guess.group(2) if guess else match.group(2) if match else ""
-            memory.last_tapped = set(words(tapped or ""))
-            if last.screen is not None:
-                memory.before_last = {e.text for e in Screen.from_dict(last.screen).walk() if e.text}
-        if last is not None and not last.outcome.ok and isinstance(last.action, (Tap, LongPress)) \
-                and isinstance(last.action.target, int):
+        if last is None:
+            return memory
+        choice = choices.get(last.index)
+        guess = choice.guess if choice is not None and isinstance(last.action, Tap) else None
+        if guess and last.outcome.ok:
+            memory.last_guess = (guess[1], guess[0], last.outcome.changed is not False)
+        if last.outcome.ok and isinstance(last.action, Tap):
+            memory.last_tapped = set(words(guess[1])) if guess else set(choice.touched if choice else ())
+            before = prompt.screen_before(last)
+            if before is not None:
+                memory.before_last = {e.text for e in before.walk() if e.text}
+        if not last.outcome.ok and isinstance(last.action, (Tap, LongPress)) and isinstance(last.action.target, int):
             memory.failed_ids = {last.action.target}
-        if last is not None and isinstance(last.action, Scroll) and last.screen is not None:
-            before = Screen.from_dict(last.screen)
+        before = prompt.screen_before(last)
+        if isinstance(last.action, Scroll) and before is not None:
             memory.scroll_moved_nothing = _signature(before) == _signature(prompt.screen)
         return memory
 
@@ -187,29 +203,36 @@ class HeuristicLlm:
             raise ValueError(f"targets must be auto, id or point, got {targets!r}")
         self.min_score, self.strong_score = min_score, strong_score
         self.max_scrolls, self.follow_example, self.targets = max_scrolls, follow_example, targets
+        self.choices: dict[int, Choice] = {}
+
+    def start(self, task: str) -> None:
+        """A new episode: forget the decisions of the one before."""
+        self.choices = {}
 
     def decide(self, prompt: Prompt) -> Reply:
-        action, why, said = self.choose(prompt)
-        return Reply(text=self._reply(prompt, action, why, said), backend="heuristic")
+        choice = self.choose(prompt)
+        self.choices[len(prompt.history)] = choice  # the index the agent gives this step
+        return Reply(text=self._reply(prompt, choice), backend="heuristic")
 
     # ------------------------------------------------------------------ choosing
 
-    def choose(self, prompt: Prompt) -> tuple[Action, str, str]:
-        """The action, the reason in words and the `Action:` line."""
+    def choose(self, prompt: Prompt) -> Choice:
+        """The action, why, and what to remember of it."""
         task = TaskWords.of(prompt.task)
-        memory = Memory.of(prompt)
+        memory = Memory.of(prompt, self.choices)
         screen = prompt.screen
         elements = [e for e in _leaves_and_items(screen) if e.id not in memory.failed_ids and not _is_heading(e)]
         pending_texts = [t for t in task.texts if t not in memory.typed and not set(words(t)) <= memory.touched]
         long_press = bool(_LONG.search(prompt.task))
         if long_press and memory.long_pressed:
-            return Finish(), "the long press the task asks for is done", "finish"
+            return Choice(Finish(), "the long press the task asks for is done", "finish")
         roles = roles_of(prompt.task, task.places)
         if memory.last_guess is not None:
             word, index, changed = memory.last_guess
             role = roles.get(word, "")
             if changed and role == "toolbar" and not _guess_confirmed(word, screen):
-                return Back(), f"the icon I tried did not open {word}, so I go back and try another", "go back"
+                return Choice(Back(), f"the icon I tried did not open {word}, so I go back and try another", "go back",
+                              undoes_guess=True)
             if changed:
                 memory.accepted.add(word)
         for word in memory.accepted:
@@ -221,10 +244,10 @@ class HeuristicLlm:
             matcher.pending = {w: v for w, v in matcher.pending.items() if w not in ("long", "press", "hold")}
 
         if "back" in matcher.pending and memory.done_steps and _back_comes_next(task, matcher):
-            return Back(), "the task says to go back now", "go back"
+            return Choice(Back(), "the task says to go back now", "go back")
         if pending_texts and screen.keyboard is not None:
             text = pending_texts[0]
-            return Text(text), "the keyboard is open, so I type the text the task asks for", f'type "{text}"'
+            return Choice(Text(text), "the keyboard is open, so I type the text the task asks for", f'type "{text}"')
         if memory.just_typed and not pending_texts:
             sent = self._submit(elements, prompt)
             if sent is not None:
@@ -273,19 +296,20 @@ class HeuristicLlm:
             return self._touch(best.element, prompt, long_press,
                                f"it is the closest match to the task ({', '.join(sorted(best.matched))})")
         if "back" in matcher.pending and memory.done_steps and not memory.trailing_scrolls:
-            return Back(), "the task asks to go back and no element on screen says back", "go back"
+            return Choice(Back(), "the task asks to go back and no element on screen says back", "go back")
         if memory.just_typed and not pending_texts:
             submit = next((e for e in elements if e.cls != "EditText" and set(words(e.content)) & FINAL_WORDS
                            and len(words(e.content)) <= 2), None)
             if submit is not None:
                 return self._touch(submit, prompt, False, "the text is typed, so I send it")
         if memory.done_steps and not pending_texts and _mostly_done(task, matcher):
-            return Finish(), "most of what the task names has been done and nothing on screen matches the rest", "finish"
+            return Choice(Finish(), "most of what the task names has been done and nothing on screen matches the rest",
+                          "finish")
         if memory.trailing_scrolls < self.max_scrolls and not memory.scroll_moved_nothing:
-            return Scroll("down"), "nothing on the screen matches the task, so I look further down", "scroll down"
+            return Choice(Scroll("down"), "nothing on the screen matches the task, so I look further down", "scroll down")
         moved = "nothing" if memory.scroll_moved_nothing else "the screen"
-        return (Finish(), f"nothing matched after {memory.trailing_scrolls} scrolls (the last moved {moved}); "
-                          f"nothing is left to try", "finish")
+        return Choice(Finish(), f"nothing matched after {memory.trailing_scrolls} scrolls (the last moved {moved}); "
+                                f"nothing is left to try", "finish")
 
     def _submit(self, elements: list[Element], prompt: Prompt):
         """After typing: the button that says send (or search, post...), else the icon at the right
@@ -302,7 +326,7 @@ class HeuristicLlm:
             return self._touch(min(beside, key=lambda i: i.box.x0), prompt, False,
                                "the text is typed and the icon beside the field is its send button")
         if screen.keyboard is not None:
-            return Text("\n"), "the text is typed, so I press the keyboard's enter key to submit it", "press enter"
+            return Choice(Text("\n"), "the text is typed, so I press the keyboard's enter key to submit it", "press enter")
         return None
 
     def _icon_guess(self, roles: dict[str, str], memory: Memory, elements: list[Element], prompt: Prompt,
@@ -399,9 +423,9 @@ class HeuristicLlm:
         example, step = found
         own_words = set(words(example.instruction))
         if step.verb == "Back":
-            return Back(), "the similar solved task went back at this point", "go back"
+            return Choice(Back(), "the similar solved task went back at this point", "go back")
         if step.verb == "Scroll":
-            return Scroll(step.argument), "the similar solved task scrolled here", f"scroll {step.argument}"
+            return Choice(Scroll(step.argument), "the similar solved task scrolled here", f"scroll {step.argument}")
         if step.verb not in ("Tap", "Long_press"):
             return None
         label = set(words(step.argument))
@@ -416,9 +440,9 @@ class HeuristicLlm:
         return None
 
     def _touch(self, element: Element, prompt: Prompt, long_press: bool, reason: str, position: int | None = None,
-               guess: tuple[int, str] | None = None, within: str = "") -> tuple[Action, str, str]:
-        target = element.id
-        if self.targets == "point" or (self.targets == "auto" and "grid cell" in prompt.text):
+               guess: tuple[int, str] | None = None, within: str = "") -> Choice:
+        target: int | Point = element.id
+        if self.targets == "point" or (self.targets == "auto" and isinstance(prompt.targets, GridTargets)):
             centre = element.box.center
             target = Point(round(centre.x), round(centre.y))
         verb = "long-press" if long_press else "tap"
@@ -426,22 +450,25 @@ class HeuristicLlm:
         content = _content_of(element).replace('"', "'")
         action = LongPress(target) if long_press else Tap(target)
         if guess is not None:
-            return action, f"I tap element {element.id} because {reason}", f'tap icon guess {guess[0]} for "{guess[1]}"'
-        # "tap "bin" in "Whole milk"": the history counts the item's words as touched too
+            return Choice(action, f"I tap element {element.id} because {reason}",
+                          f'tap icon guess {guess[0]} for "{guess[1]}"', guess=guess)
+        # "tap "bin" in "Whole milk"": the item's words count as touched too
         inside = ' in "{}"'.format(within.replace('"', "'")) if within else ""
-        return action, f"I {verb} element {element.id} because {reason}", f'{verb}{where} "{content}"{inside}'
+        touched = tuple(words(content)) + tuple(words(within.replace('"', "'")))
+        return Choice(action, f"I {verb} element {element.id} because {reason}", f'{verb}{where} "{content}"{inside}',
+                      touched=touched, position=position)
 
     # ------------------------------------------------------------------ the reply
 
-    def _reply(self, prompt: Prompt, action: Action, why: str, said: str) -> str:
+    def _reply(self, prompt: Prompt, choice: Choice) -> str:
         screen = prompt.screen
         texts = [e.content for e in _leaves_and_items(screen) if e.content][:6]
         seen = ", ".join(f'"{t}"' for t in texts) or "nothing readable"
         keyboard = " The keyboard is open." if screen.keyboard is not None else ""
         return (f"Observation: {sum(1 for _ in screen.walk())} elements; it shows {seen}.{keyboard}\n"
-                f"Thought: {why}.\n"
-                f"Action: {said}\n"
-                f"Function: {format_action(action)}")
+                f"Thought: {choice.why}.\n"
+                f"Action: {choice.said}\n"
+                f"Function: {format_action(choice.action)}")
 
 
 def _is_heading(element: Element) -> bool:

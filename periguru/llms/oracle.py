@@ -4,21 +4,16 @@ best covers the ground-truth target. Its score is the ceiling that perception an
 allow any LLM that chooses ids (or grid cells) on the same prompts."""
 from __future__ import annotations
 
-import re
-
 from .. import hookimpl
 from ..actions import GRID_AREAS, Action, Back, Cell, Finish, LongPress, Scroll, Tap, Text, format_action
 from ..elements import Element
 from ..errors import PeriguruError
-from ..geometry import Box, Point
+from ..geometry import Box
 from ..screen import Screen
 from ..stages import Prompt, Reply
+from ..targets import GridTargets
 
 NOTICE = "Oracle (evaluation only: it reads the task's reference solution and the phone's ground truth)."
-AREA_OFFSETS = {"center": (0.5, 0.5), "top-left": (0.25, 0.25), "top": (0.5, 0.25), "top-right": (0.75, 0.25),
-                "left": (0.25, 0.5), "right": (0.75, 0.5), "bottom-left": (0.25, 0.75),
-                "bottom": (0.5, 0.75), "bottom-right": (0.75, 0.75)}
-_GRID = re.compile(r"grid of (\d+) rows and (\d+) columns")
 
 
 def best_element(screen: Screen, target: Box) -> tuple[Element | None, str]:
@@ -38,16 +33,13 @@ def best_element(screen: Screen, target: Box) -> tuple[Element | None, str]:
     return nearest, "no perceived element overlaps the target; it is the nearest"
 
 
-def best_cell(target: Box, rows: int, columns: int, width: int, height: int) -> Cell:
+def best_cell(target: Box, grid: GridTargets) -> Cell:
     """The grid cell and sub-area whose point lies nearest the target's centre."""
-    cell_w, cell_h = width / columns, height / rows
     centre = target.center
     best, best_distance = Cell(1), float("inf")
-    for index in range(1, rows * columns + 1):
-        row, column = divmod(index - 1, columns)
+    for index in range(1, grid.cells + 1):
         for area in GRID_AREAS:
-            fx, fy = AREA_OFFSETS[area]
-            point = Point((column + fx) * cell_w, (row + fy) * cell_h)
+            point = grid.point_of(Cell(index, area))
             distance = (point.x - centre.x) ** 2 + (point.y - centre.y) ** 2
             if target.contains(point):
                 distance -= 1e12
@@ -86,15 +78,14 @@ class OracleLlm:
         if step.kind == "back":
             return Back(), where
         if step.kind == "scroll":
-            target = None
+            in_list = None
             if step.node is not None:
                 element, _ = best_element(prompt.screen, step.node.bounds)
-                target = element.id if element is not None and element.cls == "List" else None
-            return Scroll(step.direction, target), where
-        grid = _GRID.search(prompt.text) if "grid cell" in prompt.text else None
-        if grid:
-            cell = best_cell(step.node.bounds, int(grid.group(1)), int(grid.group(2)),
-                             prompt.screen.width, prompt.screen.height)
+                in_list = element.id if element is not None and element.cls == "List" else None
+            return Scroll(step.direction, in_list), where
+        target: int | Cell
+        if isinstance(prompt.targets, GridTargets):
+            cell = best_cell(step.node.bounds, prompt.targets)
             target = cell
             chosen = f"grid cell {cell.index} ({cell.area}) is nearest the target"
         else:

@@ -15,6 +15,10 @@ class ScriptedLlm:
         self.then = then
         self.turn = 0
 
+    def start(self, task: str) -> None:
+        """Each episode plays the replies from the first."""
+        self.turn = 0
+
     def decide(self, prompt: Prompt) -> Reply:
         text = self.replies[self.turn] if self.turn < len(self.replies) else self.then
         self.turn += 1

@@ -3,12 +3,13 @@ import pytest
 
 from periguru.actions import Cell, LongPress, Scroll, Tap
 from periguru.elements import Element
-from periguru.errors import PeriguruError
+from periguru.errors import BadTargetError, NoElementError
 from periguru.formatters.document import DocumentFormatter
 from periguru.formatters.grid import GridFormatter
 from periguru.formatters.labels import LabelsFormatter
 from periguru.geometry import Box, Point
 from periguru.screen import Screen
+from periguru.targets import ElementTargets, GridTargets
 
 
 def contacts_screen():
@@ -59,16 +60,28 @@ def test_labels_draw_the_numbers_on_the_screenshot_and_list_them():
     assert "4: ListItem" not in parts.screen_text
 
 
-def test_grid_numbers_cells_and_turns_cells_into_points():
+def test_grid_numbers_cells_and_its_targets_turn_cells_into_points():
     screen = contacts_screen()
-    grid = GridFormatter(columns=6)
-    columns, rows = grid.shape(screen)
-    assert (columns, rows) == (6, 13)
-    parts = grid.render(screen, [])
+    parts = GridFormatter(columns=6).render(screen, [])
+    grid = parts.targets
+    assert grid == GridTargets(rows=13, columns=6, width=1080, height=2340) and grid.cells == 78
     assert "13 rows and 6 columns" in parts.screen_text and parts.image is not None
     assert grid.resolve(Tap(1), screen) == Tap(Point(90, 90))
     assert grid.resolve(Tap(Cell(8, "top-left")), screen) == Tap(Point(180 + 45, 180 + 45))
     assert grid.resolve(LongPress(Cell(78, "bottom-right")), screen).target == Point(1080 - 45, 2340 - 45)
     assert grid.resolve(Scroll("down"), screen) == Scroll("down")
-    with pytest.raises(PeriguruError, match="no grid cell 79"):
+    assert grid.box_of(8) == Box(180, 180, 360, 360)
+    with pytest.raises(BadTargetError, match="no grid cell 79"):
         grid.resolve(Tap(79), screen)
+    with pytest.raises(NoElementError, match="no element 99"):
+        grid.resolve(Scroll("down", 99), screen)  # a scroll's target is an element, even on the grid
+
+
+def test_element_formatters_address_the_screens_elements():
+    screen = contacts_screen()
+    for formatter in (DocumentFormatter(), LabelsFormatter()):
+        targets = formatter.render(screen, []).targets
+        assert targets == ElementTargets()
+        assert targets.resolve(Tap(6), screen) == Tap(6)
+        with pytest.raises(NoElementError, match=r"no element 99 on this screen \(ids on this screen run from 1 to"):
+            targets.resolve(Tap(99), screen)

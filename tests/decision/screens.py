@@ -8,6 +8,7 @@ from periguru.geometry import Box
 from periguru.prompt import build_prompt
 from periguru.screen import Screen
 from periguru.stages import Example, Prompt, PromptParts
+from periguru.targets import GridTargets
 
 
 class Ids:
@@ -79,10 +80,15 @@ def find(screen: Screen, content: str) -> int:
     return next(e.id for e in screen.walk() if e.content == content)
 
 
-def prompt_for(task: str, screen: Screen, history=(), example: Example | None = None, grid: bool = False) -> Prompt:
-    text = "grid cell" if grid else "\n".join(f"{e.id} {e.cls} {e.content}" for e in screen.walk())
-    legend = "Here id is a grid cell number." if grid else ""
-    return build_prompt(task, screen, PromptParts(screen_text=text, legend=legend), list(history), example)
+def prompt_for(task: str, screen: Screen, history=(), example: Example | None = None, grid: bool = False,
+               screens=()) -> Prompt:
+    """The prompt a formatter would give; `screens`: the screen each step of `history` was decided on."""
+    text = "\n".join(f"{e.id} {e.cls} {e.content}" for e in screen.walk())
+    parts = PromptParts(screen_text=text)
+    if grid:
+        parts = PromptParts(screen_text="a grid of 13 rows and 6 columns", legend="Here id is a grid cell number.",
+                            targets=GridTargets(rows=13, columns=6, width=screen.width, height=screen.height))
+    return build_prompt(task, screen, parts, list(history), example, screens=list(screens))
 
 
 def done(index: int, action: Action, reply: str = "", ok: bool = True, feedback: str = "") -> Step:

@@ -43,11 +43,11 @@ def test_a_cart_with_no_label_is_tried_at_the_right_of_the_top_bar_then_the_next
     first = llm.decide(prompt_for("Open my shopping cart", screen))
     assert parse_action(first.text) == Tap(right_outer.id)
     # the guess opened a screen that does not say cart: go back, then try the other icon
-    history = [Step(0, "", first.text, Tap(right_outer.id), Outcome(True, ""), screen=screen.to_dict())]
-    second = llm.decide(prompt_for("Open my shopping cart", screen, history))
+    history = [Step(0, "", first.text, Tap(right_outer.id), Outcome(True, "", changed=True))]
+    second = llm.decide(prompt_for("Open my shopping cart", screen, history, screens=[screen]))
     assert parse_action(second.text) == Back()
-    history.append(Step(1, "", second.text, Back(), Outcome(True, "")))
-    third = llm.decide(prompt_for("Open my shopping cart", screen, history))
+    history.append(Step(1, "", second.text, Back(), Outcome(True, "", changed=True)))
+    third = llm.decide(prompt_for("Open my shopping cart", screen, history, screens=[screen, screen]))
     assert parse_action(third.text) == Tap(right_inner.id)
 
 

@@ -116,12 +116,13 @@ def cart(dialog=False):
 def test_the_item_the_task_names_gets_its_labelled_action_then_the_dialog_is_confirmed():
     task, screen = "Remove the milk from my cart", cart()
     milk = next(e for e in screen.walk() if e.cls == "ListItem" and "Whole milk" in [c.text for c in e.children])
-    first = HeuristicLlm().decide(prompt_for(task, screen))
+    llm = HeuristicLlm()
+    first = llm.decide(prompt_for(task, screen))
     assert parse_action(first.text) == Tap(action_icon(screen, 1).id) and action_icon(screen, 1) in milk.children
-    history = [Step(0, "", first.text, parse_action(first.text), Outcome(True, "done"), screen=screen.to_dict())]
+    history = [Step(0, "", first.text, parse_action(first.text), Outcome(True, "done"))]
     dialog = cart(dialog=True)
     remove = next(e for e in dialog.walk() if e.text == "Remove")
-    assert parse_action(HeuristicLlm().decide(prompt_for(task, dialog, history)).text) == Tap(remove.id)
+    assert parse_action(llm.decide(prompt_for(task, dialog, history, screens=[screen])).text) == Tap(remove.id)
 
 
 def test_a_quoted_name_says_which_items_icon_and_is_not_typed_afterwards():
@@ -133,10 +134,11 @@ def test_a_quoted_name_says_which_items_icon_and_is_not_typed_afterwards():
     screen = screen_of(element(ids, "EditText", 150, "Search in Spanish or English"),
                        element(ids, "List", 400, h=600, children=words_))
     task = 'Star the word "la manzana"'
-    first = HeuristicLlm().decide(prompt_for(task, screen))
+    llm = HeuristicLlm()
+    first = llm.decide(prompt_for(task, screen))
     assert parse_action(first.text) == Tap(action_icon(screen, 2).id)
-    history = [Step(0, "", first.text, parse_action(first.text), Outcome(True, "done"), screen=screen.to_dict())]
-    assert parse_action(HeuristicLlm().decide(prompt_for(task, screen, history)).text) == Finish()
+    history = [Step(0, "", first.text, parse_action(first.text), Outcome(True, "done"))]
+    assert parse_action(llm.decide(prompt_for(task, screen, history, screens=[screen])).text) == Finish()
 
 
 def test_a_search_icon_labelled_search_opens_the_field_for_an_unquoted_search():

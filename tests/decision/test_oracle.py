@@ -11,6 +11,7 @@ from periguru.plugins import get_registry
 from periguru.runner import run_task
 from periguru.session import Session
 from periguru.sim.tasks import load_suite
+from periguru.targets import GridTargets
 
 
 def run(task_id, tmp_path, *overrides):
@@ -40,5 +41,5 @@ def test_the_oracle_refuses_to_run_without_a_simulated_task():
 
 def test_on_a_grid_the_oracle_picks_the_cell_area_that_lands_on_the_target():
     # a 1080x2340 screen under a 6-column grid: cells 180 px wide, 13 rows of 180 px
-    cell = best_cell(Box(370, 400, 430, 440), rows=13, columns=6, width=1080, height=2340)
+    cell = best_cell(Box(370, 400, 430, 440), GridTargets(rows=13, columns=6, width=1080, height=2340))
     assert cell == Cell(15, "top-left")

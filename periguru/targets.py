@@ -1,0 +1,86 @@
+"""What a prompt's ids address: the screen's elements, or the cells of a grid over the screenshot.
+
+A formatter says which in `PromptParts.targets`; the agent turns the reply's targets into what an
+actuator touches with `resolve` (the one place an element id is checked), and backends read the same
+structure instead of the prompt's text.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+from .actions import GRID_AREAS, Action, Cell, LongPress, Scroll, Tap
+from .errors import BadTargetError
+from .geometry import Box, Point
+from .screen import Screen
+
+# Where each sub-area of a grid cell sits, as fractions of the cell's width and height.
+AREA_OFFSETS = {
+    "center": (0.5, 0.5), "top-left": (0.25, 0.25), "top": (0.5, 0.25), "top-right": (0.75, 0.25),
+    "left": (0.25, 0.5), "right": (0.75, 0.5), "bottom-left": (0.25, 0.75), "bottom": (0.5, 0.75),
+    "bottom-right": (0.75, 0.75),
+}
+assert set(AREA_OFFSETS) == set(GRID_AREAS)
+
+
+def checked(action: Action, screen: Screen) -> Action:
+    """The action as it is, once every element id it names is on the screen (NoElementError if not)."""
+    target = getattr(action, "target", None)
+    if isinstance(action, (Tap, LongPress, Scroll)) and isinstance(target, int):
+        screen.element(target)
+    return action
+
+
+@dataclass(frozen=True)
+class ElementTargets:
+    """Ids are the numbers of the perceived screen's elements (the default)."""
+
+    def resolve(self, action: Action, screen: Screen) -> Action:
+        return checked(action, screen)
+
+
+@dataclass(frozen=True)
+class GridTargets:
+    """Ids are the cells of a grid of `rows` × `columns` over a `width` × `height` screenshot,
+    numbered from 1, left to right and top to bottom; a cell may name one of nine sub-areas."""
+    rows: int
+    columns: int
+    width: float
+    height: float
+
+    def __post_init__(self) -> None:
+        if self.rows < 1 or self.columns < 1:
+            raise ValueError(f"a grid needs at least one row and one column, not {self.rows} × {self.columns}")
+
+    @property
+    def cells(self) -> int:
+        return self.rows * self.columns
+
+    def box_of(self, index: int) -> Box:
+        """The cell's box in screenshot pixels; BadTargetError for a number outside the grid."""
+        if not 1 <= index <= self.cells:
+            raise BadTargetError(f"there is no grid cell {index}: cells are 1 to {self.cells}")
+        row, column = divmod(index - 1, self.columns)
+        cell_w, cell_h = self.width / self.columns, self.height / self.rows
+        return Box(column * cell_w, row * cell_h, (column + 1) * cell_w, (row + 1) * cell_h)
+
+    def point_of(self, cell: Cell) -> Point:
+        if not 1 <= cell.index <= self.cells:
+            raise BadTargetError(f"there is no grid cell {cell.index}: cells are 1 to {self.cells}")
+        row, column = divmod(cell.index - 1, self.columns)
+        fx, fy = AREA_OFFSETS[cell.area]
+        cell_w, cell_h = self.width / self.columns, self.height / self.rows
+        return Point((column + fx) * cell_w, (row + fy) * cell_h)
+
+    def resolve(self, action: Action, screen: Screen) -> Action:
+        """Cells (and bare numbers, which are cells here) become points on the screenshot; a
+        scroll's target stays an element id."""
+        if isinstance(action, (Tap, LongPress)):
+            target = action.target
+            if isinstance(target, int):
+                target = Cell(target)
+            if isinstance(target, Cell):
+                return replace(action, target=self.point_of(target))
+        return checked(action, screen)
+
+
+Targets = ElementTargets | GridTargets
