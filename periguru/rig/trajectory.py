@@ -62,10 +62,13 @@ class Motion:
     press_depth: float = 0.006
     tap_hold: float = 0.15
     long_press_hold: float = 0.6
-    descent_speed: float = 0.08   # m/s, for the last hover-to-glass stretch
+    descent_speed: float = 0.08   # m/s from hover down to the approach gap, and for lifting
+    approach_gap: float = 0.002   # m over the glass where the tip pauses before it presses
+    settle: float = 0.05          # s of that pause: the servos catch up with their commands
+    press_speed: float = 0.04     # m/s from the approach gap into the glass
     swipe_speed: float = 0.12     # m/s along the glass
     swipe_rest: float = 0.2       # s: rest at the end of a swipe so it lifts without flinging
-    path_step: float = 0.004      # m between IK waypoints of a line on the glass
+    path_step: float = 0.003      # m between IK waypoints of a straight line of the tip
 
 
 def move_time(geometry: ArmGeometry, q_from, q_to, minimum: float = 0.0) -> float:
@@ -95,20 +98,37 @@ class Planner:
             duration = move_time(self.geometry, last.q, q)
         trajectory.keyframes.append(Keyframe(last.t + duration, np.asarray(q, dtype=float), label, hold_error))
 
-    def _descent(self, q_from, q_to, distance: float) -> float:
-        return move_time(self.geometry, q_from, q_to, distance / self.motion.descent_speed)
+    def _vertical(self, trajectory: Trajectory, x: float, y: float, above_from: float, above_to: float,
+                  label: str, speed: float) -> None:
+        """A straight vertical line of the tip (IK every `path_step`): joint-space interpolation between
+        two far poses would curve and meet the glass off target."""
+        m = self.motion
+        steps = max(1, math.ceil(abs(above_to - above_from) / m.path_step))
+        for i in range(1, steps + 1):
+            above = above_from + (above_to - above_from) * i / steps
+            q = solve(self.geometry, self.tip_target(x, y, above), trajectory.end)
+            step_time = abs(above_to - above_from) / steps / speed
+            self._append(trajectory, q, label if i == 1 else "path", move_time(self.geometry, trajectory.end, q, step_time),
+                         hold_error=i > 1)
+
+    def _down(self, trajectory: Trajectory, x: float, y: float) -> None:
+        """From hover straight down to the approach gap, a pause, then slowly into the glass."""
+        m = self.motion
+        self._vertical(trajectory, x, y, m.hover_height, m.approach_gap, "descend", m.descent_speed)
+        self._append(trajectory, trajectory.end, "settle", m.settle, hold_error=True)
+        self._vertical(trajectory, x, y, m.approach_gap, -m.press_depth, "press", m.press_speed)
 
     def press(self, start, x: float, y: float, hold: float, final=None) -> Trajectory:
-        """From joint angles `start`: over the point, down until pressed, hold, up, then to `final`."""
+        """From joint angles `start`: over the point, straight down until pressed, hold, straight up,
+        then to `final`."""
         m = self.motion
         hover = solve(self.geometry, self.tip_target(x, y, m.hover_height), start)
-        pressed = solve(self.geometry, self.tip_target(x, y, -m.press_depth), hover)
-        travel = m.hover_height + m.press_depth
+        solve(self.geometry, self.tip_target(x, y, -m.press_depth), hover)  # fail before moving
         trajectory = Trajectory([Keyframe(0.0, np.asarray(start, dtype=float), "start")])
         self._append(trajectory, hover, "hover")
-        self._append(trajectory, pressed, "press", self._descent(hover, pressed, travel))
-        self._append(trajectory, pressed, "hold", hold, hold_error=True)
-        self._append(trajectory, hover, "lift", self._descent(pressed, hover, travel))
+        self._down(trajectory, x, y)
+        self._append(trajectory, trajectory.end, "hold", hold, hold_error=True)
+        self._vertical(trajectory, x, y, -m.press_depth, m.hover_height, "lift", m.descent_speed)
         if final is not None:
             self._append(trajectory, final, "park")
         return trajectory
@@ -126,16 +146,14 @@ class Planner:
             f = i / steps
             q = solve(self.geometry, self.tip_target(x0 + (x1 - x0) * f, y0 + (y1 - y0) * f, -m.press_depth), q)
             path.append(q)
-        end_hover = solve(self.geometry, self.tip_target(x1, y1, m.hover_height), path[-1])
-        travel = m.hover_height + m.press_depth
         trajectory = Trajectory([Keyframe(0.0, np.asarray(start, dtype=float), "start")])
         self._append(trajectory, hover, "hover")
-        self._append(trajectory, path[0], "press", self._descent(hover, path[0], travel))
+        self._down(trajectory, x0, y0)
         step_time = length / steps / m.swipe_speed
         for q in path[1:]:
             self._append(trajectory, q, "path", move_time(self.geometry, trajectory.end, q, step_time), hold_error=True)
         self._append(trajectory, path[-1], "rest", m.swipe_rest, hold_error=True)
-        self._append(trajectory, end_hover, "lift", self._descent(path[-1], end_hover, travel))
+        self._vertical(trajectory, x1, y1, -m.press_depth, m.hover_height, "lift", m.descent_speed)
         if final is not None:
             self._append(trajectory, final, "park")
         return trajectory

@@ -17,16 +17,18 @@ def park():
     return np.radians([90, -20, 60, 60, 0])
 
 
-def test_a_press_hovers_descends_holds_and_lifts():
+def test_a_press_hovers_descends_straight_holds_and_lifts():
     trajectory = planner().press(park(), 0.12, 0.0, hold=0.15, final=park())
-    labels = [k.label for k in trajectory.keyframes]
-    assert labels == ["start", "hover", "press", "hold", "lift", "park"]
-    frames = {k.label: k for k in trajectory.keyframes}
-    assert frames["hold"].t - frames["press"].t == pytest.approx(0.15)
-    hover, pressed = forward(ARM, frames["hover"].q).tip, forward(ARM, frames["press"].q).tip
+    frames = trajectory.keyframes
+    labels = [k.label for k in frames if k.label != "path"]
+    assert labels == ["start", "hover", "descend", "settle", "press", "hold", "lift", "park"]
+    hold = next(i for i, k in enumerate(frames) if k.label == "hold")
+    assert frames[hold].t - frames[hold - 1].t == pytest.approx(0.15)
+    hover, pressed = forward(ARM, frames[1].q).tip, forward(ARM, frames[hold].q).tip
     assert hover[2] == pytest.approx(GLASS_Z + TIP + 0.02)
     assert pressed[2] == pytest.approx(GLASS_Z + TIP - Motion().press_depth)
-    assert np.allclose(hover[:2], pressed[:2]) and np.allclose(pressed[:2], [0.12, 0.0])
+    for k in frames[1:-1]:  # every waypoint from hover to lift lies over the target
+        assert np.allclose(forward(ARM, k.q).tip[:2], [0.12, 0.0], atol=1e-9)
 
 
 def test_no_servo_moves_faster_than_its_limit():
@@ -39,7 +41,11 @@ def test_no_servo_moves_faster_than_its_limit():
 
 def test_a_swipe_stays_on_the_glass_along_its_line():
     trajectory = planner().swipe(park(), (0.10, -0.05), (0.13, 0.05))
-    on_glass = [k for k in trajectory.keyframes if k.label in ("press", "path", "rest")]
+    frames = trajectory.keyframes
+    first = max(i for i, k in enumerate(frames) if k.label == "press")
+    first = next(i for i in range(first, len(frames)) if forward(ARM, frames[i].q).tip[2] < GLASS_Z + TIP - 0.0059)
+    last = next(i for i, k in enumerate(frames) if k.label == "rest")
+    on_glass = frames[first:last + 1]
     assert len(on_glass) > 10
     for k in on_glass:
         tip = forward(ARM, k.q).tip

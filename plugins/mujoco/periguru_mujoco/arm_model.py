@@ -12,7 +12,7 @@ from .settings import ArmSettings
 ARM_GROUP = 2          # geom group of every arm part (hidden to prove the camera's view is clear)
 TIP_GEOM, TIP_JOINT = "stylus_tip", "stylus_spring"
 JOINT_NAMES = tuple(f"arm_{name}" for name in JOINTS)
-SERVO_KP, SERVO_KV = 40.0, 1.2
+SERVO_KP, SERVO_KV = 200.0, 2.5
 
 
 def _range(lo: float, hi: float) -> str:
@@ -29,22 +29,22 @@ def arm_bodies_xml(arm: ArmSettings) -> str:
     <body name="arm_base" pos="{base.x:.6f} {base.y:.6f} 0" euler="0 0 {base.yaw:.6f}" gravcomp="1">
       <geom type="cylinder" size="0.045 0.015" pos="0 0 0.015" material="servo" {common} mass="0.5"/>
       <body name="arm_turntable" pos="0 0 0.03" gravcomp="1">
-        <joint name="{JOINT_NAMES[0]}" type="hinge" axis="0 0 1" {_range(*lim[0])} damping="0.5" armature="0.01"/>
+        <joint name="{JOINT_NAMES[0]}" type="hinge" axis="0 0 1" {_range(*lim[0])} damping="0.05" armature="0.01"/>
         <geom type="box" size="0.025 0.03 0.02" pos="0 0 0.02" material="arm" {common} mass="0.08"/>
         <geom type="cylinder" size="0.012 0.034" pos="0 0 {g.shoulder_height - 0.03:.6f}" euler="1.5708 0 0"
               material="servo" {common} mass="0.05"/>
         <body name="arm_upper" pos="0 0 {g.shoulder_height - 0.03:.6f}" gravcomp="1">
-          <joint name="{JOINT_NAMES[1]}" type="hinge" axis="0 1 0" {_range(*lim[1])} damping="0.5" armature="0.01"/>
+          <joint name="{JOINT_NAMES[1]}" type="hinge" axis="0 1 0" {_range(*lim[1])} damping="0.05" armature="0.01"/>
           <geom type="capsule" fromto="0 0 0 0 0 {g.upper_arm:.6f}" size="0.011" material="arm" {common} mass="0.06"/>
           <body name="arm_forearm" pos="0 0 {g.upper_arm:.6f}" gravcomp="1">
-            <joint name="{JOINT_NAMES[2]}" type="hinge" axis="0 1 0" {_range(*lim[2])} damping="0.5" armature="0.01"/>
+            <joint name="{JOINT_NAMES[2]}" type="hinge" axis="0 1 0" {_range(*lim[2])} damping="0.05" armature="0.01"/>
             <geom type="cylinder" size="0.011 0.024" euler="1.5708 0 0" material="servo" {common} mass="0.05"/>
             <geom type="capsule" fromto="0 0 0 0 0 {g.forearm:.6f}" size="0.01" material="arm" {common} mass="0.05"/>
             <body name="arm_wrist" pos="0 0 {g.forearm:.6f}" gravcomp="1">
-              <joint name="{JOINT_NAMES[3]}" type="hinge" axis="0 1 0" {_range(*lim[3])} damping="0.3" armature="0.01"/>
+              <joint name="{JOINT_NAMES[3]}" type="hinge" axis="0 1 0" {_range(*lim[3])} damping="0.05" armature="0.01"/>
               <geom type="cylinder" size="0.01 0.022" euler="1.5708 0 0" material="servo" {common} mass="0.04"/>
               <body name="arm_hand" gravcomp="1">
-                <joint name="{JOINT_NAMES[4]}" type="hinge" axis="0 0 1" {_range(*lim[4])} damping="0.2" armature="0.005"/>
+                <joint name="{JOINT_NAMES[4]}" type="hinge" axis="0 0 1" {_range(*lim[4])} damping="0.05" armature="0.005"/>
                 <geom type="box" size="0.014 0.018 0.025" pos="0 0 0.03" material="arm" {common} mass="0.05"/>
                 <geom type="cylinder" fromto="0 0 0.05 0 0 {g.hand - 0.012:.6f}" size="0.004" material="stylus"
                       {common} mass="0.01"/>

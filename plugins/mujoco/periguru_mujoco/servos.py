@@ -12,7 +12,7 @@ from periguru.rig.trajectory import Keyframe, Trajectory
 
 class ServoErrors:
     def __init__(self, joints: int, repeatability_deg: float, backlash_deg: float, seed: int = 0):
-        self.sigma = math.radians(repeatability_deg) / 2  # the bound is two standard deviations
+        self.sigma = math.radians(repeatability_deg) / 3  # a spec's +- is a near-worst case: 3 sigma
         self.half_backlash = math.radians(backlash_deg) / 2
         self.direction = np.zeros(joints)
         self.rng = np.random.default_rng(seed)

@@ -62,7 +62,7 @@ class ArmSettings:
     `nominal_base` is where the arm is believed to stand (x, y metres, yaw degrees, world frame);
     `base_offset` how far its real base is from there (dx, dy metres, dyaw degrees) — unknown to the
     actuator, found by calibration. `repeatability_deg` bounds each servo's error per move (a normal
-    distribution with that as its 2-sigma), `backlash_deg` is the dead band a servo loses when it turns
+    distribution with that as its 3-sigma), `backlash_deg` is the dead band a servo loses when it turns
     around. The stylus tip is a sprung rubber ball: it registers only above `touch_force` newtons."""
 
     nominal_base: list[float] = field(default_factory=lambda: [0.12, 0.0, 180.0])
