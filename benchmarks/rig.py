@@ -115,13 +115,18 @@ def show(rig, phone) -> None:
 def calibrate(rig, folder: Path):
     """The rig calibrated the peripheral way (taps, dots seen by the camera, a homography); returns
     a function screen px (u, v) → arm (x, y) metres and the calibration's own error estimate."""
-    try:
-        from periguru_mujoco import calibration as module
-    except ImportError as error:
-        raise MissingApi(f"periguru_mujoco has no calibration module yet ({error})") from error
-    run = getattr(module, "calibrate_rig", None) or getattr(module, "calibrate", None)
-    if run is None:
-        raise MissingApi("periguru_mujoco.calibration has no calibrate_rig/calibrate function yet")
+    module = None
+    for name in ("periguru_mujoco.calibrate", "periguru_mujoco.calibration", "periguru.rig.calibration"):
+        try:
+            candidate = importlib.import_module(name)
+        except ImportError:
+            continue
+        if hasattr(candidate, "calibrate_rig") or hasattr(candidate, "calibrate"):
+            module = candidate
+            break
+    if module is None:
+        raise MissingApi("no calibration yet: periguru_mujoco.calibrate has no calibrate_rig(rig, folder)")
+    run = getattr(module, "calibrate_rig", None) or getattr(module, "calibrate")
     calibration = run(rig, folder) if run.__code__.co_argcount > 1 else run(rig)
     for name in ("screen_to_arm", "to_arm", "map"):
         mapping = getattr(calibration, name, None)
@@ -130,12 +135,15 @@ def calibrate(rig, folder: Path):
     raise MissingApi(f"the calibration ({type(calibration).__name__}) has no screen_to_arm(u, v)")
 
 
+LIGHT = {"how": "none"}  # the rectifier's light correction (--light)
+
+
 def markers_rectifier(size: tuple[int, int]):
     try:
         from periguru.rectifiers.markers import MarkersRectifier
     except ImportError as error:
         raise MissingApi(f"no markers rectifier yet ({error})") from error
-    return MarkersRectifier(width=size[0], height=size[1])
+    return MarkersRectifier(width=size[0], height=size[1], light=LIGHT["how"])
 
 
 def ssim(a: np.ndarray, b: np.ndarray) -> float:
@@ -290,7 +298,7 @@ def perception_samples(args):
     spec = importlib.util.spec_from_file_location("perception_benchmark", Path(__file__).with_name("perception.py"))
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
-    from periguru.perception.scoring import HELD_OUT_THEMES
+    from periguru.evaluation.held_out import HELD_OUT_THEMES
 
     found = module.samples(None, list(HELD_OUT_THEMES), 1, (1080, 2340), args.seed, keyboards=False)
     for k, (name, phone) in enumerate(found):
@@ -304,7 +312,7 @@ def part_perception(args, bar) -> dict:
 
     from periguru.assembly import PERCEPTION_STAGES
     from periguru.perception.pipeline import Perception
-    from periguru.perception.scoring import score_screen, summary, truths_from_nodes
+    from periguru.evaluation.scoring import score_screen, summary, truths_from_nodes
     from periguru.plugins import get_registry
     from periguru.screen import Frame
 
@@ -352,8 +360,8 @@ def part_oracle(args) -> dict:
 
     from periguru.bench.runner import run_benchmark
 
-    overrides = ["+rig=mujoco", "llm.name=oracle", "bench.suites=[single,multi]", "bench.routes=[execution]",
-                 "bench.name=rig-benchmark", f"+rig.camera.width={args.width}", f"+rig.camera.height={args.height}"]
+    overrides = ["+rig=mujoco", f"++rectifier.light={args.light}", "llm.name=oracle", "bench.suites=[single,multi]", "bench.routes=[execution]",
+                 "bench.name=rig-benchmark", f"rig.camera.width={args.width}", f"rig.camera.height={args.height}"]
     if args.tasks:
         overrides.append(f"bench.limit={args.tasks}")
     try:
@@ -404,6 +412,8 @@ def main(argv=None) -> int:
     parser.add_argument("--width", type=int, default=1920, help="camera resolution (the rig's default 1920x1080)")
     parser.add_argument("--height", type=int, default=1080)
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--light", default="none", help="the markers rectifier's light correction: none, "
+                        "flat_field, unsharp, both (perception and SSIM)")
     parser.add_argument("--out", default="", help="folder for the oracle's benchmark run (default a temporary one)")
     args = parser.parse_args(argv)
     quick = args.quick
@@ -412,6 +422,7 @@ def main(argv=None) -> int:
     args.screens_per_setting = min(args.screens_per_setting or (3 if quick else 6), len(APPS))
     args.perception_screens = args.perception_screens or (8 if quick else 40)
     parts = set(args.parts)
+    LIGHT["how"] = args.light
 
     from tqdm import tqdm
 

@@ -112,6 +112,20 @@ def test_a_video_is_made_from_the_command_line_and_an_empty_folder_says_why(tmp_
     assert empty.returncode == 2 and "no recorded episode" in empty.stderr and "Traceback" not in empty.stderr
 
 
+def test_agent_video_true_writes_the_video_after_the_verdict(tmp_path):
+    from hydra import compose, initialize_config_module
+
+    from periguru.runner import run_task
+
+    with initialize_config_module("periguru.conf", version_base=None):
+        cfg = compose("periguru", overrides=["task.id=news.open_top_story", "llm.name=oracle", "agent.video=true"])
+    episode = run_task(cfg, tmp_path, quiet=True)
+    assert episode.success
+    video = cv2.VideoCapture(str(tmp_path / "episode.mp4"))
+    assert video.isOpened() and video.get(cv2.CAP_PROP_FRAME_COUNT) == (len(episode.steps) + 1) * 15
+    assert not (tmp_path / camera_file(0)).exists()  # the screenshot camera: no second copy of the screen
+
+
 @pytest.mark.slow
 @pytest.mark.skipif(__import__("importlib").util.find_spec("periguru_mujoco") is None,
                     reason="the MuJoCo rig (plugins/mujoco, periguru-mujoco) is not installed")
