@@ -36,7 +36,8 @@ def with_reply_cache(llm: Llm, cfg: DictConfig) -> Llm:
     settings = cfg.get("llm_cache") or {}
     if not settings.get("enabled", False) or str(cfg.llm.name) in set(settings.get("skip", [])):
         return llm
-    return cached(llm, settings.get("dir") or None, *cache_identity(get_registry().effective("llm", cfg.llm)))
+    wrapped: Llm = cached(llm, settings.get("dir") or None, *cache_identity(get_registry().effective("llm", cfg.llm)))
+    return wrapped
 
 
 def agent_settings(cfg: DictConfig) -> AgentSettings:

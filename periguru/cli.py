@@ -4,10 +4,14 @@ from __future__ import annotations
 import json
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING, Callable
 
 from .errors import PeriguruError
 from .plugins import get_registry
 from .stages import STAGES
+
+if TYPE_CHECKING:
+    from omegaconf import DictConfig
 
 
 def plugins_command(argv: list[str]) -> int:
@@ -38,7 +42,7 @@ def fail(message: str) -> None:
     sys.exit(2)
 
 
-def run(cfg) -> None:
+def run(cfg: DictConfig) -> None:
     from hydra.core.hydra_config import HydraConfig
 
     from .runner import run_task
@@ -49,7 +53,7 @@ def run(cfg) -> None:
         fail(str(error))
 
 
-def run_hydra_app(config_name: str, task_function) -> None:
+def run_hydra_app(config_name: str, task_function: Callable[[DictConfig], None]) -> None:
     """Start a Hydra app over the packaged conf/, with every plugin's typed schema stored first."""
     import hydra
 

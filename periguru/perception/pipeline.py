@@ -14,6 +14,7 @@ import numpy as np
 from ..elements import Element
 from ..geometry import Box
 from ..screen import Screen
+from ..stages import Clusterer, Detector, IconLabeller, Ocr, Sorter
 from .chrome import app_bar, bar_scale, nav_bar_top, status_bar_bottom, tab_row, within
 from .hints import without_hints
 from .image_checks import checked_image
@@ -25,7 +26,8 @@ MIN_OCR_HEIGHT = 8
 
 
 class Perception:
-    def __init__(self, detector, ocr, icon_labeller, clusterer, sorter):
+    def __init__(self, detector: Detector, ocr: Ocr, icon_labeller: IconLabeller, clusterer: Clusterer,
+                 sorter: Sorter) -> None:
         self.detector, self.ocr, self.icon_labeller = detector, ocr, icon_labeller
         self.clusterer, self.sorter = clusterer, sorter
 
