@@ -17,9 +17,10 @@ from perception import samples  # the perception benchmark's screens, next to th
 
 from periguru.geometry import Box
 from periguru.perception.hints import HINTS
-from periguru.perception.scoring import HELD_OUT_THEMES, match
+from periguru.evaluation.held_out import HELD_OUT_THEMES
+from periguru.evaluation.scoring import match
 from periguru.perception.yolo.classes import CLASSES
-from periguru.perception.yolo.train.data import labels_of
+from periguru.training.yolo.data import labels_of
 from periguru.plugins import get_registry
 
 THRESHOLDS = (0.5, 0.75, 0.95)

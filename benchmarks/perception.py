@@ -18,7 +18,8 @@ import time
 import yaml
 
 from periguru.perception.pipeline import Perception
-from periguru.perception.scoring import HELD_OUT_THEMES, score_screen, summary, truths_from_nodes
+from periguru.evaluation.held_out import HELD_OUT_THEMES
+from periguru.evaluation.scoring import score_screen, summary, truths_from_nodes
 from periguru.plugins import get_registry
 
 STAGES = ("detector", "ocr", "icon_labeller", "clusterer", "sorter")

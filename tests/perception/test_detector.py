@@ -4,7 +4,7 @@ from PIL import Image
 
 from periguru.geometry import Box
 from periguru.perception.uied import UiedDetector
-from periguru.perception.scoring import match
+from periguru.evaluation.scoring import match
 
 
 def classes_at(found, truth_box, iou=0.5):

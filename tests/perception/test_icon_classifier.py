@@ -2,6 +2,8 @@
 the whole perception pipeline; clear errors for a missing or broken model; the phone's ground-truth
 glyph names it learns from; and a tiny real training run whose export the plugin loads."""
 import json
+import subprocess
+import sys
 import time
 
 import pytest
@@ -9,7 +11,8 @@ import pytest
 from periguru.elements import Element
 from periguru.errors import PluginError
 from periguru.geometry import Box
-from periguru.perception.icons import WEIGHTS, IconClassifier, spoken_name
+from periguru.perception.icons import WEIGHTS, IconClassifier
+from periguru.sim.render.icons import spoken_name
 from periguru.sim.runtime.node import walk_all
 from periguru.sim.runtime.phone import Phone
 
@@ -99,7 +102,7 @@ def _timed(call) -> float:
 
 
 def test_a_missing_or_broken_model_file_says_what_to_do(tmp_path):
-    with pytest.raises(PluginError, match="no model file at .*periguru.perception.icons.train"):
+    with pytest.raises(PluginError, match="no model file at .*periguru.training.icons"):
         IconClassifier(model=str(tmp_path / "absent.onnx"))
     broken = tmp_path / "broken.onnx"
     broken.write_bytes(b"not a model")
@@ -111,7 +114,7 @@ def test_a_missing_or_broken_model_file_says_what_to_do(tmp_path):
 def tiny_run(tmp_path_factory):
     """One epoch on a few drawn glyphs, two screens and two held-out screens, exported."""
     torch = pytest.importorskip("torch", reason="training needs the [train] extra")
-    from periguru.perception.icons.train import __main__ as trainer
+    from periguru.training.icons import __main__ as trainer
 
     out = tmp_path_factory.mktemp("icons") / "weights"
     threads = torch.get_num_threads()
@@ -127,7 +130,9 @@ def tiny_run(tmp_path_factory):
 
 def test_a_tiny_training_run_exports_a_model_the_plugin_loads(tiny_run):
     report = json.loads((tiny_run / "metrics.json").read_text())
-    labels = json.loads((tiny_run / "labels.json").read_text())
+    classes = json.loads((tiny_run / "labels.json").read_text())
+    labels = [c["glyph"] for c in classes]
+    assert all(c["spoken"] == (spoken_name(c["glyph"]) if c["glyph"] else "") for c in classes)
     assert report["seed"] == 3 and report["classes"] == labels and labels[-1] == ""
     assert {"search", "shopping_cart", "arrow_back", "favorite_border"} <= set(labels)
     assert report["drawn_alike"].get("photo_camera") == "camera_alt"
@@ -147,7 +152,42 @@ def test_a_model_and_class_list_that_disagree_are_refused(tiny_run, tmp_path):
     with pytest.raises(PluginError, match="cannot read the class names"):
         IconClassifier(model=str(model))
     (tmp_path / "labels.json").write_text(json.dumps(["search", "menu"]))
+    with pytest.raises(PluginError, match="without their spoken names; add them with `python -m periguru.training"):
+        IconClassifier(model=str(model))
+    (tmp_path / "labels.json").write_text(json.dumps([{"glyph": "search", "spoken": "search"},
+                                                      {"glyph": "", "spoken": ""}]))
     with pytest.raises(PluginError, match="names 2"):
         IconClassifier(model=str(model))
     with pytest.raises(PluginError, match="confidence"):
         IconClassifier(model=str(tiny_run / "icon-classifier.onnx"), confidence=1.5)
+
+
+def test_an_older_label_file_gets_its_spoken_names_from_the_conversion_step(tiny_run, tmp_path):
+    from periguru.training.icons import labels
+
+    model = tmp_path / "icon-classifier.onnx"
+    model.write_bytes((tiny_run / "icon-classifier.onnx").read_bytes())
+    shipped_form = json.loads((tiny_run / "labels.json").read_text())
+    (tmp_path / "labels.json").write_text(json.dumps([c["glyph"] for c in shipped_form]))
+    assert labels.main([str(tmp_path / "labels.json")]) == 0
+    assert json.loads((tmp_path / "labels.json").read_text()) == shipped_form
+    assert [c.spoken for c in IconClassifier(model=str(model)).classes] == [c["spoken"] for c in shipped_form]
+
+
+@shipped
+def test_the_runtime_labeller_and_pipeline_import_nothing_of_the_simulator():
+    """The shipped labels carry the spoken names: perception at run time needs no periguru.sim."""
+    code = (
+        "import sys\n"
+        "from periguru.perception.dbscan_lists import DbscanClusterer\n"
+        "from periguru.perception.icons import IconClassifier\n"
+        "from periguru.perception.pipeline import Perception\n"
+        "from periguru.perception.rapidocr_reader import RapidOcrReader\n"
+        "from periguru.perception.sorters import XyCutSorter\n"
+        "from periguru.perception.uied import UiedDetector\n"
+        "Perception(UiedDetector(), RapidOcrReader(), IconClassifier(), DbscanClusterer(), XyCutSorter())\n"
+        "print(sorted(m for m in sys.modules if m.startswith('periguru.sim')))\n"
+    )
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
+    assert run.returncode == 0, run.stderr
+    assert run.stdout.strip() == "[]"

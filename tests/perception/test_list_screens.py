@@ -2,7 +2,7 @@
 only: the benchmark's held-out themes stay unseen."""
 import pytest
 
-from periguru.perception.scoring import match, truths_from_nodes
+from periguru.evaluation.scoring import match, truths_from_nodes
 
 phone_module = pytest.importorskip("periguru.sim.runtime.phone")
 SIZE = (1080, 2340)

@@ -6,7 +6,7 @@ from periguru.elements import Element
 from periguru.geometry import Box
 from periguru.perception.dbscan_lists import DbscanClusterer
 from periguru.perception.hierarchy import build_tree
-from periguru.perception.scoring import match
+from periguru.evaluation.scoring import match
 
 SIZE = (1080, 2340)
 

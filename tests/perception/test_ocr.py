@@ -9,7 +9,7 @@ from periguru.errors import PluginError
 from periguru.geometry import Box
 from periguru.perception.ocr_boxes import clean_text
 from periguru.perception.rapidocr_reader import RapidOcrReader
-from periguru.perception.scoring import text_errors
+from periguru.evaluation.scoring import text_errors
 from periguru.perception.text_boxes import line_box, merge_paragraphs
 from periguru.perception.text_lines import merge_lines
 from periguru.plugins import get_registry

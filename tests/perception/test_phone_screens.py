@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from periguru.perception.scoring import score_screen, summary, truths_from_nodes
+from periguru.evaluation.scoring import score_screen, summary, truths_from_nodes
 
 phone_module = pytest.importorskip("periguru.sim.runtime.phone")
 ROOT = Path(__file__).resolve().parents[2]

@@ -2,7 +2,7 @@
 accent colour, section overlines that share that colour but are no buttons. Tuning themes only."""
 import pytest
 
-from periguru.perception.scoring import match
+from periguru.evaluation.scoring import match
 
 phone_module = pytest.importorskip("periguru.sim.runtime.phone")
 SIZE = (1080, 2340)

@@ -5,10 +5,10 @@ import pytest
 from periguru.errors import PluginError
 from periguru.geometry import Box
 from periguru.perception.hints import HINTS
-from periguru.perception.scoring import match
+from periguru.evaluation.scoring import match
 from periguru.perception.yolo.classes import CLASSES
 from periguru.perception.yolo import WEIGHTS, Yolov5Detector
-from periguru.perception.yolo.train.data import labels_of
+from periguru.training.yolo.data import labels_of
 from periguru.sim.runtime.phone import Phone
 
 pytestmark = pytest.mark.skipif(not WEIGHTS.is_file(), reason="no trained model shipped")
@@ -45,7 +45,7 @@ def test_the_pipeline_built_on_it_reads_lists_and_sees_the_keyboard(yolo_percept
 
 
 def test_a_missing_or_broken_model_file_says_what_to_do(tmp_path):
-    with pytest.raises(PluginError, match="no model file at .*periguru.perception.yolo.train"):
+    with pytest.raises(PluginError, match="no model file at .*periguru.training.yolo"):
         Yolov5Detector(model=str(tmp_path / "absent.onnx"))
     broken = tmp_path / "broken.onnx"
     broken.write_bytes(b"not a model")

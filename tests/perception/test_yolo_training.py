@@ -9,10 +9,10 @@ torch = pytest.importorskip("torch", reason="training needs the [train] extra")
 
 from periguru.perception.yolo import Yolov5Detector  # noqa: E402
 from periguru.perception.yolo.classes import CLASSES  # noqa: E402
-from periguru.perception.yolo.train import __main__ as trainer  # noqa: E402
-from periguru.perception.yolo.train.anchors import best_possible_recall, fit_anchors  # noqa: E402
-from periguru.perception.yolo.train.data import samples  # noqa: E402
-from periguru.perception.yolo.train.loss import YoloLoss  # noqa: E402
+from periguru.training.yolo import __main__ as trainer  # noqa: E402
+from periguru.training.yolo.anchors import best_possible_recall, fit_anchors  # noqa: E402
+from periguru.training.yolo.data import samples  # noqa: E402
+from periguru.training.yolo.loss import YoloLoss  # noqa: E402
 from periguru.sim.runtime.phone import Phone  # noqa: E402
 
 SIZE = (160, 352)
@@ -40,7 +40,7 @@ def test_the_same_seed_draws_the_same_screens(few):
 
 
 def test_status_bar_and_keyboard_keys_are_labelled():
-    from periguru.perception.yolo.train.data import labels_of
+    from periguru.training.yolo.data import labels_of
 
     phone = Phone("messages", theme="dark", start="contacts")
     field = next(n for n in phone.nodes() if n.vins == "EditText")

@@ -1,9 +1,11 @@
-"""Icon labeller `classifier`: a small CNN trained here on the simulated phone's icon glyphs
-(`python -m periguru.perception.icons.train`, see weights/TRAINING.md), run by onnxruntime. Every
-`Icon` gets the spoken name of its glyph ("shopping cart") when the network is sure enough."""
+"""Icon labeller `classifier`: a small CNN trained on the simulated phone's icon glyphs
+(`python -m periguru.training.icons`, see weights/TRAINING.md), run by onnxruntime. Every
+`Icon` gets the spoken name of its glyph ("shopping cart"), as weights/labels.json gives it, when
+the network is sure enough."""
 from __future__ import annotations
 
 import json
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -11,23 +13,33 @@ import numpy as np
 from ... import hookimpl
 from ...elements import Element
 from ...errors import PluginError
-from ...sim.render.icons import spoken_name  # the glyph's name as the phone's screen reader says it
 from ..onnx_offline import model_session
 from .preprocess import icon_input
 
 WEIGHTS = Path(__file__).parent / "weights" / "icon-classifier.onnx"
-LABELS_FILE = "labels.json"  # next to the model: glyph names in output order, "" for "not an icon"
+LABELS_FILE = "labels.json"  # next to the model: per output, the glyph and its spoken name ("" for "not an icon")
+CONVERT = "python -m periguru.training.icons.labels"
 
 
-def _class_names(model: Path) -> list[str]:
-    path = model.with_name(LABELS_FILE)
+@dataclass(frozen=True)
+class IconClass:
+    glyph: str   # the Material Icons name, "" for "not an icon"
+    spoken: str  # what a screen reader says for it ("shopping cart")
+
+
+def read_labels(path: Path) -> list[IconClass]:
     try:
-        names = json.loads(path.read_text(encoding="utf-8"))
+        raw = json.loads(path.read_text(encoding="utf-8"))
     except (OSError, ValueError) as exc:
         raise PluginError(f"icon_labeller 'classifier': cannot read the class names {path}: {exc}") from None
-    if not isinstance(names, list) or not all(isinstance(n, str) for n in names):
-        raise PluginError(f"icon_labeller 'classifier': {path} must be a JSON list of icon names")
-    return names
+    if isinstance(raw, list) and raw and all(isinstance(item, str) for item in raw):
+        raise PluginError(f"icon_labeller 'classifier': {path} lists glyph names without their spoken names; "
+                          f"add them with `{CONVERT} {path}`")
+    if not isinstance(raw, list) or not all(isinstance(item, dict) and isinstance(item.get("glyph"), str)
+                                            and isinstance(item.get("spoken"), str) for item in raw):
+        raise PluginError(f"icon_labeller 'classifier': {path} must be a JSON list of "
+                          '{"glyph": ..., "spoken": ...} objects, one per class of the model')
+    return [IconClass(item["glyph"], item["spoken"]) for item in raw]
 
 
 class IconClassifier:
@@ -35,17 +47,17 @@ class IconClassifier:
         path = Path(model).expanduser() if model else WEIGHTS
         if not path.is_file():
             raise PluginError(f"icon_labeller 'classifier': no model file at {path}; train one with "
-                              "`python -m periguru.perception.icons.train` or set icon_labeller.model")
+                              "`python -m periguru.training.icons` or set icon_labeller.model")
         if not 0 <= confidence <= 1:
             raise PluginError(f"icon_labeller 'classifier': confidence must lie in [0, 1], got {confidence}")
         self.session = model_session(str(path), "icon_labeller 'classifier'", threads=1)  # a few dozen 32x32 crops
-        self.names = _class_names(path)
+        self.classes = read_labels(path.with_name(LABELS_FILE))
         node = self.session.get_inputs()[0]  # (batch, 1, side, side)
         self.input_name, self.side = node.name, int(node.shape[-1])
         outputs = self.session.get_outputs()[0].shape[-1]
-        if outputs != len(self.names):
+        if outputs != len(self.classes):
             raise PluginError(f"icon_labeller 'classifier': the model has {outputs} classes but "
-                              f"{path.with_name(LABELS_FILE)} names {len(self.names)}")
+                              f"{path.with_name(LABELS_FILE)} names {len(self.classes)}")
         self.confidence = confidence
 
     def label(self, image: np.ndarray, elements: list[Element]) -> list[Element]:
@@ -56,8 +68,8 @@ class IconClassifier:
         scores = self.session.run(None, {self.input_name: batch})[0]
         for element, row in zip(icons, scores):
             best = int(np.argmax(row))
-            if row[best] >= self.confidence and self.names[best]:
-                element.label = spoken_name(self.names[best])
+            if row[best] >= self.confidence and self.classes[best].glyph:
+                element.label = self.classes[best].spoken
         return elements
 
 

@@ -1,5 +1,5 @@
 """Detector `yolov5`: a YOLOv5-family network trained here on the simulated phone's screens
-(`python -m periguru.perception.yolo.train`, see weights/TRAINING.md), run by onnxruntime."""
+(`python -m periguru.training.yolo`, see weights/TRAINING.md), run by onnxruntime."""
 from __future__ import annotations
 
 from pathlib import Path
@@ -23,7 +23,7 @@ class Yolov5Detector:
         path = Path(model).expanduser() if model else WEIGHTS
         if not path.is_file():
             raise PluginError(f"detector 'yolov5': no model file at {path}; train one with "
-                              "`python -m periguru.perception.yolo.train` or set detector.model")
+                              "`python -m periguru.training.yolo` or set detector.model")
         if not 0 < confidence < 1 or not 0 < overlap <= 1:
             raise PluginError("detector 'yolov5': confidence must lie in (0, 1) and overlap in (0, 1], "
                               f"got {confidence} and {overlap}")

@@ -10,11 +10,6 @@ from ..geometry import Box
 from ..screen import Screen
 
 GROUPS = ("List", "ListItem", "Keyboard")
-# Perception was tuned on light, dark, ocean, ocean-dark, and on the failures seen in forest, rose-dark,
-# sand, grape, slate-dark-compact and sunset-dark-large; these themes were never looked at while
-# tuning, and learned models never train on them.
-HELD_OUT_THEMES = ("forest-dark", "rose", "sand-dark", "sunset", "grape-dark", "slate", "light-compact",
-                   "dark-large")
 
 
 @dataclass
@@ -156,8 +151,8 @@ def truths_from_nodes(roots, size: tuple[int, int], min_dp: float = 4.0,
     `children` and optionally `clip`): the elements, in a natural reading order (depth first,
     siblings line by line), and the list items. Nodes thinner than `min_dp` are left out, and
     list items scrolled almost out of sight (less than `min_item_dp` showing)."""
-    from .chrome import dp
-    from .sorters import rows_order
+    from ..perception.chrome import dp
+    from ..perception.sorters import rows_order
 
     least = min_dp * dp(size)
     truths: list[Truth] = []

@@ -10,10 +10,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ...hints import BLOCK
-from ...training_screens import SIZES, generated_phone, training_themes
-from ..classes import CLASSES, training_class
-from ..letterbox import letterbox
+from ...perception.hints import BLOCK
+from ...perception.yolo.classes import CLASSES, training_class
+from ...perception.yolo.letterbox import letterbox
+from ..screens import SIZES, generated_phone, training_themes
 
 MIN_DP = 4.0  # as the perception benchmark: thinner nodes are not elements, and list items
 MIN_ITEM_DP = 16.0  # scrolled almost out of sight are not items
@@ -44,8 +44,8 @@ def labels_of(phone, scale: float) -> np.ndarray:
 
 
 def _app_phone(rng: random.Random, theme: str, size):
-    from ....sim.runtime.phone import Phone
-    from ....sim.spec.apps import app_ids, get_app
+    from ...sim.runtime.phone import Phone
+    from ...sim.spec.apps import app_ids, get_app
 
     app = rng.choice(app_ids())
     screen = rng.choice(list(get_app(app).screens))

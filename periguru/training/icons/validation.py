@@ -7,15 +7,15 @@ from __future__ import annotations
 import itertools
 import random
 
-from ...scoring import HELD_OUT_THEMES
-from ...training_screens import SIZES, generated_phone
-from ..preprocess import icon_input
+from ...evaluation.held_out import HELD_OUT_THEMES
+from ...perception.icons.preprocess import icon_input
+from ..screens import SIZES, generated_phone
 from .screens import Crops, detected_crops, icon_nodes, system_bars, visible_glyphs
 
 
 def held_out_phones(per_screen: int = 2, size=(1080, 2340)):
-    from ....sim.runtime.phone import Phone
-    from ....sim.spec.apps import app_ids, get_app
+    from ...sim.runtime.phone import Phone
+    from ...sim.spec.apps import app_ids, get_app
 
     k = 0
     for app in app_ids():
@@ -61,7 +61,7 @@ def validation_crops(classes, side: int, per_screen: int = 2, generated: int = 6
                      limit: int = 0) -> tuple[Crops, Crops, Crops]:
     """(crops at the Icon nodes' boxes, at the detector's boxes on glyphs, at its boxes on no glyph)
     of the apps' screens and `generated` generated ones, the first `limit` of those (0: all)."""
-    from ...uied import UiedDetector
+    from ...perception.uied import UiedDetector
 
     index, background = classes.index, classes.background
     detector, rng = UiedDetector(), random.Random(f"periguru-icons-validation-boxes:{seed}")

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import random
 
-from ...scoring import HELD_OUT_THEMES
-from ...training_screens import SIZES
-from ..letterbox import letterbox
+from ...evaluation.held_out import HELD_OUT_THEMES
+from ...perception.yolo.letterbox import letterbox
+from ..screens import SIZES
 from .data import Sample, _app_phone, labels_of
 
 

@@ -6,8 +6,8 @@ import random
 
 import numpy as np
 
-from ....geometry import Box
-from ...icon_boxes import icon_box
+from ...geometry import Box
+from ...perception.icon_boxes import icon_box
 
 INK_SHARE = 0.35  # of the largest colour distance in the box: what counts as ink
 

@@ -11,9 +11,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ....geometry import Box
-from ...training_screens import SIZES, generated_phone, training_themes
-from ..preprocess import icon_input
+from ...geometry import Box
+from ...perception.icons.preprocess import icon_input
+from ..screens import SIZES, generated_phone, training_themes
 from .boxes import detector_like, ink_box
 
 MIN_SIDE = 8           # pixels: smaller icons are not learnt
@@ -39,7 +39,7 @@ class Crops:
 
 def visible_glyphs(phone) -> list[tuple[Box, str]]:
     """(box, name) of every glyph drawn whole and not hidden by what was drawn after it."""
-    from ....sim.render.canvas import IconOp, ImageOp, Rect
+    from ...sim.render.canvas import IconOp, ImageOp, Rect
 
     ops = phone.layout().ops
     found = []
@@ -66,7 +66,7 @@ def _drawn(op) -> Box:
 
 def icon_nodes(phone, glyphs) -> list:
     """Icon nodes big enough to learn from whose glyph is on screen inside them."""
-    from ....sim.runtime.node import walk_all
+    from ...sim.runtime.node import walk_all
 
     nodes = []
     for node in walk_all(phone.hierarchy()):
@@ -116,8 +116,8 @@ def node_crops(image, nodes, index: dict[str, int], rng: random.Random, side: in
 
 
 def _app_phone(rng: random.Random, theme: str, size):
-    from ....sim.runtime.phone import Phone
-    from ....sim.spec.apps import app_ids, get_app
+    from ...sim.runtime.phone import Phone
+    from ...sim.spec.apps import app_ids, get_app
 
     app = rng.choice(app_ids())
     phone = Phone(app, theme=theme, size=size, seed=rng.randrange(1000), start=rng.choice(list(get_app(app).screens)))
@@ -143,7 +143,7 @@ def _app_phone(rng: random.Random, theme: str, size):
 def screen_crops(count: int, seed: int, classes, side: int, jitter: int = 2, progress=None) -> Crops:
     """Crops from `count` training screens, half the apps' and half generated ones; the same seed
     gives the same crops. `progress` is called once per screen drawn."""
-    from ...uied import UiedDetector
+    from ...perception.uied import UiedDetector
 
     rng = random.Random(f"periguru-icons-screens:{seed}")
     index, background = classes.index, classes.background

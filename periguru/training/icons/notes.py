@@ -40,7 +40,7 @@ Retrain (torch, CPU, one thread; {report['train_minutes']} minutes here):
 - Input: `preprocess.icon_input`, the box plus a margin as a {report['side']}x{report['side']} map of colour
   distance from the border's median colour (so the polarity of the theme does not matter).
 
-Never trained on the held-out themes (`periguru.perception.scoring.HELD_OUT_THEMES`).
+Never trained on the held-out themes (`periguru.evaluation.held_out.HELD_OUT_THEMES`).
 
 ## Reached (epoch {best['epoch']} of {report['epochs']}, chosen on held-out themes)
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import random
 
-from .scoring import HELD_OUT_THEMES
+from ..evaluation.held_out import HELD_OUT_THEMES
 
 SIZES = ((1080, 2340), (720, 1600))
 

@@ -6,11 +6,12 @@ import random
 import re
 from dataclasses import dataclass
 from functools import cached_property
-from pathlib import Path
 
 import yaml
 
-APP_FILES = Path(__file__).resolve().parents[3] / "sim" / "data" / "apps"
+from ...sim.spec.apps import BUILTIN_DIR
+
+APP_FILES = BUILTIN_DIR
 LAYOUT_ICONS = ("arrow_back", "menu", "search")
 GENERATED_SCREENS = 400  # generator seeds walked; its last new name shows up near seed 120
 NOT_AN_ICON = ""  # the extra class of boxes a detector calls icons that show no known glyph
@@ -49,8 +50,8 @@ def drawn_alike(names: list[str], size: int = 48) -> dict[str, str]:
     import numpy as np
     from PIL import Image, ImageDraw
 
-    from ....sim.render import fonts
-    from ....sim.render.icons import icon_char
+    from ...sim.render import fonts
+    from ...sim.render.icons import icon_char
 
     drawings, aliases = {}, {}
     for name in names:
@@ -68,7 +69,7 @@ def drawn_alike(names: list[str], size: int = 48) -> dict[str, str]:
 
 def used_icon_names() -> list[str]:
     """Sorted glyph names (Material Icons)."""
-    from ....sim.generated.screens import generate_screen
+    from ...sim.generated.screens import generate_screen
 
     names = set(LAYOUT_ICONS)
     for path in sorted(APP_FILES.glob("*.yaml")):
@@ -82,7 +83,7 @@ def used_icon_names() -> list[str]:
 def icon_names_in(spec) -> set[str]:
     """The value of every `icon:` key; of a template, the quoted names it chooses between. A template
     that only points into data (`{item.icon}`) adds nothing: the data's own `icon:` keys count."""
-    from ....sim.render.icons import is_icon
+    from ...sim.render.icons import is_icon
 
     found: set[str] = set()
     if isinstance(spec, dict):

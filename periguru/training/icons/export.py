@@ -6,7 +6,7 @@ from pathlib import Path
 
 import torch
 
-from ...training import export_onnx_file
+from ..shared import export_onnx_file
 
 
 class _Probabilities(torch.nn.Module):

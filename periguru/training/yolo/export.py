@@ -6,7 +6,7 @@ from pathlib import Path
 
 import torch
 
-from ...training import export_onnx_file
+from ..shared import export_onnx_file
 
 
 def export_onnx(model: torch.nn.Module, size: tuple[int, int], path: Path) -> Path:

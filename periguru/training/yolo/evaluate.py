@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from ....geometry import Box
-from ...scoring import match
-from ..decode import detections
+from ...evaluation.scoring import match
+from ...geometry import Box
+from ...perception.yolo.decode import detections
 
 
 def detector_scores(decoded: list[np.ndarray], labels: list[np.ndarray], confidence: float,

@@ -7,9 +7,9 @@ import random
 
 import numpy as np
 
-from ....geometry import Box
-from ...training_screens import training_themes
-from ..preprocess import icon_input
+from ...geometry import Box
+from ...perception.icons.preprocess import icon_input
+from ..screens import training_themes
 from .boxes import detector_like, ink_box
 
 GROUNDS = ("background", "surface", "surface_variant", "status_bar", "nav_bar")
@@ -18,7 +18,7 @@ MIN_DISTANCE = 60.0  # colour distance between a glyph and what it is drawn on
 
 
 def training_theme_styles() -> list:
-    from ....sim.render.themes import parse_theme
+    from ...sim.render.themes import parse_theme
     return [parse_theme(t) for t in training_themes()]
 
 
@@ -41,7 +41,7 @@ def _colours(rng: random.Random, themes) -> tuple[tuple, tuple]:
 
 
 def glyph_crop(rng: random.Random, painter, name: str, themes, side: int) -> np.ndarray:
-    from ....sim.render.canvas import IconOp, Rect
+    from ...sim.render.canvas import IconOp, Rect
 
     s = rng.randint(18, 100)  # glyph side in pixels: 16-36 dp on 720 to 1080 wide screens
     room = 3 * s
@@ -69,7 +69,7 @@ def glyph_crop(rng: random.Random, painter, name: str, themes, side: int) -> np.
 
 def glyph_samples(names: list[str], per_name: int, seed: int, side: int):
     """(crops (n, side, side) uint8, class indices (n,)): `per_name` crops of every name."""
-    from ....sim.render.painter import Painter
+    from ...sim.render.painter import Painter
 
     rng, painter, themes = random.Random(f"periguru-icons-glyphs:{seed}"), Painter(seed), training_theme_styles()
     crops = np.zeros((len(names) * per_name, side, side), np.uint8)

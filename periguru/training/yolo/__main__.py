@@ -1,7 +1,7 @@
 """Train the `yolov5` detector on simulated screens and export it to ONNX.
 
     pip install -e .[train]
-    python -m periguru.perception.yolo.train --images 2400 --epochs 24 --seed 0
+    python -m periguru.training.yolo --images 2400 --epochs 24 --seed 0
 
 Writes <out>/gui-yolov5.onnx, <out>/metrics.json (the command, seed, anchors, per-epoch losses and
 the held-out scores) and keeps the best epoch by F1 on validation screens in held-out themes."""
@@ -17,13 +17,14 @@ from pathlib import Path
 
 import numpy as np
 
-from ...training import seed_everything, torch_or_explain
+from ...perception.yolo import WEIGHTS
+from ..shared import seed_everything, torch_or_explain
 
-DEFAULT_OUT = Path(__file__).resolve().parents[1] / "weights"
+DEFAULT_OUT = WEIGHTS.parent  # where the `yolov5` detector loads its model
 
 
 def _arguments(argv):
-    parser = argparse.ArgumentParser(prog="python -m periguru.perception.yolo.train",
+    parser = argparse.ArgumentParser(prog="python -m periguru.training.yolo",
                                      description=__doc__.splitlines()[0])
     parser.add_argument("--images", type=int, default=2400, help="training screens")
     parser.add_argument("--val", type=int, default=120, help="validation screens (held-out themes)")
@@ -109,8 +110,8 @@ def main(argv=None) -> int:
         return 2
     from tqdm import tqdm
 
-    from ..classes import CLASSES
-    from ..decode import CONFIDENCE, OVERLAP
+    from ...perception.yolo.classes import CLASSES
+    from ...perception.yolo.decode import CONFIDENCE, OVERLAP
     from .anchors import best_possible_recall, fit_anchors
     from .ema import ModelEma
     from .evaluate import detector_scores
@@ -170,9 +171,9 @@ def main(argv=None) -> int:
     args.out.mkdir(parents=True, exist_ok=True)
     onnx_path = export_onnx(model, size, args.out / "gui-yolov5.onnx")
     best_epoch = max(history, key=lambda h: h["f1_50"])
-    report = {"command": "python -m periguru.perception.yolo.train " + " ".join(argv if argv is not None else sys.argv[1:]),
+    report = {"command": "python -m periguru.training.yolo " + " ".join(argv if argv is not None else sys.argv[1:]),
               "seed": args.seed, "images": args.images, "validation_images": args.val,
-              "validation": "held-out themes (periguru.perception.scoring.HELD_OUT_THEMES), detector alone",
+              "validation": "held-out themes (periguru.evaluation.held_out.HELD_OUT_THEMES), detector alone",
               "input": list(size), "widths": list(args.widths), "epochs": args.epochs, "batch": args.batch,
               "classes": list(CLASSES), "confidence": CONFIDENCE, "overlap": OVERLAP, "anchors": np.round(anchors, 2).tolist(), "anchor_recall": round(bpr, 4),
               "parameters": sum(p.numel() for p in model.parameters()), "best": best_epoch, "history": history,

@@ -14,7 +14,7 @@ pip install -e .[train]
 {report["command"]}
 ```
 
-- Data: `periguru/perception/yolo/train/data.py` — {report["images"]} screens, half the ten apps' screens (as
+- Data: `periguru/training/yolo/data.py` — {report["images"]} screens, half the ten apps' screens (as
   they open, scrolled, with the keyboard up, an item opened), half procedurally generated screens, each in
   a random training theme at 1080x2340 or 720x1600; seed {report["seed"]}. Labels: the ground truth's atomic
   widgets ({", ".join(report["classes"])}); a `Key` is reported as `TextButton`.

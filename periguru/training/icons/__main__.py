@@ -1,10 +1,10 @@
 """Train the `classifier` icon labeller on the simulated phone's glyphs and export it to ONNX.
 
     pip install -e .[train]
-    python -m periguru.perception.icons.train --per-glyph 160 --screens 800 --epochs 8 --seed 0
+    python -m periguru.training.icons --per-glyph 160 --screens 800 --epochs 8 --seed 0
 
-Writes <out>/icon-classifier.onnx, <out>/labels.json (glyph names in output order, "" for "not an
-icon"), <out>/metrics.json (the command, seed, classes, sample counts, per-epoch losses and the
+Writes <out>/icon-classifier.onnx, <out>/labels.json (each output's glyph and spoken name, "" for
+"not an icon"; see labels.py), <out>/metrics.json (the command, seed, classes, sample counts, per-epoch losses and the
 held-out accuracy) and <out>/TRAINING.md; keeps the epoch with the best accuracy on held-out themes."""
 from __future__ import annotations
 
@@ -19,15 +19,17 @@ from pathlib import Path
 
 import numpy as np
 
-from ...training import seed_everything, torch_or_explain
+from ...perception.icons import LABELS_FILE, WEIGHTS
+from ..shared import seed_everything, torch_or_explain
+from .labels import write_labels
 
-DEFAULT_OUT = Path(__file__).resolve().parents[1] / "weights"
+DEFAULT_OUT = WEIGHTS.parent  # where the `classifier` icon labeller loads its model
 # held-out crops: Icon nodes at their boxes, the detector's boxes on glyphs, its boxes on no glyph
 HELD_OUT_PARTS = ("at_nodes", "at_detections", "not_icons")
 
 
 def _arguments(argv):
-    parser = argparse.ArgumentParser(prog="python -m periguru.perception.icons.train",
+    parser = argparse.ArgumentParser(prog="python -m periguru.training.icons",
                                      description=__doc__.splitlines()[0])
     parser.add_argument("--per-glyph", type=int, default=160, help="drawn crops of every glyph")
     parser.add_argument("--screens", type=int, default=800, help="training screens (apps and generated)")
@@ -177,15 +179,15 @@ def main(argv=None) -> int:
     model.load_state_dict(best_state)
     args.out.mkdir(parents=True, exist_ok=True)
     onnx_path = export_onnx(model, args.side, args.out / "icon-classifier.onnx")
-    (args.out / "labels.json").write_text(json.dumps(labels, indent=0) + "\n")
+    write_labels(args.out / LABELS_FILE, labels)
     best_epoch = max(reversed(history), key=_selection_score)
-    command = "python -m periguru.perception.icons.train " + " ".join(argv if argv is not None else sys.argv[1:])
+    command = "python -m periguru.training.icons " + " ".join(argv if argv is not None else sys.argv[1:])
     report = {"command": command,
               "seed": args.seed, "side": args.side, "widths": list(args.widths), "epochs": args.epochs,
               "batch": args.batch, "lr": args.lr, "threads": args.threads, "classes": labels,
               "drawn_alike": classes.aliases, "samples": counts,
               "validation": "Icon nodes of the ten apps' screens and of generated screens in held-out themes "
-                            "(periguru.perception.scoring.HELD_OUT_THEMES), at their own boxes and at uied's boxes",
+                            "(periguru.evaluation.held_out.HELD_OUT_THEMES), at their own boxes and at uied's boxes",
               "parameters": sum(p.numel() for p in model.parameters()), "best": best_epoch, "history": history,
               "confusions": _confusions(model, *(np.concatenate(a) for a in zip(*held_out)), labels),
               "onnx_bytes": onnx_path.stat().st_size, "train_minutes": round((time.time() - started) / 60, 1),

@@ -1,1 +1,0 @@
-"""Training the `classifier` icon labeller (needs the [train] extra): `python -m periguru.perception.icons.train`."""

@@ -1,1 +1,0 @@
-"""Training the `yolov5` detector (needs the [train] extra): `python -m periguru.perception.yolo.train`."""

@@ -1,0 +1,1 @@
+"""Training the `classifier` icon labeller (needs the [train] extra): `python -m periguru.training.icons`."""
