@@ -1,4 +1,5 @@
 """Builds the agent's stages from a config: one registry lookup per stage."""
+
 from __future__ import annotations
 
 from typing import Any
@@ -22,9 +23,15 @@ def build_stages(cfg: DictConfig, session: Session) -> Stages:
         return registry.create(stage, cfg[stage], session)
 
     perception = Perception(*(make(stage) for stage in PERCEPTION_STAGES))
-    return Stages(camera=make("camera"), rectifier=make("rectifier"), perception=perception,
-                  formatter=make("formatter"), retriever=make("retriever"),
-                  llm=with_reply_cache(make("llm"), cfg), actuator=make("actuator"))
+    return Stages(
+        camera=make("camera"),
+        rectifier=make("rectifier"),
+        perception=perception,
+        formatter=make("formatter"),
+        retriever=make("retriever"),
+        llm=with_reply_cache(make("llm"), cfg),
+        actuator=make("actuator"),
+    )
 
 
 def with_reply_cache(llm: Llm, cfg: DictConfig) -> Llm:

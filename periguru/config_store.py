@@ -8,6 +8,7 @@
 
 Importing `periguru.conf`, as Hydra does to read it, stores them all.
 """
+
 from __future__ import annotations
 
 import dataclasses
@@ -32,5 +33,9 @@ def store_schemas() -> None:
     store.store(group="schema", name="agent", node=AgentSettings, provider="periguru")
     for stage, entries in get_registry().entries.items():
         for registration in entries.values():
-            store.store(group=f"schema/{stage}", name=registration.name, node=plugin_node(registration),
-                        provider=registration.package)
+            store.store(
+                group=f"schema/{stage}",
+                name=registration.name,
+                node=plugin_node(registration),
+                provider=registration.package,
+            )

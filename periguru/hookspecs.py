@@ -11,9 +11,10 @@ The collecting hooks are made from `periguru.stages.STAGE_TABLE`, one per row, n
 
 docs/architecture.md shows a working example of every hook.
 """
+
 from __future__ import annotations
 
-from typing import Callable
+from collections.abc import Callable
 
 import pluggy
 

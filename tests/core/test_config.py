@@ -2,9 +2,8 @@ import subprocess
 import sys
 
 import pytest
-from hydra import compose, initialize_config_module
-
 import yaml
+from hydra import compose, initialize_config_module
 
 from periguru.plugins import get_plugin_manager, get_registry
 from periguru.stages import STAGES
@@ -53,8 +52,14 @@ def group_files():
     roots = [files("periguru.conf")]
     for paths in get_plugin_manager().hook.config_search_paths():
         roots += [files(path.removeprefix("pkg://")) for path in paths or [] if path.startswith("pkg://")]
-    return [(stage, entry) for root in roots for stage in STAGES if (root / stage).is_dir()
-            for entry in (root / stage).iterdir() if entry.name.endswith(".yaml")]
+    return [
+        (stage, entry)
+        for root in roots
+        for stage in STAGES
+        if (root / stage).is_dir()
+        for entry in (root / stage).iterdir()
+        if entry.name.endswith(".yaml")
+    ]
 
 
 def test_every_group_file_names_its_plugin(composed):
@@ -71,8 +76,11 @@ def test_group_files_hold_presets_not_copies_of_the_constructor_defaults(compose
         data = yaml.safe_load(entry.read_text()) or {}
         option = entry.name.removesuffix(".yaml")
         defaults = registry.effective(stage, {"name": composed(f"+{stage}={option}")[stage].name})
-        copies = [key for key, value in data.items()
-                  if key not in ("name", "defaults") and defaults.get(key) == value and value != option]
+        copies = [
+            key
+            for key, value in data.items()
+            if key not in ("name", "defaults") and defaults.get(key) == value and value != option
+        ]
         assert not copies, f"{stage}/{entry.name} repeats its constructor's defaults for {copies}"
 
 
@@ -88,8 +96,7 @@ def test_the_agent_block_comes_from_the_agent_settings(composed):
 
 
 def test_an_unknown_group_option_lists_the_available_ones():
-    result = subprocess.run([sys.executable, "-m", "periguru.cli", "+formatter=nope"],
-                            capture_output=True, text=True)
+    result = subprocess.run([sys.executable, "-m", "periguru.cli", "+formatter=nope"], capture_output=True, text=True)
     assert result.returncode != 0
     assert "Could not find 'formatter/nope'" in result.stderr
     assert "document" in result.stderr and "Traceback" not in result.stderr

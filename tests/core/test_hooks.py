@@ -1,6 +1,7 @@
 """Every hook has a test and a documented example (in datasette's style), and the one list of
 stages cannot drift: the hooks, the protocols, the registry and docs/architecture.md all follow
 periguru.stages.STAGE_TABLE."""
+
 import re
 import types
 import typing
@@ -60,10 +61,17 @@ def sample_inputs(stage: str) -> tuple:
     screen = Screen(image=image, width=120, height=240, elements=[icon, text], order=[0, 1])
     prompt = Prompt(system="", text="Task: open the settings", task="open the settings", screen=screen)
     return {
-        "camera": (), "rectifier": (Frame(image),), "detector": (image,), "ocr": (image,),
-        "icon_labeller": (image, [icon, text]), "clusterer": ([icon, text], (120, 240)),
-        "sorter": ([text, icon], (120, 240)), "formatter": (screen, []),
-        "retriever": ("open the settings", "settings"), "llm": (prompt,), "actuator": (Back(), screen),
+        "camera": (),
+        "rectifier": (Frame(image),),
+        "detector": (image,),
+        "ocr": (image,),
+        "icon_labeller": (image, [icon, text]),
+        "clusterer": ([icon, text], (120, 240)),
+        "sorter": ([text, icon], (120, 240)),
+        "formatter": (screen, []),
+        "retriever": ("open the settings", "settings"),
+        "llm": (prompt,),
+        "actuator": (Back(), screen),
     }[stage]
 
 
@@ -85,7 +93,7 @@ def test_every_collecting_hook_takes_register_and_says_what_to_register():
 
 
 def test_the_derived_lists_follow_the_table():
-    assert STAGES == tuple(stage.name for stage in STAGE_TABLE)
+    assert tuple(stage.name for stage in STAGE_TABLE) == STAGES
     assert list(PROTOCOLS) == list(STAGES) and set(get_registry().entries) == set(STAGES)
     for stage in STAGE_TABLE:
         assert callable(getattr(stage.protocol, stage.method)), f"{stage.protocol.__name__} has no {stage.method}"
