@@ -77,7 +77,8 @@ def settings_grid(quick: bool, width: int, height: int) -> list[tuple[str, dict]
     poses = list(POSES.items())[:2] if quick else list(POSES.items())
     lights = list(LIGHTS.items())[:2] if quick else list(LIGHTS.items())
     size = {"camera": {"width": width, "height": height}}
-    return [(f"{pose}/{light}", _merge(_merge(size, p), l)) for pose, p in poses for light, l in lights]
+    return [(f"{pose}/{light}", _merge(_merge(size, pose_change), light_change))
+            for pose, pose_change in poses for light, light_change in lights]
 
 
 def percentile(values, q: float) -> float | None:
@@ -126,12 +127,12 @@ def calibrate(rig, folder: Path):
             break
     if module is None:
         raise MissingApi("no calibration yet: periguru_mujoco.calibrate has no calibrate_rig(rig, folder)")
-    run = getattr(module, "calibrate_rig", None) or getattr(module, "calibrate")
+    run = getattr(module, "calibrate_rig", None) or module.calibrate
     calibration = run(rig, folder) if run.__code__.co_argcount > 1 else run(rig)
     for name in ("screen_to_arm", "to_arm", "map"):
         mapping = getattr(calibration, name, None)
         if callable(mapping):
-            return (lambda u, v: tuple(float(c) for c in mapping(u, v))), calibration
+            return (lambda u, v, to_arm=mapping: tuple(float(c) for c in to_arm(u, v))), calibration
     raise MissingApi(f"the calibration ({type(calibration).__name__}) has no screen_to_arm(u, v)")
 
 
@@ -162,7 +163,7 @@ def gray_ssim(a: np.ndarray, b: np.ndarray) -> float:
 
     x = cv2.cvtColor(a, cv2.COLOR_RGB2GRAY).astype(np.float64)
     y = cv2.cvtColor(b, cv2.COLOR_RGB2GRAY).astype(np.float64)
-    blur = lambda image: cv2.GaussianBlur(image, (11, 11), 1.5)  # noqa: E731
+    blur = lambda image: cv2.GaussianBlur(image, (11, 11), 1.5)
     mx, my = blur(x), blur(y)
     vx, vy, cxy = blur(x * x) - mx * mx, blur(y * y) - my * my, blur(x * y) - mx * my
     c1, c2 = (0.01 * 255) ** 2, (0.03 * 255) ** 2
@@ -311,8 +312,8 @@ def part_perception(args, bar) -> dict:
     from hydra import compose, initialize_config_module
 
     from periguru.assembly import PERCEPTION_STAGES
-    from periguru.perception.pipeline import Perception
     from periguru.evaluation.scoring import score_screen, summary, truths_from_nodes
+    from periguru.perception.pipeline import Perception
     from periguru.plugins import get_registry
     from periguru.screen import Frame
 
@@ -358,6 +359,7 @@ def part_oracle(args) -> dict:
     rig_api()
     from hydra import compose, initialize_config_module
 
+    from periguru.bench.results import load_results
     from periguru.bench.runner import run_benchmark
 
     overrides = ["+rig=mujoco", f"++rectifier.light={args.light}", "llm.name=oracle", "bench.suites=[single,multi]", "bench.routes=[execution]",
@@ -384,7 +386,7 @@ def part_oracle(args) -> dict:
     return {"oracle_execution_sr": solved / sum(counts) if sum(counts) else None,
             "wall_ms_per_step_p50": float(statistics.median(per_step)) if per_step else None,
             "oracle_exec_sr_single": rates[0], "oracle_exec_sr_multi": rates[1], "oracle_tasks": sum(counts),
-            "oracle_failed": [r for r in summary.get("lost_in_execution", [])], "oracle_run": str(out_dir)}
+            "oracle_failed": sorted(r.task_id for r in load_results(out_dir) if not r.success), "oracle_run": str(out_dir)}
 
 
 def run_part(name: str, call, results: dict) -> None:

@@ -3,7 +3,6 @@ from __future__ import annotations
 
 from pathlib import Path
 
-
 ABLATION_KEYS = ("detector", "lists", "order", "example", "feedback")
 
 

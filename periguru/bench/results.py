@@ -29,7 +29,7 @@ class TaskResult:
     route: str = "plan"  # "execution" through a rig, "plan" in software (periguru.bench.routes)
 
     @classmethod
-    def from_dict(cls, data: dict) -> "TaskResult":
+    def from_dict(cls, data: dict) -> TaskResult:
         known = cls.__dataclass_fields__
         return cls(**{k: v for k, v in data.items() if k in known})
 

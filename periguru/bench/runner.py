@@ -71,7 +71,7 @@ def run_benchmark(cfg: DictConfig, out_dir: Path, progress: bool = True) -> dict
     started = time.perf_counter()
     bar = tqdm(total=len(runs), initial=len(runs) - len(pending), desc=str(cfg.bench.name),
                unit="task", disable=not progress, file=sys.stderr, dynamic_ncols=True)
-    successes = {route: 0 for route in routes}
+    successes = dict.fromkeys(routes, 0)
     for suite, task, route in pending:
         folder = out_dir / episodes_folder(routes, route) / task.id
         task_cfg = OmegaConf.merge(configs[route], {"task": {"id": task.id, "instruction": None}})

@@ -15,7 +15,6 @@ from periguru.bench.routes import route_config, routes_of, uses_rig
 from periguru.errors import PeriguruError
 
 
-
 def bench(*args, cwd, timeout=600):
     return subprocess.run([sys.executable, "-m", "periguru.bench.cli", *args], cwd=cwd, capture_output=True,
                           text=True, timeout=timeout, env=dict(os.environ))
