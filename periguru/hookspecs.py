@@ -36,8 +36,6 @@ def _collecting_hookspec(stage: StageSpec) -> Callable[[Register], None]:
     return hookspec(hook)
 
 
-COLLECTING_HOOKS: dict[str, StageSpec] = {stage.hook: stage for stage in STAGE_TABLE}
-
 for _stage in STAGE_TABLE:
     globals()[_stage.hook] = _collecting_hookspec(_stage)
 
