@@ -113,27 +113,16 @@ def show(rig, phone) -> None:
     rig.shown_version = None
 
 
-def calibrate(rig, folder: Path):
-    """The rig calibrated the peripheral way (taps, dots seen by the camera, a homography); returns
-    a function screen px (u, v) → arm (x, y) metres and the calibration's own error estimate."""
-    module = None
-    for name in ("periguru_mujoco.calibrate", "periguru_mujoco.calibration", "periguru.rig.calibration"):
-        try:
-            candidate = importlib.import_module(name)
-        except ImportError:
-            continue
-        if hasattr(candidate, "calibrate_rig") or hasattr(candidate, "calibrate"):
-            module = candidate
-            break
-    if module is None:
-        raise MissingApi("no calibration yet: periguru_mujoco.calibrate has no calibrate_rig(rig, folder)")
-    run = getattr(module, "calibrate_rig", None) or module.calibrate
-    calibration = run(rig, folder) if run.__code__.co_argcount > 1 else run(rig)
-    for name in ("screen_to_arm", "to_arm", "map"):
-        mapping = getattr(calibration, name, None)
-        if callable(mapping):
-            return (lambda u, v, to_arm=mapping: tuple(float(c) for c in to_arm(u, v))), calibration
-    raise MissingApi(f"the calibration ({type(calibration).__name__}) has no screen_to_arm(u, v)")
+def calibrate(rig):
+    """The rig calibrated the peripheral way (the arm taps a grid on the calibration screen, the camera
+    finds the dots, a homography): a function screen px (u, v) → arm (x, y) metres, and the calibration."""
+    try:
+        from periguru_mujoco.calibrate import calibrate as calibrate_rig
+    except ImportError as error:
+        raise MissingApi(f"periguru_mujoco has no calibration yet ({error})") from error
+    calibration = calibrate_rig(rig, markers_rectifier((rig.phone.width, rig.phone.height)))
+    width, height = rig.phone.width, rig.phone.height
+    return (lambda u, v: calibration.to_arm(u, v, width, height)), calibration
 
 
 LIGHT = {"how": "none"}  # the rectifier's light correction (--light)
@@ -147,28 +136,12 @@ def markers_rectifier(size: tuple[int, int]):
     return MarkersRectifier(width=size[0], height=size[1], light=LIGHT["how"])
 
 
-def ssim(a: np.ndarray, b: np.ndarray) -> float:
+def rectify_scoring():
     try:
-        from periguru.rectifiers.scoring import ssim as shared
-    except ImportError:
-        shared = None
-    if shared is not None:
-        return float(shared(a, b))
-    return gray_ssim(a, b)
-
-
-def gray_ssim(a: np.ndarray, b: np.ndarray) -> float:
-    """Mean SSIM of the grey images (Wang et al. 2004: Gaussian window, sigma 1.5)."""
-    import cv2
-
-    x = cv2.cvtColor(a, cv2.COLOR_RGB2GRAY).astype(np.float64)
-    y = cv2.cvtColor(b, cv2.COLOR_RGB2GRAY).astype(np.float64)
-    blur = lambda image: cv2.GaussianBlur(image, (11, 11), 1.5)
-    mx, my = blur(x), blur(y)
-    vx, vy, cxy = blur(x * x) - mx * mx, blur(y * y) - my * my, blur(x * y) - mx * my
-    c1, c2 = (0.01 * 255) ** 2, (0.03 * 255) ** 2
-    index = ((2 * mx * my + c1) * (2 * cxy + c2)) / ((mx * mx + my * my + c1) * (vx + vy + c2))
-    return float(index.mean())
+        from periguru.rig.rectify_scoring import corner_errors_px, ssim
+    except ImportError as error:
+        raise MissingApi(f"rig-vision's rectification scores are not there yet ({error})") from error
+    return corner_errors_px, ssim
 
 
 def true_corners(rig) -> np.ndarray:
@@ -216,74 +189,76 @@ def part_taps_rectify_calibration(args, parts: set[str], bar) -> dict:
     from periguru.geometry import Point
 
     out: dict = {}
-    hits, errors, sim_s, taps = [], [], 0.0, 0
+    hits, errors, sim_s, taps, tap_wall_s = [], [], 0.0, 0, []
     corner_errors, ssims, calibration_mm, refused = [], [], [], 0
     missing = None  # why taps and calibration cannot run (an API not there yet)
     rng = np.random.default_rng(args.seed)
     grid = settings_grid(args.quick, args.width, args.height)
-    with tempfile.TemporaryDirectory(prefix="rig-bench-") as scratch:
-        for k, (name, overrides) in enumerate(grid):
-            phone = phone_for(APPS[k % len(APPS)], seed=args.seed)
-            rig = new_rig(phone, overrides, seed=args.seed + k)
-            try:
-                if "rectify" in parts:
-                    rectifier = markers_rectifier((phone.width, phone.height))
-                    for app in APPS[: args.screens_per_setting]:
-                        show(rig, phone_for(app, seed=args.seed))
-                        frame = rig.capture()
-                        try:
-                            quad = rectifier.locate(frame.image)
-                            rectified = rectifier.rectify(frame)
-                        except PeriguruError as error:
-                            print(f"rectify: {name}/{app}: refused: {error}", file=sys.stderr)
-                            refused += 1
-                        else:
-                            corner_errors.extend(np.linalg.norm(quad.corners - true_corners(rig), axis=1).tolist())
-                            ssims.append(ssim(rectified, rig.phone.screenshot()))
-                        bar.update(1)
-                    show(rig, phone)
-                if parts & {"taps", "calibration"} and missing is None:
+    for k, (name, overrides) in enumerate(grid):
+        phone = phone_for(APPS[k % len(APPS)], seed=args.seed)
+        rig = new_rig(phone, overrides, seed=args.seed + k)
+        try:
+            if "rectify" in parts:
+                corner_errors_px, ssim = rectify_scoring()
+                rectifier = markers_rectifier((phone.width, phone.height))
+                for app in APPS[: args.screens_per_setting]:
+                    show(rig, phone_for(app, seed=args.seed))
+                    frame = rig.capture()
                     try:
-                        to_arm, _ = calibrate(rig, Path(scratch) / name.replace("/", "-"))
-                    except MissingApi as error:
-                        missing = str(error)
-                        continue
-                    if "calibration" in parts:
-                        for u in np.linspace(0.1, 0.9, 5) * phone.width:
-                            for v in np.linspace(0.1, 0.9, 9) * phone.height:
-                                guess, truth = np.array(to_arm(u, v)), np.array(rig.true_screen_to_arm(u, v))
-                                calibration_mm.append(float(np.linalg.norm(guess - truth)) * 1000)
-                    if "taps" in parts:
-                        for _ in range(args.taps_per_setting):
-                            boxes = clickable_boxes(rig.phone)
-                            if not boxes:
-                                show(rig, phone_for(APPS[int(rng.integers(len(APPS)))], seed=args.seed))
-                                continue
-                            box = boxes[int(rng.integers(len(boxes)))]
-                            centre = box.center
-                            started = float(rig.data.time)
-                            taps += 1
-                            bar.update(1)
-                            try:
-                                log = rig.tap(*to_arm(centre.x, centre.y))
-                            except PeriguruError as error:  # out of reach: a miss, with its reason
-                                print(f"taps: {name}: {error}", file=sys.stderr)
-                                hits.append(False)
-                                continue
-                            sim_s += float(rig.data.time) - started
-                            down = log.down_point
-                            hits.append(down is not None and box.contains(Point(*down)))
-                            if down is not None:
-                                errors.append(math.dist(down, (centre.x, centre.y)))
-            finally:
-                rig.close()
+                        quad = rectifier.locate(frame.image)
+                        rectified = rectifier.rectify(frame)
+                    except PeriguruError as error:
+                        print(f"rectify: {name}/{app}: refused: {error}", file=sys.stderr)
+                        refused += 1
+                    else:
+                        corner_errors.extend(corner_errors_px(quad.homography, true_corners(rig), quad.size).tolist())
+                        ssims.append(ssim(rectified, rig.phone.screenshot()))
+                    bar.update(1)
+                show(rig, phone)
+            if parts & {"taps", "calibration"} and missing is None:
+                try:
+                    to_arm, _ = calibrate(rig)
+                except MissingApi as error:
+                    missing = str(error)
+                    continue
+                if "calibration" in parts:
+                    for u in np.linspace(0.1, 0.9, 5) * phone.width:
+                        for v in np.linspace(0.1, 0.9, 9) * phone.height:
+                            guess, truth = np.array(to_arm(u, v)), np.array(rig.true_screen_to_arm(u, v))
+                            calibration_mm.append(float(np.linalg.norm(guess - truth)) * 1000)
+                if "taps" in parts:
+                    for _ in range(args.taps_per_setting):
+                        boxes = clickable_boxes(rig.phone)
+                        if not boxes:
+                            show(rig, phone_for(APPS[int(rng.integers(len(APPS)))], seed=args.seed))
+                            continue
+                        box = boxes[int(rng.integers(len(boxes)))]
+                        centre = box.center
+                        started, wall = float(rig.data.time), time.perf_counter()
+                        taps += 1
+                        bar.update(1)
+                        try:
+                            log = rig.tap(*to_arm(centre.x, centre.y))
+                        except PeriguruError as error:  # out of reach: a miss, with its reason
+                            print(f"taps: {name}: {error}", file=sys.stderr)
+                            hits.append(False)
+                            continue
+                        sim_s += float(rig.data.time) - started
+                        tap_wall_s.append(time.perf_counter() - wall)
+                        down = log.down_point
+                        hits.append(down is not None and box.contains(Point(*down)))
+                        if down is not None:
+                            errors.append(math.dist(down, (centre.x, centre.y)))
+        finally:
+            rig.close()
     if missing is not None:
         print(f"rig benchmark: taps, calibration: not measured: {missing}", file=sys.stderr)
         parts = parts - {"taps", "calibration"}
     if "taps" in parts:
         out.update(tap_hit_rate=sum(hits) / len(hits) if hits else None,
                    tap_error_px_p95=percentile(errors, 95), sim_s_per_tap=sim_s / taps if taps else None,
-                   taps=taps, taps_unregistered=taps - len(errors))
+                   taps=taps, taps_unregistered=taps - len(errors),
+                   tap_wall_s_p50=float(statistics.median(tap_wall_s)) if tap_wall_s else None)
     if "rectify" in parts:
         out.update(rectify_corner_error_px_p95=percentile(corner_errors, 95),
                    rectify_ssim_p50=float(statistics.median(ssims)) if ssims else None,
