@@ -13,9 +13,13 @@ from __future__ import annotations
 
 import dataclasses
 from functools import lru_cache
+from typing import TYPE_CHECKING
 
 from .agent import AgentSettings
 from .plugins import Registration, config_schema, get_registry
+
+if TYPE_CHECKING:
+    from hydra.core.config_store import ConfigStore
 
 
 def plugin_node(registration: Registration) -> type:
@@ -25,17 +29,28 @@ def plugin_node(registration: Registration) -> type:
     return dataclasses.make_dataclass(schema.__name__, fields, bases=(schema,))
 
 
+def store_plugin_node(store: ConfigStore, registration: Registration) -> bool:
+    """Store the plugin's node; False, and nothing stored, when its constructor's defaults make no
+    typed config (a default that is not a plain value). Such a plugin still fails with a clear
+    message when a config picks it (`Registry.create`), and does not stop every other one."""
+    from omegaconf.errors import OmegaConfBaseException
+
+    try:
+        node = plugin_node(registration)
+        store.store(
+            group=f"schema/{registration.stage}", name=registration.name, node=node, provider=registration.package
+        )
+    except OmegaConfBaseException:
+        return False
+    return True
+
+
 @lru_cache(maxsize=1)
 def store_schemas() -> None:
     from hydra.core.config_store import ConfigStore
 
     store = ConfigStore.instance()
     store.store(group="schema", name="agent", node=AgentSettings, provider="periguru")
-    for stage, entries in get_registry().entries.items():
+    for entries in get_registry().entries.values():
         for registration in entries.values():
-            store.store(
-                group=f"schema/{stage}",
-                name=registration.name,
-                node=plugin_node(registration),
-                provider=registration.package,
-            )
+            store_plugin_node(store, registration)

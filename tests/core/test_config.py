@@ -100,3 +100,29 @@ def test_an_unknown_group_option_lists_the_available_ones():
     assert result.returncode != 0
     assert "Could not find 'formatter/nope'" in result.stderr
     assert "document" in result.stderr and "Traceback" not in result.stderr
+
+
+def test_a_plugin_whose_defaults_make_no_typed_config_is_left_out_of_the_store_only():
+    from hydra.core.config_store import ConfigStore
+
+    from periguru.config_store import store_plugin_node
+    from periguru.plugins import Registration
+
+    class OddDetector:
+        def __init__(self, thing: object = object()):
+            self.thing = thing
+
+        def detect(self, image):
+            return []
+
+    class PlainDetector:
+        def __init__(self, threshold: float = 0.5):
+            self.threshold = threshold
+
+        def detect(self, image):
+            return []
+
+    store = ConfigStore.instance()
+    assert not store_plugin_node(store, Registration("detector", "odd-test", OddDetector, "pkg"))
+    assert store_plugin_node(store, Registration("detector", "plain-test", PlainDetector, "pkg"))
+    assert "plain-test.yaml" in store.list("schema/detector") and "odd-test.yaml" not in store.list("schema/detector")
