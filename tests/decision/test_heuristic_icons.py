@@ -51,6 +51,30 @@ def test_a_cart_with_no_label_is_tried_at_the_right_of_the_top_bar_then_the_next
     assert parse_action(third.text) == Tap(right_inner.id)
 
 
+def test_a_guess_that_changed_nothing_is_not_kept_and_the_next_icon_is_tried():
+    screen = toolbar_screen()
+    _, right_inner, right_outer = icons(screen)[:3]
+    llm = HeuristicLlm()
+    first = llm.decide(prompt_for("Open my shopping cart", screen))
+    assert parse_action(first.text) == Tap(right_outer.id)
+    stayed = Outcome(True, "the screen stayed the same", changed=False, reason="nothing_changed")
+    history = [Step(0, "", first.text, Tap(right_outer.id), stayed)]
+    second = llm.decide(prompt_for("Open my shopping cart", screen, history, screens=[screen]))
+    assert parse_action(second.text) == Tap(right_inner.id), "it reads Outcome.changed, not the feedback's words"
+
+
+def test_a_new_episode_forgets_the_guesses_of_the_last():
+    screen = toolbar_screen()
+    right_outer = icons(screen)[2]
+    llm = HeuristicLlm()
+    first = llm.decide(prompt_for("Open my shopping cart", screen))
+    history = [Step(0, "", first.text, Tap(right_outer.id), Outcome(True, "", changed=True))]
+    assert parse_action(llm.decide(prompt_for("Open my shopping cart", screen, history, screens=[screen])).text) == Back()
+    llm.start("Open my shopping cart")
+    assert parse_action(llm.decide(prompt_for("Open my shopping cart", screen, history, screens=[screen])).text) \
+        != Back(), "without its own guess on record, the earlier tap is not a guess to undo"
+
+
 def test_the_side_menu_is_the_top_left_icon():
     screen = toolbar_screen()
     reply = HeuristicLlm().decide(prompt_for("Open the side menu", screen))
