@@ -38,6 +38,7 @@ def _collecting_hookspec(stage: StageSpec) -> Callable[[Register], None]:
 
 for _stage in STAGE_TABLE:
     globals()[_stage.hook] = _collecting_hookspec(_stage)
+del _stage
 
 
 @hookspec
