@@ -1,4 +1,5 @@
 """PeriGuru plugin: the `local` LLM backend (llama.cpp, SmolLM2 by default, grammar-constrained)."""
+
 from periguru import hookimpl
 
 from .backend import LocalLlm

@@ -1,5 +1,8 @@
 """The embedded model through llama.cpp: whatever it thinks, the grammar makes every reply a
 well-formed action over ids that exist on the screen."""
+
+from dataclasses import replace
+
 import pytest
 from hydra import compose, initialize_config_module
 from llama_cpp import LlamaGrammar
@@ -8,7 +11,8 @@ from screens import chat, prompt_for, settings, songs
 from periguru.actions import LongPress, Tap, Text, parse_action
 from periguru.errors import PeriguruError
 from periguru.plugins import get_registry
-from periguru_llamacpp.action_grammar import action_grammar
+from periguru.targets import GridTargets
+from periguru_llamacpp.action_grammar import action_grammar, target_ids
 
 
 @pytest.fixture(scope="module")
@@ -18,8 +22,10 @@ def llm():
     return get_registry().create("llm", cfg.llm)
 
 
-@pytest.mark.parametrize("task, screen", [("Turn on Wi-Fi", settings()), ("Play the third song", songs()),
-                                          ('Send "hi" to Alice', chat(keyboard=True))])
+@pytest.mark.parametrize(
+    "task, screen",
+    [("Turn on Wi-Fi", settings()), ("Play the third song", songs()), ('Send "hi" to Alice', chat(keyboard=True))],
+)
 def test_every_reply_is_one_valid_action_over_the_screens_ids(llm, task, screen):
     reply = llm.decide(prompt_for(task, screen))
     action = parse_action(reply.text)
@@ -53,3 +59,11 @@ def test_a_prompt_longer_than_the_context_is_refused_clearly():
 def test_a_missing_model_file_is_named():
     with pytest.raises(PeriguruError, match="model_path='/nowhere/model.gguf' is not a file"):
         get_registry().create("llm", {"name": "local", "model_path": "/nowhere/model.gguf"})
+
+
+def test_on_a_grid_the_ids_are_the_cells_the_targets_give():
+    prompt = replace(
+        prompt_for("Turn on Wi-Fi", settings()), targets=GridTargets(rows=2, columns=3, width=1080, height=2340)
+    )
+    assert target_ids(prompt) == [1, 2, 3, 4, 5, 6]
+    assert 'id ::= "1" | "2" | "3" | "4" | "5" | "6"\n' in action_grammar(prompt)
