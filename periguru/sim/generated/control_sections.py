@@ -102,7 +102,7 @@ def chips_section(b: ScreenBuilder) -> None:
     labels = rng.choice(C.CHIP_SETS)
     var = b.name("chip")
     b.state[var] = labels[0]
-    b.body.append({"type": "chips", "id": var, "var": var, "items": [{"label": l, "value": l} for l in labels]})
+    b.body.append({"type": "chips", "id": var, "var": var, "items": [{"label": label, "value": label} for label in labels]})
     target = rng.choice(labels[1:])
     b.add(Candidate("chips", f"Filter by \"{target}\"", f"{var} == {target!r}", [{"tap": {"text": target}}], ["tabs"]))
 

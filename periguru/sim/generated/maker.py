@@ -8,7 +8,6 @@ scrolls are added in front of a step whose target starts below the fold.
 from __future__ import annotations
 
 import random
-from typing import Optional
 
 from ...errors import PeriguruError
 from ..render.themes import theme_names
@@ -28,7 +27,7 @@ def _resolved_scroll(number: int):
     return ResolvedStep(number, "scroll", None, direction="down")
 
 
-def _reveal_scrolls(task: Task, selector: dict) -> Optional[int]:
+def _reveal_scrolls(task: Task, selector: dict) -> int | None:
     """How many swipes down bring the selector's node fully into view, or None."""
     from ..tasks.replay import perform, reached
     phone = task.new_phone()
@@ -66,7 +65,7 @@ def make_task(index: int, seed: int = 0) -> Task:
     rng = random.Random(f"periguru-generated:{seed}:{index}")
     kind = KINDS[index % len(KINDS)]
     themes = theme_names()
-    for attempt in range(MAX_SCREENS_PER_TASK):
+    for _attempt in range(MAX_SCREENS_PER_TASK):
         app_id = f"gen{index:03d}"
         theme = rng.choice(themes)
         raw_app, candidates = generate_screen(rng, app_id, dark="dark" in theme.split("-"))

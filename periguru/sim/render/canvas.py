@@ -5,9 +5,9 @@ scrolled body, a horizontal list) is a stack: every operation and node remembers
 """
 from __future__ import annotations
 
+from collections.abc import Callable
 from contextlib import contextmanager
 from dataclasses import dataclass, field
-from typing import Callable, Optional
 
 from ...geometry import Box
 from ..runtime.node import Node
@@ -22,10 +22,10 @@ class Rect:
     color: RGB
     radius: float = 0.0
     alpha: float = 1.0
-    outline: Optional[RGB] = None
+    outline: RGB | None = None
     outline_width: float = 0.0
     corners: tuple = (True, True, True, True)   # top-left, top-right, bottom-right, bottom-left
-    clip: Optional[Box] = None
+    clip: Box | None = None
 
 
 @dataclass(slots=True)
@@ -40,7 +40,7 @@ class TextOp:
     color: RGB
     width: float = 0.0
     align: str = "left"
-    clip: Optional[Box] = None
+    clip: Box | None = None
 
 
 @dataclass(slots=True)
@@ -48,7 +48,7 @@ class IconOp:
     box: Box
     name: str
     color: RGB
-    clip: Optional[Box] = None
+    clip: Box | None = None
 
 
 @dataclass(slots=True)
@@ -57,7 +57,7 @@ class ImageOp:
     image: str
     shape: str = "rect"
     radius: float = 0.0
-    clip: Optional[Box] = None
+    clip: Box | None = None
 
 
 @dataclass(slots=True)
@@ -67,7 +67,7 @@ class ShapeOp:
     points: tuple
     color: RGB
     width: float = 0.0     # 0 = filled
-    clip: Optional[Box] = None
+    clip: Box | None = None
 
 
 @dataclass
@@ -79,7 +79,7 @@ class ScrollArea:
     offset: float
     kind: str = "scroll"  # scroll | carousel
     pages: int = 0
-    var: Optional[str] = None
+    var: str | None = None
 
     @property
     def max_offset(self) -> float:
@@ -91,9 +91,9 @@ class ScrollArea:
 class Target:
     """A region that takes touches, in drawing order. A blocker has no handler but stops touches."""
     box: Box
-    on_tap: Optional[Callable] = None
-    on_long_press: Optional[Callable] = None
-    node: Optional[Node] = None
+    on_tap: Callable | None = None
+    on_long_press: Callable | None = None
+    node: Node | None = None
 
 
 @dataclass
@@ -108,7 +108,7 @@ class Canvas:
     _parents: list[Node] = field(default_factory=list)
 
     @property
-    def clip(self) -> Optional[Box]:
+    def clip(self) -> Box | None:
         return self._clips[-1] if self._clips else None
 
     def visible(self, box: Box) -> bool:

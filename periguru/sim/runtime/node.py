@@ -1,8 +1,8 @@
 """The ground truth: a UIAutomator-like tree of what is on screen. For evaluation and training only."""
 from __future__ import annotations
 
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
-from typing import Callable, Iterator, Optional
 
 from ...geometry import Box
 
@@ -25,16 +25,16 @@ class Node:
     enabled: bool = True
     hint: str = ""
     list_id: str = ""
-    index: Optional[int] = None
+    index: int | None = None
     key: str = ""
-    children: list["Node"] = field(default_factory=list)
+    children: list[Node] = field(default_factory=list)
     # Internal to the phone (not in to_dict): how a touch is handled, where the node may be clipped,
     # which glyph an icon shows.
-    on_tap: Optional[Callable] = field(default=None, repr=False)
-    on_long_press: Optional[Callable] = field(default=None, repr=False)
-    hit: Optional[Box] = field(default=None, repr=False)
-    clip: Optional[Box] = field(default=None, repr=False)
-    full: Optional[Box] = field(default=None, repr=False)    # the bounds before clipping
+    on_tap: Callable | None = field(default=None, repr=False)
+    on_long_press: Callable | None = field(default=None, repr=False)
+    hit: Box | None = field(default=None, repr=False)
+    clip: Box | None = field(default=None, repr=False)
+    full: Box | None = field(default=None, repr=False)    # the bounds before clipping
     icon: str = field(default="", repr=False)                # Material Icons name, for training labellers
 
     @property
@@ -51,7 +51,7 @@ class Node:
     def interactive(self) -> bool:
         return self.clickable or self.long_clickable or self.scrollable
 
-    def walk(self) -> Iterator["Node"]:
+    def walk(self) -> Iterator[Node]:
         yield self
         for child in self.children:
             yield from child.walk()

@@ -8,8 +8,8 @@ shows pixels, and exposes ground truth (hierarchy, state) for evaluation and tra
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 from functools import lru_cache
-from typing import Iterable, Optional
 
 import numpy as np
 
@@ -76,14 +76,14 @@ class _Track:
 
     def __init__(self, x: float, y: float, t: float):
         self.points = [(x, y, t)]
-        self.mode: Optional[str] = None       # None until it moves past the slop: scroll | page | edge | none
+        self.mode: str | None = None       # None until it moves past the slop: scroll | page | edge | none
         self.area = None
         self.start_offset = 0.0
 
 
 class Phone:
     def __init__(self, app, theme: str = "light", size=(1080, 2340), seed: int = 0,
-                 state: Optional[dict] = None, start=None):
+                 state: dict | None = None, start=None):
         """`start`: the first screen, or the whole back stack as a list of screen names (bottom first,
         e.g. ["home", "article"]); default the app's start screen."""
         self.app: AppSpec = get_app(app)
@@ -98,13 +98,13 @@ class Phone:
             raise PeriguruError(f"app {self.app.id!r} has no state variable {unknown[0]!r}; "
                                 f"variables: {', '.join(self.app.state) or 'none'}")
         self._state = PhoneState(self.app, state, start)
-        self._layout: Optional[Layout] = None
-        self._frame: Optional[np.ndarray] = None
-        self._track: Optional[_Track] = None
+        self._layout: Layout | None = None
+        self._frame: np.ndarray | None = None
+        self._track: _Track | None = None
         self.version = 0
         self.dp = self.width / 411.43 * self.theme.density
         self.log: list[str] = []
-        self.last_hit: Optional[str] = None     # what the last tap or long press triggered, None if nothing
+        self.last_hit: str | None = None     # what the last tap or long press triggered, None if nothing
 
     # ------------------------------------------------------------------ what can be observed
     @property
@@ -310,7 +310,7 @@ class Phone:
         del self.log[:-200]
 
     # ------------------------------------------------------------------ the controller layout handlers call
-    def run(self, effects, context: Optional[dict] = None) -> None:
+    def run(self, effects, context: dict | None = None) -> None:
         run_effects(self._state, effects, context)
         self._changed()
 
@@ -338,7 +338,7 @@ class Phone:
         self._state.vars[name] = value
         self._changed()
 
-    def set_page(self, key: str, var: Optional[str], page: int) -> None:
+    def set_page(self, key: str, var: str | None, page: int) -> None:
         if var:
             self._state.vars[var] = page
         else:

@@ -3,7 +3,6 @@ from __future__ import annotations
 
 import copy
 from dataclasses import dataclass, field
-from typing import Optional
 
 from ..spec.model import AppSpec
 
@@ -33,7 +32,7 @@ class Focus:
 
 
 class PhoneState:
-    def __init__(self, app: AppSpec, overrides: Optional[dict] = None, start=None):
+    def __init__(self, app: AppSpec, overrides: dict | None = None, start=None):
         """`start`: a screen name, or the back stack as a list of screen names (bottom first)."""
         self.app = app
         self.vars = app.initial_state()
@@ -41,11 +40,11 @@ class PhoneState:
             self.vars[name] = copy.deepcopy(value)
         screens = [start] if isinstance(start, str) else list(start or [app.start])
         self.stack: list[Entry] = [Entry(screen) for screen in screens]
-        self.modal: Optional[tuple[str, dict]] = None
+        self.modal: tuple[str, dict] | None = None
         self.drawer = False
         self.keyboard = KeyboardState()
-        self.focus_info: Optional[Focus] = None
-        self.toast: Optional[str] = None
+        self.focus_info: Focus | None = None
+        self.toast: str | None = None
         self.pages: dict[str, int] = {}
         self.taps = 0
 
@@ -54,7 +53,7 @@ class PhoneState:
         return self.stack[-1].screen
 
     @property
-    def focus(self) -> Optional[str]:
+    def focus(self) -> str | None:
         return self.focus_info.key if self.focus_info else None
 
     def scroll_of(self, key: str) -> float:

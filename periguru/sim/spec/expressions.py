@@ -129,7 +129,7 @@ class Expr:
     def evaluate(self, namespace: dict):
         scope = {"__builtins__": {}, "_get": _get, **FUNCTIONS, **namespace}
         try:
-            return eval(self.code, scope)  # noqa: S307 - the tree was checked by _check
+            return eval(self.code, scope)
         except Exception as exc:  # any failure inside the expression is the spec's fault
             raise SpecError(f"cannot evaluate `{self.source}`: {type(exc).__name__}: {exc}"
                             f"{_values_of(self.names, namespace)}", self.file, self.line) from None

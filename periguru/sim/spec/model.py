@@ -37,7 +37,7 @@ class Widget:
     key: str
     file: str = ""
     line: int = 0
-    children: list["Widget"] = field(default_factory=list)
+    children: list[Widget] = field(default_factory=list)
 
     def get(self, name: str, default=None):
         return self.props.get(name, default)

@@ -9,10 +9,10 @@ Suites: `load_suite("single" | "multi" | "generated" | ...)`; see periguru.sim.t
 """
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
-from typing import Iterator, Optional
 
 from ...errors import PeriguruError
 from ..errors import SpecError, TaskError
@@ -40,10 +40,10 @@ DIRECTIONS = ("up", "down", "left", "right")
 class Step:
     """One reference step: tap / long_press (a selector), text (what to type), scroll, back."""
     kind: str
-    selector: Optional[dict] = None
+    selector: dict | None = None
     text: str = ""
     direction: str = ""
-    until: Optional[dict] = None
+    until: dict | None = None
     file: str = ""
     line: int = 0
 
@@ -58,14 +58,14 @@ class Task:
     success: Expr
     solution: list[Step]
     tags: list[str] = field(default_factory=list)
-    start: Optional[str | list[str]] = None   # the start screen, or the back stack (bottom first)
+    start: str | list[str] | None = None   # the start screen, or the back stack (bottom first)
     state: dict = field(default_factory=dict)
     set: dict = field(default_factory=dict)    # state variables computed at the start: name -> Expr / Template
-    theme: Optional[str] = None                # the look new_phone() uses unless the caller picks one
+    theme: str | None = None                # the look new_phone() uses unless the caller picks one
     suite: str = ""
     file: str = ""
     line: int = 0
-    spec: Optional[AppSpec] = None      # for tasks on generated apps that have no app file
+    spec: AppSpec | None = None      # for tasks on generated apps that have no app file
 
     def app_spec(self) -> AppSpec:
         if self.spec is not None:
@@ -73,7 +73,7 @@ class Task:
         from ..spec.apps import get_app
         return get_app(self.app)
 
-    def new_phone(self, theme: Optional[str] = None, size=(1080, 2340), seed: int = 0):
+    def new_phone(self, theme: str | None = None, size=(1080, 2340), seed: int = 0):
         """A phone at the task's start: its screen (or back stack), state and `set` values, in `theme`
         (default: the task's own theme, else light)."""
         from ..runtime.phone import Phone
@@ -148,7 +148,7 @@ def build_task(raw, app: AppSpec, file: str, line: int) -> Task:
         _fail("a task is a mapping with id, instruction, kind, success and solution", file, line)
     line = getattr(raw, "line", line)
     lines = getattr(raw, "key_lines", {})
-    at = lambda key: lines.get(key, line)  # noqa: E731
+    at = lambda key: lines.get(key, line)
     unknown = [k for k in raw if k not in TASK_KEYS]
     if unknown:
         _fail(f"unknown task key {unknown[0]!r}; keys: {', '.join(TASK_KEYS)}", file, at(unknown[0]))

@@ -2,9 +2,9 @@
 execute it as pixel touches through the `direct` actuator."""
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Iterator, Optional
 
 from ...actions import Action, Back, LongPress, Scroll, Tap, Text
 from ...episode import Outcome
@@ -20,11 +20,11 @@ class ResolvedStep:
     """A reference step at the moment it is due: its kind and the ground-truth node it addresses."""
     number: int               # 1-based
     kind: str                 # tap | long_press | text | scroll | back
-    node: Optional[Node]      # the addressed node (tap, long_press; scroll with `in`)
+    node: Node | None      # the addressed node (tap, long_press; scroll with `in`)
     text: str = ""
     direction: str = ""
-    step: Optional[Step] = None
-    until: Optional[dict] = None   # scroll: stop once this selector matches a fully visible node
+    step: Step | None = None
+    until: dict | None = None   # scroll: stop once this selector matches a fully visible node
 
     def describe(self) -> str:
         what = self.node.describe() if self.node is not None else ""
@@ -45,7 +45,7 @@ def resolve(task: Task, step: Step, phone, number: int) -> ResolvedStep:
 MAX_EXTRA_SCROLLS = 5
 
 
-def reached(phone, selector: Optional[dict]) -> bool:
+def reached(phone, selector: dict | None) -> bool:
     """Whether a scroll step's `until` selector matches a fully visible node now."""
     if selector is None:
         return False
@@ -59,7 +59,7 @@ def reference_steps(task: Task, phone) -> Iterator[ResolvedStep]:
         yield resolve(task, step, phone, number)
 
 
-def action_of(resolved: ResolvedStep, element_id: Optional[int]) -> Action:
+def action_of(resolved: ResolvedStep, element_id: int | None) -> Action:
     if resolved.kind == "tap":
         return Tap(element_id)
     if resolved.kind == "long_press":

@@ -25,7 +25,7 @@ def check_selector(raw, file: str = "", line: int = 0) -> dict:
             raise SpecError(f"{key} must be a whole number from 0", file, line)
     if "clickable" in raw and not isinstance(raw["clickable"], bool):
         raise SpecError("clickable must be true or false", file, line)
-    out = {k: v for k, v in raw.items()}
+    out = dict(raw.items())
     if "within" in raw:
         out["within"] = check_selector(raw["within"], file, line)
     for key in ("text", "text_contains", "desc", "id", "vins", "list", "has_text"):
@@ -51,9 +51,7 @@ def _matches(node: Node, sel: dict) -> bool:
         return False
     if "clickable" in sel and node.clickable != sel["clickable"]:
         return False
-    if "has_text" in sel and not any(_norm(n.text) == _norm(sel["has_text"]) for n in node.walk()):
-        return False
-    return True
+    return "has_text" not in sel or any(_norm(n.text) == _norm(sel["has_text"]) for n in node.walk())
 
 
 def select_all(roots: list[Node], sel: dict) -> list[Node]:

@@ -9,7 +9,7 @@ A suite module named in SUITE_MODULES is imported the first time its suite is as
 from __future__ import annotations
 
 import importlib
-from typing import Callable
+from collections.abc import Callable
 
 from ..errors import TaskError
 

@@ -134,7 +134,7 @@ def main(argv=None) -> int:
     model.init_biases(float(np.mean([len(lab) for lab in labels])), size)
     criterion = YoloLoss(model.anchors, len(CLASSES))
     decay, plain = [], []
-    for name, p in model.named_parameters():
+    for _name, p in model.named_parameters():
         (decay if p.ndim > 1 else plain).append(p)
     optimiser = torch.optim.AdamW([{"params": decay, "weight_decay": 5e-4}, {"params": plain, "weight_decay": 0.0}],
                                   lr=args.lr, betas=(0.937, 0.999))

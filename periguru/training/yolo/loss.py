@@ -38,7 +38,9 @@ class YoloLoss:
 
     def __call__(self, outputs: list[torch.Tensor], targets: torch.Tensor) -> tuple[torch.Tensor, dict]:
         """`targets` (n, 6): image index, class, cx, cy, w, h in input pixels."""
-        box_loss = torch.zeros(()); obj_loss = torch.zeros(()); cls_loss = torch.zeros(())
+        box_loss = torch.zeros(())
+        obj_loss = torch.zeros(())
+        cls_loss = torch.zeros(())
         for level, p in enumerate(outputs):
             stride = STRIDES[level]
             batch, _, h, w, _ = p.shape

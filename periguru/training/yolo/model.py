@@ -100,7 +100,7 @@ class Yolo(nn.Module):
         out4 = self.bottom_up4(torch.cat((self.down3(out3), h4), 1))
         out5 = self.bottom_up5(torch.cat((self.down4(out4), h5), 1))
         raw = []
-        for level, (head, feature) in enumerate(zip(self.heads, (out3, out4, out5))):
+        for head, feature in zip(self.heads, (out3, out4, out5)):
             n, _, h, w = feature.shape
             raw.append(head(feature).view(n, 3, self.outputs, h, w).permute(0, 1, 3, 4, 2).contiguous())
         return self._decoded(raw) if self.decode else raw
