@@ -19,7 +19,7 @@ import numpy as np
 
 from ..episode import Usage
 from ..errors import PeriguruError
-from ..stages import Prompt, Reply
+from ..stages import Prompt, Reply, StatefulLlm
 
 CACHE_DIR_VARIABLE = "PERIGURU_REPLY_CACHE"
 
@@ -123,10 +123,11 @@ class CachedLlm:
 
 def cached(llm, cache_dir: str | os.PathLike | None, backend: str, model: str = ""):
     """Wrap `llm` so that every reply is stored (and reused) under (backend, model, prompt, image).
-    A replay backend, which already reads the cache, is returned as it is."""
+    A replay backend, which already reads the cache, is returned as it is, and so is a backend that
+    remembers its own decisions (`StatefulLlm`): a reply from disk would skip its memory."""
     from .replay import ReplayLlm
 
-    if isinstance(llm, (ReplayLlm, CachedLlm)):
+    if isinstance(llm, (ReplayLlm, CachedLlm, StatefulLlm)):
         return llm
     return CachedLlm(llm, ReplyCache(cache_dir, backend, model))
 

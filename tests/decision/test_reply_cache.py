@@ -77,5 +77,7 @@ def test_replay_is_not_wrapped_twice_and_usage_survives(tmp_path):
     cached(Paid(), tmp_path, "litellm", "gpt-4o").decide(prompt)
     replay = ReplayLlm(cache_dir=str(tmp_path))
     assert cached(replay, tmp_path, "replay") is replay
+    heuristic = HeuristicLlm()
+    assert cached(heuristic, tmp_path, "heuristic") is heuristic, "a stateful backend is never answered from disk"
     assert isinstance(cached(Paid(), tmp_path, "litellm"), CachedLlm)
     assert replay.decide(prompt).usage.to_dict() == {"prompt_tokens": 900, "completion_tokens": 40, "cost": 0.0031}
