@@ -16,6 +16,7 @@ bench:
   # rig (Execution SR) and again through plan_stages (Plan SR) when the config has a rig (+rig=mujoco),
   # and only in software otherwise; or a list: [execution, plan], [execution], [plan].
   routes: auto
+  calibrate: true   # a simulated rig (rig.ensure_calibrated) calibrates itself when its file is missing or stale
   plan_stages:
     camera: {name: screenshot}
     rectifier: {name: identity}

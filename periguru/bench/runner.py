@@ -54,6 +54,26 @@ def result_of(suite: str, task, episode: Episode, wall_s: float, folder: Path, r
         cost=sum(s.usage.cost for s in episode.steps), episode_dir=str(folder))
 
 
+def ensure_calibrated(cfg: DictConfig, routes: list[str]) -> None:
+    """Before the rig's first touch: a simulated rig names `rig.ensure_calibrated` ("module:function",
+    called with the config: reuses a valid calibration file, else makes one); with `bench.calibrate:
+    false`, or a rig without one, the actuator's own check stands (a missing or stale calibration
+    stops the run with how to make one)."""
+    rig = cfg.get("rig") or {}
+    target = rig.get("ensure_calibrated")
+    if "execution" not in routes or not target or not cfg.bench.get("calibrate", True):
+        return
+    import importlib
+
+    module, _, function = str(target).partition(":")
+    try:
+        ensure = getattr(importlib.import_module(module), function)
+    except (ImportError, AttributeError) as error:
+        raise PeriguruError(f"rig.ensure_calibrated = {target} cannot be loaded ({error}); is the rig's plugin "
+                            f"installed?") from None
+    ensure(cfg)
+
+
 def run_benchmark(cfg: DictConfig, out_dir: Path, progress: bool = True) -> dict:
     from tqdm import tqdm
 
@@ -66,6 +86,8 @@ def run_benchmark(cfg: DictConfig, out_dir: Path, progress: bool = True) -> dict
     runs = [(suite, task, route) for suite, task in tasks for route in routes]
     finished = {(r.task_id, r.route) for r in load_results(out_dir)}
     pending = [(suite, task, route) for suite, task, route in runs if (task.id, route) not in finished]
+    if pending:
+        ensure_calibrated(cfg, [route for _, _, route in pending])
     if finished:
         print(f"bench: {len(finished)} tasks already done in {out_dir}, {len(pending)} to go", flush=True)
     started = time.perf_counter()

@@ -102,16 +102,24 @@ def test_one_run_records_both_routes_per_task_resumes_and_fills_both_columns(tmp
 @pytest.mark.skipif(importlib.util.find_spec("periguru_mujoco") is None,
                     reason="the MuJoCo rig (plugins/mujoco, periguru-mujoco) is not installed")
 def test_a_rig_run_gives_execution_sr_through_the_arm_and_plan_sr_in_software(tmp_path):
+    env = dict(os.environ, PERIGURU_CALIBRATION_DIR=str(tmp_path / "calibration"))
+    calibrated = subprocess.run([sys.executable, "-m", "periguru.cli", "calibrate", "+rig=mujoco",
+                                 f"hydra.run.dir={tmp_path / 'calibrate'}"], cwd=tmp_path, capture_output=True,
+                                text=True, timeout=900, env=env)
+    assert calibrated.returncode == 0, calibrated.stderr[-3000:]
     run_dir = tmp_path / "run"
-    done = bench(f"hydra.run.dir={run_dir}", "+rig=mujoco", "bench.suites=[single]", "bench.limit=2",
-                 "llm.name=oracle", "bench.progress=false", cwd=tmp_path, timeout=1800)
+    done = subprocess.run([sys.executable, "-m", "periguru.bench.cli", f"hydra.run.dir={run_dir}", "+rig=mujoco",
+                           "bench.suites=[single]", "bench.limit=2", "llm.name=oracle", "bench.progress=false"],
+                          cwd=tmp_path, capture_output=True, text=True, timeout=1800, env=env)
     assert done.returncode == 0, done.stderr[-3000:]
     results = lines(run_dir / "results.jsonl")
     assert sorted(r["route"] for r in results) == ["execution"] * 2 + ["plan"] * 2
     summary = json.loads((run_dir / "summary.json").read_text())
-    assert summary["config"]["rig"] and summary["config"]["actuator"] != "direct"
+    assert summary["config"]["rig"] and summary["config"]["actuator"] == "mujoco"
     assert summary["exec_sr_single"] is not None and summary["plan_sr_single"] == 1.0
     executed = [r for r in results if r["route"] == "execution"]
-    assert all(r["stage_ms"].get("camera", 0) > 0 for r in executed)
-    assert any((run_dir / "episodes" / r["task_id"]).glob("step_*_camera.jpg") for r in executed)
-    assert "not run" not in (run_dir / "results.md").read_text().split("The paper's")[0]
+    assert all(r["stage_ms"].get("camera", 0) > 0 and r["stage_ms"].get("rectifier", 0) > 0 for r in executed)
+    assert all(list((run_dir / "episodes" / r["task_id"]).glob("step_*_camera.jpg")) for r in executed)
+    assert not list((run_dir / "plan_episodes").glob("*/step_*_camera.jpg"))  # the plan route saw screenshots
+    row = next(csv.DictReader((run_dir / "results.csv").open()))
+    assert row["exec_sr_single"] != "" and row["plan_sr_single"] != ""
