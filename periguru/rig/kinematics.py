@@ -121,17 +121,25 @@ def _planar_solutions(geometry: ArmGeometry, r: float, z: float, tilt: float) ->
     return out
 
 
-def _tilts(max_tilt: float, step: float) -> list[float]:
-    out, k = [0.0], 1
-    while k * step <= max_tilt + 1e-9:
-        out += [k * step, -k * step]
-        k += 1
-    return out
+def _tilts(max_tilt: float, step: float, prefer: float = 0.0) -> list[float]:
+    """Stylus tilts to try, nearest `prefer` first."""
+    count = int(math.floor(max_tilt / step + 1e-9))
+    tilts = [k * step for k in range(-count, count + 1)]
+    if -max_tilt - 1e-9 <= prefer <= max_tilt + 1e-9:
+        tilts.append(prefer)
+    return sorted(tilts, key=lambda t: (abs(t - prefer), abs(t)))
 
 
-def solve(geometry: ArmGeometry, target, current=None, roll: float = 0.0, tilt_step: float = math.radians(1.0)) -> np.ndarray:
+def tilt_of(q) -> float:
+    """The stylus's lean from straight down in the arm's plane (positive: the tip farther out)."""
+    return math.pi - float(q[1] + q[2] + q[3])
+
+
+def solve(geometry: ArmGeometry, target, current=None, roll: float = 0.0, tilt_step: float = math.radians(1.0),
+          keep_tilt: bool = False) -> np.ndarray:
     """Joint angles that put the stylus tip at `target` (x, y, z in the arm's frame), the stylus as
-    near vertical as the limits allow; of two elbow solutions, the one nearer `current`.
+    near vertical as the limits allow (with `keep_tilt`, as near the tilt of `current` as they allow:
+    a path then moves smoothly); of two elbow solutions, the one nearer `current`.
     Raises UnreachableError saying why when no angles within the limits reach it."""
     x, y, z = (float(v) for v in target)
     if not all(math.isfinite(v) for v in (x, y, z)):
@@ -155,7 +163,8 @@ def solve(geometry: ArmGeometry, target, current=None, roll: float = 0.0, tilt_s
     if z < geometry.floor:
         raise UnreachableError(f"the point {where} lies below the table the arm stands on")
     roll = min(max(roll, lower[4]), upper[4])
-    for tilt in _tilts(geometry.max_tilt, tilt_step):
+    prefer = tilt_of(current) if keep_tilt and current is not None and np.any(current) else 0.0
+    for tilt in _tilts(geometry.max_tilt, tilt_step, prefer):
         candidates = []
         for q1, q2, q3 in _planar_solutions(geometry, r, z, tilt):
             q = np.array([yaw, q1, q2, q3, roll])

@@ -19,7 +19,7 @@ class Keyframe:
     t: float
     q: np.ndarray
     label: str = ""     # hover | press | hold | lift | park | path: what the arm is doing from here on
-    hold_error: bool = False  # the servos hold the pose of the keyframe before (same repeatability error)
+    hold_error: bool = False  # the servos keep the error they had at the keyframe before (no new random error)
 
 
 @dataclass
@@ -99,22 +99,23 @@ class Planner:
         trajectory.keyframes.append(Keyframe(last.t + duration, np.asarray(q, dtype=float), label, hold_error))
 
     def _vertical(self, trajectory: Trajectory, x: float, y: float, above_from: float, above_to: float,
-                  label: str, speed: float) -> None:
+                  label: str, speed: float, fresh: bool = False) -> None:
         """A straight vertical line of the tip (IK every `path_step`): joint-space interpolation between
-        two far poses would curve and meet the glass off target."""
+        two far poses would curve and meet the glass off target. The servos keep the error of the pose
+        before unless `fresh` (a new pose reached through the air): a touching tip must not slide."""
         m = self.motion
         steps = max(1, math.ceil(abs(above_to - above_from) / m.path_step))
         for i in range(1, steps + 1):
             above = above_from + (above_to - above_from) * i / steps
-            q = solve(self.geometry, self.tip_target(x, y, above), trajectory.end)
+            q = solve(self.geometry, self.tip_target(x, y, above), trajectory.end, keep_tilt=True)
             step_time = abs(above_to - above_from) / steps / speed
             self._append(trajectory, q, label if i == 1 else "path", move_time(self.geometry, trajectory.end, q, step_time),
-                         hold_error=i > 1)
+                         hold_error=i > 1 or not fresh)
 
     def _down(self, trajectory: Trajectory, x: float, y: float) -> None:
         """From hover straight down to the approach gap, a pause, then slowly into the glass."""
         m = self.motion
-        self._vertical(trajectory, x, y, m.hover_height, m.approach_gap, "descend", m.descent_speed)
+        self._vertical(trajectory, x, y, m.hover_height, m.approach_gap, "descend", m.descent_speed, fresh=True)
         self._append(trajectory, trajectory.end, "settle", m.settle, hold_error=True)
         self._vertical(trajectory, x, y, m.approach_gap, -m.press_depth, "press", m.press_speed)
 
@@ -123,7 +124,7 @@ class Planner:
         then to `final`."""
         m = self.motion
         hover = solve(self.geometry, self.tip_target(x, y, m.hover_height), start)
-        solve(self.geometry, self.tip_target(x, y, -m.press_depth), hover)  # fail before moving
+        solve(self.geometry, self.tip_target(x, y, -m.press_depth), hover, keep_tilt=True)  # fail before moving
         trajectory = Trajectory([Keyframe(0.0, np.asarray(start, dtype=float), "start")])
         self._append(trajectory, hover, "hover")
         self._down(trajectory, x, y)
@@ -140,11 +141,12 @@ class Planner:
         length = math.hypot(x1 - x0, y1 - y0)
         steps = max(2, math.ceil(length / m.path_step))
         hover = solve(self.geometry, self.tip_target(x0, y0, m.hover_height), start)
-        q = solve(self.geometry, self.tip_target(x0, y0, -m.press_depth), hover)
+        q = solve(self.geometry, self.tip_target(x0, y0, -m.press_depth), hover, keep_tilt=True)
         path = [q]
         for i in range(1, steps + 1):
             f = i / steps
-            q = solve(self.geometry, self.tip_target(x0 + (x1 - x0) * f, y0 + (y1 - y0) * f, -m.press_depth), q)
+            q = solve(self.geometry, self.tip_target(x0 + (x1 - x0) * f, y0 + (y1 - y0) * f, -m.press_depth), q,
+                      keep_tilt=True)
             path.append(q)
         trajectory = Trajectory([Keyframe(0.0, np.asarray(start, dtype=float), "start")])
         self._append(trajectory, hover, "hover")

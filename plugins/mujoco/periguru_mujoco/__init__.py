@@ -16,5 +16,12 @@ def register_cameras(register):
 
 
 @hookimpl
+def register_actuators(register):
+    from .actuator import MujocoActuator
+
+    register("mujoco", MujocoActuator)
+
+
+@hookimpl
 def config_search_paths():
     return ["pkg://periguru_mujoco.conf"]

@@ -95,6 +95,13 @@ class MujocoRig:
         p = self.settings.arm.true_base().to_arm(self.screen_to_world(u, v))
         return float(p[0]), float(p[1])
 
+    def show(self, phone) -> None:
+        """Put another phone (of the same size) on the glass; the next frame shows it."""
+        if (phone.width, phone.height) != (self.phone.width, self.phone.height):
+            raise PluginError(f"the rig was built for a {self.phone.width}x{self.phone.height} screen, not "
+                              f"{phone.width}x{phone.height}: build another rig")
+        self.phone, self.shown_version = phone, None
+
     def tip_world(self) -> np.ndarray:
         return np.array(self.data.geom_xpos[self.sensor.tip])
 
