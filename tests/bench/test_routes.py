@@ -1,6 +1,5 @@
 """Plan SR and Execution SR from one periguru-bench run: the routes, their results, their table."""
 import csv
-import importlib.util
 import json
 import os
 import subprocess
@@ -99,14 +98,8 @@ def test_one_run_records_both_routes_per_task_resumes_and_fills_both_columns(tmp
 
 
 @pytest.mark.slow
-@pytest.mark.skipif(importlib.util.find_spec("periguru_mujoco") is None,
-                    reason="the MuJoCo rig (plugins/mujoco, periguru-mujoco) is not installed")
-def test_a_rig_run_gives_execution_sr_through_the_arm_and_plan_sr_in_software(tmp_path):
-    env = dict(os.environ, PERIGURU_CALIBRATION_DIR=str(tmp_path / "calibration"))
-    calibrated = subprocess.run([sys.executable, "-m", "periguru.cli", "calibrate", "+rig=mujoco",
-                                 f"hydra.run.dir={tmp_path / 'calibrate'}"], cwd=tmp_path, capture_output=True,
-                                text=True, timeout=900, env=env)
-    assert calibrated.returncode == 0, calibrated.stderr[-3000:]
+def test_a_rig_run_gives_execution_sr_through_the_arm_and_plan_sr_in_software(tmp_path, calibrated_rig_env):
+    env = calibrated_rig_env
     run_dir = tmp_path / "run"
     done = subprocess.run([sys.executable, "-m", "periguru.bench.cli", f"hydra.run.dir={run_dir}", "+rig=mujoco",
                            "bench.suites=[single]", "bench.limit=2", "llm.name=oracle", "bench.progress=false"],

@@ -127,14 +127,15 @@ def test_agent_video_true_writes_the_video_after_the_verdict(tmp_path):
 
 
 @pytest.mark.slow
-@pytest.mark.skipif(__import__("importlib").util.find_spec("periguru_mujoco") is None,
-                    reason="the MuJoCo rig (plugins/mujoco, periguru-mujoco) is not installed")
-def test_a_rig_episode_writes_its_video(tmp_path):
+def test_a_rig_episode_writes_its_video_with_the_camera_frames(tmp_path, calibrated_rig_env):
     done = subprocess.run([sys.executable, "-m", "periguru.cli", f"hydra.run.dir={tmp_path}", "+rig=mujoco",
                            "task.id=news.open_top_story", "llm.name=oracle", "agent.video=true"],
-                          capture_output=True, text=True, timeout=1200, env=dict(os.environ))
+                          capture_output=True, text=True, timeout=1200, env=calibrated_rig_env)
     assert done.returncode == 0, done.stderr[-3000:]
     episode = json.loads((tmp_path / "episode.json").read_text())
-    assert episode["steps"] and (tmp_path / camera_file(0)).exists()
+    assert episode["steps"] and all((tmp_path / camera_file(s["index"])).exists() for s in episode["steps"])
     video = cv2.VideoCapture(str(tmp_path / "episode.mp4"))
-    assert video.isOpened() and video.get(cv2.CAP_PROP_FRAME_COUNT) >= 2
+    assert video.isOpened() and video.get(cv2.CAP_PROP_FRAME_COUNT) == (len(episode["steps"]) + 1) * 15
+    ok, first = video.read()
+    assert ok and first.shape[1] > first.shape[0]  # the landscape camera view beside the portrait screen
+    assert "class='camera'" in write_episode_report(tmp_path).read_text()
