@@ -1,4 +1,4 @@
-"""The paper's Table I, to print beside ours (PAPER.md)."""
+"""The PeriGuru paper's Table I (Fu, Tian, Bian), to print beside ours."""
 
 PAPER_TABLE1 = [
     # framework, prompt, llm, image, plan multi, single, rico, exec multi, single, steps
