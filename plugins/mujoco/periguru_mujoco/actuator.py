@@ -30,6 +30,7 @@ from .rig import rig_of
 
 NAV_BAR_DP, DP_PER_WIDTH = 48.0, 411.43   # Android's navigation bar, and the width of a phone in dp
 SCROLL_TOP_DP = 80.0                       # swipes start below the status and tool bars
+TEXT_MATCH = 0.92                          # how alike the typed and the read text must be (OCR slack)
 
 
 class MujocoActuator:
@@ -209,7 +210,7 @@ class MujocoActuator:
         except PeriguruError as exc:
             return f"(could not check the typed text on the screen: {exc})"
         best = max(lines, key=lambda line: _similarity(text, line), default="")
-        if _similarity(text, best) >= 0.8:
+        if _similarity(text, best) >= TEXT_MATCH:
             return ""
         return (f"typed {text!r}, but the screen does not show it" + (f" (the closest text seen: {best!r})" if best else "")
                 + ": a key may have been missed")
@@ -274,8 +275,11 @@ def _similarity(typed: str, seen: str) -> float:
         return 0.0
     if a in b:
         return 1.0
-    match = SequenceMatcher(None, a, b).find_longest_match(0, len(a), 0, len(b))
-    return max(SequenceMatcher(None, a, b).ratio(), match.size / len(a))
+    matcher = SequenceMatcher(None, a, b)
+    best = matcher.find_longest_match(0, len(a), 0, len(b))
+    # the read line may hold more than the field (a hint, a label): compare with its best-aligned part
+    start = max(0, best.b - best.a)
+    return SequenceMatcher(None, a, b[start:start + len(a)]).ratio()
 
 
 def _rounded(point: Point | None) -> Point | None:

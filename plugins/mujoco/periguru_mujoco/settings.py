@@ -28,10 +28,10 @@ class CameraSettings:
     `noise` is the sensor noise's standard deviation in grey levels; `blur` a Gaussian sigma in pixels;
     `samples` the renderer's multisampling."""
 
-    position: list[float] = field(default_factory=lambda: [-0.085, -0.02, 0.30])
+    position: list[float] = field(default_factory=lambda: [-0.08, 0.0, 0.29])
     look_at: list[float] = field(default_factory=lambda: [0.0, 0.0, GLASS_Z])
     roll_deg: float = 0.0
-    fovy_deg: float = 30.0
+    fovy_deg: float = 25.0
     width: int = 1920
     height: int = 1080
     exposure_ev: float = 0.0

@@ -9,10 +9,10 @@ rig:
   name: mujoco
   calibrator: periguru_mujoco.calibrate:calibrate_from_config
   camera:
-    position: [-0.085, -0.02, 0.30]   # m, world (table top z=0, screen centre at the origin, screen top +y)
+    position: [-0.08, 0.0, 0.29]      # m, world (table top z=0, screen centre at the origin, screen top +y)
     look_at: [0.0, 0.0, 0.012]
     roll_deg: 0.0
-    fovy_deg: 30.0
+    fovy_deg: 25.0
     width: 1920
     height: 1080
     exposure_ev: 0.0
