@@ -1,0 +1,1 @@
+"""YAML group files of periguru-adb (`+rig=adb`)."""
