@@ -69,7 +69,13 @@ FUNCTION_HELP = ('Tap(id), Long_press(id), Text("words to type"), Scroll("up"|"d
 
 
 class ActionParseError(ValueError):
-    """The reply holds no well-formed action; the message is written to be fed back to the LLM."""
+    """The reply holds no well-formed action; the message is written to be fed back to the LLM.
+    `reason` (periguru.episode.REASONS) is "unusable_reply", or "bad_target" for a target no screen
+    can have (an id of more than MAX_ID_DIGITS digits)."""
+
+    def __init__(self, message: str, reason: str = "unusable_reply"):
+        super().__init__(message)
+        self.reason = reason
 
 
 # ---------------------------------------------------------------- printing
@@ -130,7 +136,7 @@ _NAMES = {
 _CALL = re.compile(r"(?<![\w.])(" + "|".join(sorted(_NAMES, key=len, reverse=True)) + r")\s*\(",
                    re.IGNORECASE)
 _FUNCTION_LABEL = re.compile(r"^[ \t>*#_-]*(?:function(?:\s+call)?|call)[ \t*_]*:", re.IGNORECASE | re.MULTILINE)
-_BARE = re.compile(r"^[\s`*_>\"'-]*(finish|done|back)[\s`*_.!\"'()]*$", re.IGNORECASE | re.MULTILINE)
+_BARE = re.compile(r"^[ \t`*_>\"'-]*(finish|done|back)[ \t`*_.!\"'()]*$", re.IGNORECASE | re.MULTILINE)
 _QUOTES = {'"': '"', "'": "'", "“": "”", "‘": "’", "`": "`"}
 _TARGET_KEYS = {"id", "element", "element_id", "elementid", "target", "index", "idx", "widget", "n"}
 _TEXT_KEYS = {"text", "input", "content", "value", "string", "s", "input_str", "msg"}
@@ -139,47 +145,139 @@ _AREA_KEYS = {"subarea", "sub_area", "region", "position"}
 _CELL_KEYS = {"cell", "grid", "area", "area_index", "grid_cell"}
 
 
-def _strip_fences(text: str) -> str:
-    return re.sub(r"```[a-zA-Z]*", "\n", text)
+# Every scan below is one pass over the reply (linear in its length, no backtracking regex);
+# tests/hardening checks that the parse time grows linearly.
+MAX_REPLY_CHARS = 200_000  # a longer reply is refused (unusable_reply) instead of read
+MAX_ID_DIGITS = 9  # an id or cell number longer than this cannot be on any screen: bad_target
+_VALUE_STARTS = "([{,=:"  # a quote opens a string only where a value begins: "I'm" is not a string
+_FENCE = re.compile(r"```[A-Za-z_]*")
 
 
-def _scan_call(text: str, start: int) -> tuple[str, int]:
-    """Return the raw argument text of a call whose '(' is at text[start-1], and the end index."""
-    depth, i, quote = 1, start, None
-    while i < len(text):
+def _fence_end(text: str, i: int) -> int:
+    """The end of a code fence (```lang) that starts at i, or i when none does."""
+    if text.startswith("```", i):
+        match = _FENCE.match(text, i)
+        return match.end() if match else i + 3
+    return i
+
+
+class _Scanner:
+    """Quote and bracket state over one argument text: a quote opens only where a value begins,
+    a backslash inside a quote escapes the next character, code fences outside quotes are blanks."""
+
+    def __init__(self) -> None:
+        self.quote: str | None = None
+        self.last = "("  # the last non-blank character outside a quote
+
+    def opens_quote(self, ch: str) -> bool:
+        return ch in _QUOTES and self.last in _VALUE_STARTS
+
+
+def _calls(text: str) -> list[tuple[str, str | None]]:
+    """Every call in the text, left to right, as (name, raw arguments), raw None for a call that is
+    never closed. A closed call's arguments are skipped, not searched; a call nested in a call that is
+    never closed counts on its own. One pass: every open call is a frame on one stack."""
+    openers = {match.end() - 1: match.group(1) for match in _CALL.finditer(text)}
+    found: list[tuple[int, str, str | None]] = []
+    # a frame: [name, start of its arguments, bracket depth, calls closed inside it]
+    stack: list[list[Any]] = []
+    state = _Scanner()
+    i, n = 0, len(text)
+    positions = iter(sorted(openers))
+    while i < n:
+        if not stack:
+            i = next((p for p in positions if p >= i), n)
+            if i >= n:
+                break
+            stack.append([openers[i], i + 1, 1, []])
+            state = _Scanner()
+            i += 1
+            continue
         ch = text[i]
-        if quote:
+        if state.quote:
             if ch == "\\":
                 i += 2
                 continue
-            if ch == quote:
-                quote = None
-        elif ch in _QUOTES:
-            quote = _QUOTES[ch]
+            if ch == state.quote:
+                state.quote = None
+                state.last = ch
+            i += 1
+            continue
+        fence = _fence_end(text, i)
+        if fence > i:
+            i = fence
+            continue
+        if state.opens_quote(ch):
+            state.quote = _QUOTES[ch]
+        elif ch == "(" and i in openers:
+            stack.append([openers[i], i + 1, 1, []])
         elif ch == "(":
-            depth += 1
+            stack[-1][2] += 1
         elif ch == ")":
-            depth -= 1
-            if depth == 0:
-                return text[start:i], i + 1
+            frame = stack[-1]
+            frame[2] -= 1
+            if frame[2] == 0:
+                stack.pop()
+                call = (frame[1] - 1, frame[0], text[frame[1]:i])
+                (stack[-1][3] if stack else found).append(call)
+        if not ch.isspace():
+            state.last = ch
         i += 1
-    raise ActionParseError("the function call is not closed: a ')' is missing")
+    for frame in stack:  # never closed: the frame itself and what closed inside it count
+        found.append((frame[1] - 1, frame[0], None))
+        found.extend(frame[3])
+    found.sort(key=lambda call: call[0])
+    return [(name, raw) for _, name, raw in found]
+
+
+def _without_fences(raw: str) -> str:
+    """The argument text with code fences outside quotes blanked; quoted text is kept exactly."""
+    if "```" not in raw:
+        return raw
+    out, state, i = [], _Scanner(), 0
+    while i < len(raw):
+        ch = raw[i]
+        if state.quote:
+            if ch == "\\" and i + 1 < len(raw):
+                out.append(raw[i:i + 2])
+                i += 2
+                continue
+            if ch == state.quote:
+                state.quote, state.last = None, ch
+            out.append(ch)
+            i += 1
+            continue
+        fence = _fence_end(raw, i)
+        if fence > i:
+            out.append(" ")
+            i = fence
+            continue
+        if state.opens_quote(ch):
+            state.quote = _QUOTES[ch]
+        if not ch.isspace():
+            state.last = ch
+        out.append(ch)
+        i += 1
+    return "".join(out)
 
 
 def _split_args(raw: str) -> list[str]:
-    args, current, quote, depth, i = [], [], None, 0, 0
+    args, current, depth, i = [], [], 0, 0
+    state = _Scanner()
     while i < len(raw):
         ch = raw[i]
-        if quote:
+        if state.quote:
             current.append(ch)
             if ch == "\\" and i + 1 < len(raw):
                 current.append(raw[i + 1])
                 i += 2
                 continue
-            if ch == quote:
-                quote = None
-        elif ch in _QUOTES:
-            quote = _QUOTES[ch]
+            if ch == state.quote:
+                state.quote, state.last = None, ch
+            i += 1
+            continue
+        if state.opens_quote(ch):
+            state.quote = _QUOTES[ch]
             current.append(ch)
         elif ch in "([{":
             depth += 1
@@ -192,6 +290,8 @@ def _split_args(raw: str) -> list[str]:
             current = []
         else:
             current.append(ch)
+        if not ch.isspace():
+            state.last = ch
         i += 1
     tail = "".join(current).strip()
     if tail or args:
@@ -219,12 +319,23 @@ def _key_value(arg: str) -> tuple[str | None, str]:
     return None, arg
 
 
+_INT = re.compile(r"(?:(?:element|id|no\.?|number|cell)\s*|\[\s*)?(?:#\s*)?(-?\d+)\s*\]?", re.IGNORECASE)
+
+
+def _shown(value: str, limit: int = 40) -> str:
+    value = value.strip()
+    return repr(value) if len(value) <= limit else f"{value[:limit]!r}… ({len(value)} characters)"
+
+
 def _as_int(value: str, what: str) -> int:
     text, _ = _unquote(value)
-    match = re.fullmatch(r"\s*(?:element|id|#|no\.?|number|cell|\[)?\s*#?\s*(-?\d+)\s*\]?\s*", text,
-                         re.IGNORECASE)
+    match = _INT.fullmatch(text.strip())
     if not match:
-        raise ActionParseError(f"{what} must be a number, got {value.strip()!r}")
+        raise ActionParseError(f"{what} must be a number, got {_shown(value)}")
+    digits = match.group(1).lstrip("-")
+    if len(digits) > MAX_ID_DIGITS:
+        raise ActionParseError(f"{what} has {len(digits)} digits: no screen has such an element or cell "
+                               f"(at most {MAX_ID_DIGITS} digits)", reason="bad_target")
     return int(match.group(1))
 
 
@@ -233,7 +344,7 @@ def _as_float(value: str, what: str) -> float:
     try:
         return float(text)
     except ValueError:
-        raise ActionParseError(f"{what} must be a number, got {value.strip()!r}") from None
+        raise ActionParseError(f"{what} must be a number, got {_shown(value)}") from None
 
 
 def _target_from(args: list[str], name: str) -> Target:
@@ -310,6 +421,7 @@ def _direction_from(args: list[str]) -> tuple[str, int | None]:
 
 
 def _build(kind: str, raw: str, name: str) -> Action:
+    raw = _without_fences(raw)
     args = _split_args(raw)
     if kind == "tap":
         return Tap(_target_from(args, "Tap"))
@@ -326,30 +438,14 @@ def _build(kind: str, raw: str, name: str) -> Action:
     return Finish()
 
 
-def _calls(text: str) -> list[tuple[str, str | None]]:
-    """Every call in the text, left to right; a call's arguments are skipped, not searched."""
-    found: list[tuple[str, str | None]] = []
-    pos = 0
-    while True:
-        match = _CALL.search(text, pos)
-        if not match:
-            return found
-        name = match.group(1)
-        try:
-            raw, end = _scan_call(text, match.end())
-        except ActionParseError:
-            found.append((name, None))
-            pos = match.end()
-            continue
-        found.append((name, raw))
-        pos = end
-
-
 def parse_action(reply: str) -> Action:
     """Find the action in an LLM reply; raise ActionParseError with advice when there is none."""
     if not isinstance(reply, str) or not reply.strip():
         raise ActionParseError(f"the reply was empty: end it with one function call, {FUNCTION_HELP}")
-    text = _strip_fences(reply)
+    if len(reply) > MAX_REPLY_CHARS:
+        raise ActionParseError(f"the reply has {len(reply)} characters, more than the {MAX_REPLY_CHARS} read: "
+                               f"answer briefly and end with one function call, {FUNCTION_HELP}")
+    text = reply
     labels = list(_FUNCTION_LABEL.finditer(text))
     sections = [text[labels[-1].end():], text] if labels else [text]
     error: ActionParseError | None = None
