@@ -9,6 +9,7 @@ from typing import Any, TypeVar
 from .actions import Action, ActionParseError, Finish, format_action, parse_action
 from .episode import Episode, Outcome, Step
 from .errors import ActionError, PeriguruError
+from .interrupts import deferred
 from .prompt import build_prompt
 from .recorder import EpisodeRecorder
 from .screen import Frame, Screen
@@ -72,9 +73,10 @@ class Agent:
                 self.stages.llm.start(task)
             for index in range(self.settings.max_steps):
                 step, screen, frame = self.step(episode, index)
-                episode.steps.append(step)
-                if self.recorder:
-                    self.recorder.record(episode, step, screen, frame)
+                with deferred():  # a signal here waits: episode.json and steps.jsonl list the same steps
+                    episode.steps.append(step)
+                    if self.recorder:
+                        self.recorder.record(episode, step, screen, frame)
                 if self.on_step:
                     self.on_step(step)
                 if isinstance(step.action, Finish):
@@ -93,11 +95,15 @@ class Agent:
             raise
         except PeriguruError as error:
             return self._end(episode, "error", str(error))
+        except Exception as error:  # a bug: the record says so before the traceback is shown
+            self._end(episode, "error", f"{type(error).__name__}: {error}")
+            raise
 
     def _end(self, episode: Episode, result: str, reason: str) -> Episode:
         episode.result, episode.reason = result, reason
         if self.recorder:
-            self.recorder.save(episode)
+            with deferred():
+                self.recorder.save(episode)
         return episode
 
     def step(self, episode: Episode, index: int) -> tuple[Step, Screen, Frame]:
@@ -106,9 +112,10 @@ class Agent:
 
         def timed(name: str, call: Callable[..., Result], *args: Any) -> Result:
             start = time.perf_counter()
-            result = call(*args)
-            timings[name] = (time.perf_counter() - start) * 1000
-            return result
+            try:
+                return call(*args)
+            finally:  # a stage that fails (or a reply that does not parse) is timed too
+                timings[name] = (time.perf_counter() - start) * 1000
 
         s = self.stages
         frame = timed("camera", s.camera.capture)
@@ -125,9 +132,9 @@ class Agent:
         reply = timed("llm", s.llm.decide, prompt)
         action: Action | None = None
         try:
-            action = parse_action(reply.text)
+            action = timed("parse", parse_action, reply.text)
         except ActionParseError as error:
-            outcome = Outcome(False, f"your reply could not be used: {error}", reason="unusable_reply")
+            outcome = Outcome(False, f"your reply could not be used: {error}", reason=error.reason)
         else:
             outcome = self._act(action, prompt.targets, screen, timings)
         self.memory.screens.append(replace(screen, image=None))

@@ -6,6 +6,7 @@ structure instead of the prompt's text.
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, replace
 
 from .actions import GRID_AREAS, Action, Cell, LongPress, Scroll, Tap
@@ -23,11 +24,25 @@ assert set(AREA_OFFSETS) == set(GRID_AREAS)
 
 
 def checked(action: Action, screen: Screen) -> Action:
-    """The action as it is, once every element id it names is on the screen (NoElementError if not)."""
+    """The action as it is, once every element id it names is on the screen (NoElementError if not)
+    and every point lies on the screenshot (BadTargetError if not: never a touch somewhere else)."""
     target = getattr(action, "target", None)
     if isinstance(action, (Tap, LongPress, Scroll)) and isinstance(target, int):
         screen.element(target)
+    if isinstance(target, Point):
+        point_on_screen(target, screen.width, screen.height)
     return action
+
+
+def point_on_screen(point: Point, width: float, height: float) -> Point:
+    """The point itself when it lies on a `width` × `height` screen, else BadTargetError (a size of 0
+    is unknown: only finiteness and sign are checked)."""
+    x, y = point.x, point.y
+    inside = math.isfinite(x) and math.isfinite(y) and x >= 0 and y >= 0
+    if not inside or (width and x >= width) or (height and y >= height):
+        raise BadTargetError(f"the point ({x:.6g}, {y:.6g}) is not on the screen: x must be 0 to "
+                             f"{width:g} and y 0 to {height:g} pixels (or tap an element by its id)")
+    return point
 
 
 @dataclass(frozen=True)

@@ -11,6 +11,7 @@ from ...actions import Back, Cell, Finish, LongPress, Scroll, Tap, Text
 from ...episode import Outcome
 from ...errors import ActionError, BadTargetError, PluginError
 from ...geometry import Box, Point
+from ...targets import point_on_screen
 from ...screen import Screen
 from ..runtime.gestures import long_press_events, swipe_events, tap_events
 from ..runtime.keyboard import find_key, plan_typing
@@ -58,8 +59,9 @@ class DirectActuator:
             raise BadTargetError("a grid cell is not something the actuator can touch: the grid formatter must turn "
                                  f"cell {target.index} into a point first")
         if isinstance(target, Point):
+            point_on_screen(target, screen.width, screen.height)
             sx, sy = self._scale(screen)
-            return Point(target.x * sx, target.y * sy)
+            return point_on_screen(Point(target.x * sx, target.y * sy), self.phone.width, self.phone.height)
         if isinstance(target, bool) or not isinstance(target, int):
             raise BadTargetError(f"cannot touch {target!r}: give an element id")
         sx, sy = self._scale(screen)
