@@ -48,11 +48,13 @@ PART_KEYS = {
     "oracle": ("oracle_execution_sr", "wall_ms_per_step_p50"),
 }
 # Camera poses and lights (RigSettings overrides); every tap, rectify and calibration figure covers
-# their product. Positions are metres in the table frame, the phone's centre at the origin.
+# their product, on top of the `rig:` section +rig=mujoco composes ("default"). Positions are metres in
+# the table frame, the phone's centre at the origin; the camera looks along the phone's long side, so
+# a sideways step loses a marker (the phone fills the frame's width).
 POSES = {
     "default": {},
-    "steeper": {"camera": {"position": [-0.05, -0.015, 0.32]}},
-    "side": {"camera": {"position": [-0.10, 0.04, 0.29]}},
+    "steeper": {"camera": {"position": [-0.05, 0.0, 0.31]}},
+    "oblique": {"camera": {"position": [-0.10, 0.0, 0.30], "roll_deg": 1.5}},
 }
 LIGHTS = {
     "default": {},
@@ -73,11 +75,36 @@ def _merge(base: dict, extra: dict) -> dict:
     return out
 
 
+def composed(name: str, overrides: list[str]):
+    """The config `periguru` / `periguru-bench` would run with these overrides (plugins' config
+    groups, such as rig/, found as the command line finds them)."""
+    from hydra import compose, initialize_config_module
+
+    from periguru.cli import register_search_path
+    from periguru.config_store import store_schemas
+
+    register_search_path()
+    store_schemas()
+    with initialize_config_module("periguru.conf", version_base=None):
+        return compose(name, overrides=overrides)
+
+
+def configured_rig() -> dict:
+    """The `rig:` section `+rig=mujoco` composes (what periguru-bench runs); {} without the group."""
+    try:
+        from omegaconf import OmegaConf
+
+        return OmegaConf.to_container(composed("periguru", ["+rig=mujoco"]).rig, resolve=True)
+    except Exception as error:
+        print(f"rig benchmark: +rig=mujoco does not compose ({error}); using RigSettings' defaults", file=sys.stderr)
+        return {}
+
+
 def settings_grid(quick: bool, width: int, height: int) -> list[tuple[str, dict]]:
     poses = list(POSES.items())[:2] if quick else list(POSES.items())
     lights = list(LIGHTS.items())[:2] if quick else list(LIGHTS.items())
-    size = {"camera": {"width": width, "height": height}}
-    return [(f"{pose}/{light}", _merge(_merge(size, pose_change), light_change))
+    base = _merge(configured_rig(), {"camera": {"width": width, "height": height}})
+    return [(f"{pose}/{light}", _merge(_merge(base, pose_change), light_change))
             for pose, pose_change in poses for light, light_change in lights]
 
 
@@ -192,6 +219,7 @@ def part_taps_rectify_calibration(args, parts: set[str], bar) -> dict:
     hits, errors, sim_s, taps, tap_wall_s = [], [], 0.0, 0, []
     corner_errors, ssims, calibration_mm, refused = [], [], [], 0
     missing = None  # why taps and calibration cannot run (an API not there yet)
+    calibration_failed: list[str] = []
     rng = np.random.default_rng(args.seed)
     grid = settings_grid(args.quick, args.width, args.height)
     for k, (name, overrides) in enumerate(grid):
@@ -220,6 +248,11 @@ def part_taps_rectify_calibration(args, parts: set[str], bar) -> dict:
                     to_arm, _ = calibrate(rig)
                 except MissingApi as error:
                     missing = str(error)
+                    continue
+                except PeriguruError as error:  # this pose and light cannot be calibrated: said, and counted
+                    print(f"calibration: {name}: failed: {error}", file=sys.stderr)
+                    calibration_failed.append(name)
+                    bar.update(args.taps_per_setting if "taps" in parts else 0)
                     continue
                 if "calibration" in parts:
                     for u in np.linspace(0.1, 0.9, 5) * phone.width:
@@ -265,7 +298,8 @@ def part_taps_rectify_calibration(args, parts: set[str], bar) -> dict:
                    rectified_screens=len(ssims), rectify_refused=refused)
     if "calibration" in parts:
         out.update(calibration_error_mm=float(statistics.mean(calibration_mm)) if calibration_mm else None,
-                   calibration_error_mm_max=max(calibration_mm) if calibration_mm else None)
+                   calibration_error_mm_max=max(calibration_mm) if calibration_mm else None,
+                   calibration_failed=calibration_failed)
     out["settings"] = [name for name, _ in grid]
     return out
 
@@ -284,7 +318,6 @@ def perception_samples(args):
 
 
 def part_perception(args, bar) -> dict:
-    from hydra import compose, initialize_config_module
 
     from periguru.assembly import PERCEPTION_STAGES
     from periguru.evaluation.scoring import score_screen, summary, truths_from_nodes
@@ -292,8 +325,7 @@ def part_perception(args, bar) -> dict:
     from periguru.plugins import get_registry
     from periguru.screen import Frame
 
-    with initialize_config_module("periguru.conf", version_base=None):
-        cfg = compose("periguru")
+    cfg = composed("periguru", [])
     registry = get_registry()
     perceive = Perception(*(registry.create(stage, cfg[stage]) for stage in PERCEPTION_STAGES)).perceive
     rig, rectifier = None, None
@@ -332,20 +364,31 @@ def part_perception(args, bar) -> dict:
 
 def part_oracle(args) -> dict:
     rig_api()
-    from hydra import compose, initialize_config_module
 
     from periguru.bench.results import load_results
     from periguru.bench.runner import run_benchmark
 
     overrides = ["+rig=mujoco", f"++rectifier.light={args.light}", "llm.name=oracle", "bench.suites=[single,multi]", "bench.routes=[execution]",
-                 "bench.name=rig-benchmark", f"rig.camera.width={args.width}", f"rig.camera.height={args.height}"]
+                 "bench.name=rig-benchmark", f"++rig.camera.width={args.width}", f"++rig.camera.height={args.height}"]
     if args.tasks:
         overrides.append(f"bench.limit={args.tasks}")
     try:
-        with initialize_config_module("periguru.conf", version_base=None):
-            cfg = compose("bench", overrides=overrides)
+        cfg = composed("bench", overrides)
     except Exception as error:
         raise MissingApi(f"the config group +rig=mujoco does not compose yet ({error})") from error
+    if str(cfg.camera.name) != "mujoco" or str(cfg.actuator.name) != "mujoco":
+        raise MissingApi(f"+rig=mujoco gave camera {cfg.camera.name} and actuator {cfg.actuator.name}, not the rig")
+    from omegaconf import OmegaConf
+
+    try:
+        from periguru_mujoco.calibrate import ensure_calibrated
+    except ImportError as error:
+        raise MissingApi(f"periguru_mujoco has no calibration yet ({error})") from error
+    rig = new_rig(phone_for("news"), OmegaConf.to_container(cfg.rig, resolve=True), seed=args.seed)
+    try:
+        ensure_calibrated(rig)  # the saved calibration of this rig, or a fresh one (simulation only)
+    finally:
+        rig.close()
     out_dir = Path(args.out) if args.out else Path(tempfile.mkdtemp(prefix="rig-bench-oracle-"))
     summary = run_benchmark(cfg, out_dir, progress=True)
     rates = [summary.get("exec_sr_single"), summary.get("exec_sr_multi")]
