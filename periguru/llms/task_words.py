@@ -131,7 +131,7 @@ class TaskWords:
     text_at: int = -1      # where the first text to type is named in the instruction
 
     @classmethod
-    def of(cls, instruction: str) -> "TaskWords":
+    def of(cls, instruction: str) -> TaskWords:
         texts = quoted_texts(instruction)
         rest = _QUOTED.sub(" ", instruction)
         if not texts:

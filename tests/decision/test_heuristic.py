@@ -152,7 +152,7 @@ def test_an_ordinal_goes_to_the_list_its_heading_names():
                 children=[element(ids, "Text", 700, f"Deal {i + 1}", x0=50 + 330 * i, x1=330 + 330 * i, h=60)])
         for i in range(3)])
     screen = screen_of(chips, heading, deals)
-    second = [c for c in deals.children][1]
+    second = list(deals.children)[1]
     assert drive("Open the second deal", [screen])[0] == Tap(second.id)
 
 

@@ -4,10 +4,10 @@ import pytest
 from screens import prompt_for, settings
 
 from periguru.errors import PeriguruError
-from periguru.plugins import get_registry
 from periguru.llms.heuristic import HeuristicLlm
-from periguru.llms.reply_cache import CachedLlm, cached, reply_key
 from periguru.llms.replay import ReplayLlm, ReplayMiss
+from periguru.llms.reply_cache import CachedLlm, cached, reply_key
+from periguru.plugins import get_registry
 from periguru.stages import Reply
 
 
