@@ -17,6 +17,7 @@ def lines(path):
     return [json.loads(line) for line in path.read_text().splitlines() if line.strip()]
 
 
+@pytest.mark.slow
 def test_a_run_records_every_task_and_a_rerun_resumes(tmp_path):
     run_dir = tmp_path / "run"
     args = (f"hydra.run.dir={run_dir}", "bench.suites=[single]", "bench.limit=3", "llm.name=oracle",
@@ -39,6 +40,7 @@ def test_a_run_records_every_task_and_a_rerun_resumes(tmp_path):
     assert len(lines(run_dir / "results.jsonl")) == 3
 
 
+@pytest.mark.slow
 def test_a_sweep_makes_one_table_row_per_configuration(tmp_path):
     sweep = tmp_path / "sweep"
     result = bench("-m", f"hydra.sweep.dir={sweep}", "bench.suites=[single]", "bench.limit=2",
@@ -52,6 +54,7 @@ def test_a_sweep_makes_one_table_row_per_configuration(tmp_path):
     assert (sweep / "index.html").exists()
 
 
+@pytest.mark.slow
 def test_a_remote_model_without_its_key_stops_at_once(tmp_path):
     pytest.importorskip("periguru_litellm")
     env = {k: v for k, v in os.environ.items() if k != "OPENAI_API_KEY"}

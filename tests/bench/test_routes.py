@@ -28,6 +28,7 @@ def composed(*overrides):
         return compose("bench", overrides=list(overrides))
 
 
+@pytest.mark.slow
 def test_without_a_rig_only_plan_sr_runs_and_with_one_both_do():
     assert routes_of(composed()) == ["plan"] and not uses_rig(composed())
     assert routes_of(composed("camera.name=mujoco")) == ["execution", "plan"]
@@ -69,6 +70,7 @@ def test_summary_holds_plan_and_execution_rates_and_what_the_rig_lost():
     assert plan_only["exec_sr_multi"] is None and "lost_in_execution" not in plan_only
 
 
+@pytest.mark.slow
 def test_one_run_records_both_routes_per_task_resumes_and_fills_both_columns(tmp_path):
     run_dir = tmp_path / "run"
     args = (f"hydra.run.dir={run_dir}", "bench.suites=[single]", "bench.limit=2", "llm.name=oracle",

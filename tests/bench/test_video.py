@@ -59,6 +59,7 @@ def recorded_episode(folder, camera: bool):
     return touch, screen_to_frame
 
 
+@pytest.mark.slow
 def test_a_screenshot_frame_is_not_kept_twice(tmp_path):
     recorded_episode(tmp_path, camera=False)
     assert (tmp_path / "step_00.png").exists() and not (tmp_path / camera_file(0)).exists()
@@ -101,6 +102,7 @@ def test_the_video_draws_the_touch_where_it_lands_in_the_camera_view(tmp_path):
     assert first.shape[1] > camera_part.shape[1] + 100  # the rectified screen beside it
 
 
+@pytest.mark.slow
 def test_a_video_is_made_from_the_command_line_and_an_empty_folder_says_why(tmp_path):
     recorded_episode(tmp_path / "run", camera=False)
     done = subprocess.run([sys.executable, "-m", "periguru.video", str(tmp_path / "run")], capture_output=True,

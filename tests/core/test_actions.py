@@ -15,6 +15,7 @@ actions = st.one_of(
     st.just(Back()), st.just(Finish()))
 
 
+@pytest.mark.slow
 @given(actions)
 def test_print_then_parse_is_the_identity(action):
     assert parse_action(format_action(action)) == action

@@ -62,12 +62,14 @@ def group_files():
     ]
 
 
+@pytest.mark.slow
 def test_every_group_file_names_its_plugin(composed):
     for stage, entry in group_files():
         option = entry.name.removesuffix(".yaml")
         assert composed(f"+{stage}={option}")[stage].name in get_registry().names(stage), f"{stage}/{entry.name}"
 
 
+@pytest.mark.slow
 def test_group_files_hold_presets_not_copies_of_the_constructor_defaults(composed):
     """A plugin's defaults live in its constructor; a group file only says what it changes (a preset
     named after a value, such as llm/gpt-4o.yaml's model, pins it even while it is the default)."""
@@ -95,6 +97,7 @@ def test_the_agent_block_comes_from_the_agent_settings(composed):
         composed("agent.max_step=3")
 
 
+@pytest.mark.slow
 def test_an_unknown_group_option_lists_the_available_ones():
     result = subprocess.run([sys.executable, "-m", "periguru.cli", "+formatter=nope"], capture_output=True, text=True)
     assert result.returncode != 0

@@ -107,6 +107,7 @@ def test_every_default_plugin_module_imports():
         importlib.import_module(module)
 
 
+@pytest.mark.slow
 def test_the_plugins_command_lists_every_stage_as_json():
     out = subprocess.run([sys.executable, "-m", "periguru.cli", "plugins", "--json"], check=True,
                          capture_output=True, text=True).stdout

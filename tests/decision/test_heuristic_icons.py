@@ -116,6 +116,7 @@ def run(task_id, tmp_path):
 @pytest.mark.slow
 @pytest.mark.parametrize("task_id, most_steps", [("news.open_top_story", 2), ("shop.open_cart", 4),
                                                   ("messages.tell_daniel", 6)])
+@pytest.mark.slow
 def test_real_screens_from_the_simulated_phone(task_id, most_steps, tmp_path):
     episode = run(task_id, tmp_path)
     assert episode.success, episode.reason

@@ -159,6 +159,7 @@ def run(task_id, tmp_path, labeller):
     ("chirp.like_first", 2), ("headlines.save_second", 2), ("campus.bookmark_third_lecture", 2),
     ("news.bookmark_third", 2), ("bazaar.wish_second_deal", 3), ("messages.new_chat", 2),
     ("flashcards.open_settings", 2), ("shop.remove_milk", 4), ("news.search_mars", 7)])
+@pytest.mark.slow
 def test_real_screens_with_labelled_icons(task_id, most_steps, tmp_path):
     episode = run(task_id, tmp_path, "classifier")
     assert episode.success, episode.reason

@@ -52,6 +52,7 @@ def test_every_built_in_step_is_in_the_step_language():
     assert str(parse_case_step("scroll Down")) == "Scroll down"
 
 
+@pytest.mark.slow
 def test_solved_suite_tasks_become_cases_written_by_what_was_touched():
     from periguru.sim.tasks import load_suite
 

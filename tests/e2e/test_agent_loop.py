@@ -1,4 +1,5 @@
 """The whole loop with real plugins: the simulated phone, real perception, real touches."""
+import pytest
 import json
 import signal
 import subprocess
@@ -8,6 +9,7 @@ import time
 from e2e_helpers import read_steps
 
 
+@pytest.mark.slow
 def test_the_default_run_solves_its_task_and_writes_every_step(periguru):
     result = periguru()
     assert result.returncode == 0, result.stderr[-3000:]
@@ -19,6 +21,7 @@ def test_the_default_run_solves_its_task_and_writes_every_step(periguru):
     assert "Task:" in steps[0]["prompt"] and "Function:" in steps[0]["prompt"]
 
 
+@pytest.mark.slow
 def test_unusable_replies_become_feedback_and_the_loop_goes_on(periguru):
     replies = '["I am not sure what to do here.", "Function: Tap(9999)", "Function: Scroll(\\"down\\")"]'
     result = periguru("llm.name=scripted", f"+llm.replies={replies}")
@@ -32,6 +35,7 @@ def test_unusable_replies_become_feedback_and_the_loop_goes_on(periguru):
     assert json.loads((periguru.run_dir / "episode.json").read_text())["result"] == "finished"
 
 
+@pytest.mark.slow
 def test_the_same_bad_reply_three_times_ends_the_episode(periguru):
     result = periguru("llm.name=scripted", '+llm.replies=["Tap(the big one)","Tap(the big one)","Tap(the big one)"]')
     assert result.returncode == 0, result.stderr[-3000:]
@@ -40,6 +44,7 @@ def test_the_same_bad_reply_three_times_ends_the_episode(periguru):
     assert len(episode["steps"]) == 3
 
 
+@pytest.mark.slow
 def test_ctrl_c_loses_no_finished_step(tmp_path):
     run_dir = tmp_path / "run"
     process = subprocess.Popen(
@@ -62,6 +67,7 @@ def test_ctrl_c_loses_no_finished_step(tmp_path):
     assert len(episode["steps"]) == len(steps)
 
 
+@pytest.mark.slow
 def test_a_sweep_runs_one_job_per_value(tmp_path):
     from e2e_helpers import run_periguru
 

@@ -19,12 +19,14 @@ def installed(tmp_path_factory):
     return {"PYTHONPATH": str(target)}
 
 
+@pytest.mark.slow
 def test_the_plugin_is_listed_with_its_package(installed, tmp_path):
     result = run_periguru("plugins", "--json", cwd=tmp_path, env=installed)
     listing = json.loads(result.stdout)
     assert {"name": "json", "package": "periguru-json-formatter"} in listing["formatter"]
 
 
+@pytest.mark.slow
 def test_the_plugin_is_selected_by_its_group_file(installed, tmp_path):
     result = run_periguru(f"hydra.run.dir={tmp_path / 'run'}", "+formatter=json", "formatter.with_boxes=true",
                           "llm.name=scripted", cwd=tmp_path, env=installed)
@@ -34,6 +36,7 @@ def test_the_plugin_is_selected_by_its_group_file(installed, tmp_path):
     assert isinstance(json.loads(document), list) and '"box"' in document
 
 
+@pytest.mark.slow
 def test_the_load_variable_can_keep_it_out(installed, tmp_path):
     env = dict(installed, PERIGURU_LOAD_PLUGINS="")
     listing = json.loads(run_periguru("plugins", "--json", cwd=tmp_path, env=env).stdout)

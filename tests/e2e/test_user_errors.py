@@ -1,6 +1,9 @@
 """Bad input gets a message that says what was wrong — never a traceback."""
 
+import pytest
 
+
+@pytest.mark.slow
 def test_an_unknown_plugin_lists_the_installed_ones(periguru):
     result = periguru("detector.name=nope")
     assert result.returncode == 2
@@ -8,16 +11,19 @@ def test_an_unknown_plugin_lists_the_installed_ones(periguru):
     assert "Traceback" not in result.stderr
 
 
+@pytest.mark.slow
 def test_a_plugin_of_another_package_names_that_package(periguru):
     result = periguru("llm.name=litellm", env={"PERIGURU_LOAD_PLUGINS": ""})
     assert result.returncode == 2 and "periguru-litellm" in result.stderr
 
 
+@pytest.mark.slow
 def test_a_planned_plugin_says_it_is_not_built_yet(periguru):
     result = periguru("icon_labeller.name=vlm")
     assert result.returncode == 2 and "not built yet" in result.stderr
 
 
+@pytest.mark.slow
 def test_a_misspelt_parameter_names_the_key_and_the_plugin(periguru):
     result = periguru("+formatter=grid", "+formatter.colums=4")
     assert result.returncode == 2
@@ -25,22 +31,26 @@ def test_a_misspelt_parameter_names_the_key_and_the_plugin(periguru):
     assert "Traceback" not in result.stderr
 
 
+@pytest.mark.slow
 def test_a_wrong_type_names_the_key(periguru):
     result = periguru("+formatter=grid", "formatter.columns=many")  # refused while Hydra composes
     assert result.returncode != 0 and "columns" in result.stderr and "Traceback" not in result.stderr
 
 
+@pytest.mark.slow
 def test_a_wrong_type_of_an_inline_stage_names_the_key(periguru):
     result = periguru("formatter.name=grid", "+formatter.columns=many")  # refused when the stage is built
     assert result.returncode == 2 and "columns" in result.stderr and "Traceback" not in result.stderr
 
 
+@pytest.mark.slow
 def test_a_misspelt_key_of_a_group_file_is_refused_before_the_run(periguru):
     result = periguru("+formatter=grid", "formatter.colums=4")
     assert result.returncode != 0 and "colums" in result.stderr and "Traceback" not in result.stderr
     assert not (periguru.run_dir / "steps.jsonl").exists()
 
 
+@pytest.mark.slow
 def test_a_misspelt_agent_setting_is_refused_before_the_run(periguru):
     result = periguru("agent.max_step=3")
     assert result.returncode != 0 and "max_step" in result.stderr and "AgentSettings" in result.stderr
@@ -50,6 +60,7 @@ def test_a_misspelt_agent_setting_is_refused_before_the_run(periguru):
     assert not (periguru.run_dir / "steps.jsonl").exists()
 
 
+@pytest.mark.slow
 def test_an_unknown_task_says_so(periguru):
     result = periguru("task.id=no.such_task")
     assert result.returncode == 2 and "no.such_task" in result.stderr and "Traceback" not in result.stderr

@@ -35,6 +35,7 @@ def test_a_huge_image_is_refused_with_advice(perception):
         perception.perceive(np.zeros((12000, 100, 3), np.uint8))
 
 
+@pytest.mark.slow
 def test_a_large_image_still_works(perception, painted):
     big = np.asarray(Image.fromarray(painted.image).resize((2160, 4680)))
     screen = perception.perceive(big)
@@ -42,6 +43,7 @@ def test_a_large_image_still_works(perception, painted):
     assert "Alice Johnson" in texts and "SEND" in texts
 
 
+@pytest.mark.slow
 def test_non_rgb_images_are_converted(perception, painted):
     grey = np.asarray(Image.fromarray(painted.image).convert("L"))
     rgba = np.dstack([painted.image, np.full(painted.image.shape[:2], 255, np.uint8)])

@@ -1,4 +1,5 @@
 """The `uied` detector on painted screens whose every widget we placed."""
+import pytest
 import numpy as np
 from PIL import Image
 
@@ -59,6 +60,7 @@ def test_a_picture_owns_what_is_drawn_in_it():
     assert found[0].box.iou(Box(100, 500, 980, 900)) > 0.9
 
 
+@pytest.mark.slow
 def test_hundreds_of_elements_finish(perception):
     from painter import icon_grid_screen
 

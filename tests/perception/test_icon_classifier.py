@@ -66,6 +66,7 @@ def test_the_headlines_search_icon_is_labelled_search(classifier):
     assert [e.label for e in classifier.label(phone.screenshot(), as_elements(search))] == ["search"] * len(search)
 
 
+@pytest.mark.slow
 @shipped
 def test_the_pipeline_with_the_classifier_gives_icons_their_labels(classifier_perception):
     from periguru.formatters.document import render_document
@@ -128,6 +129,7 @@ def tiny_run(tmp_path_factory):
     return out
 
 
+@pytest.mark.slow
 def test_a_tiny_training_run_exports_a_model_the_plugin_loads(tiny_run):
     report = json.loads((tiny_run / "metrics.json").read_text())
     classes = json.loads((tiny_run / "labels.json").read_text())

@@ -1,4 +1,5 @@
 """The soft keyboard, the system bars and the app bar."""
+import pytest
 from periguru.elements import Element
 from periguru.geometry import Box
 from periguru.perception.chrome import app_bar, nav_bar_top, status_bar_bottom, tab_row
@@ -10,6 +11,7 @@ def el(cls, x0, y0, x1, y1, text=""):
     return Element(0, cls, Box(x0, y0, x1, y1), text=text)
 
 
+@pytest.mark.slow
 def test_an_open_keyboard_is_one_element_and_its_keys_stay_out(perception, painted_keyboard):
     screen = perception.perceive(painted_keyboard.image)
     keyboard = screen.keyboard

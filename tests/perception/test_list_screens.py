@@ -39,6 +39,7 @@ def found(items, predicted):
     ("flashcards", "home", "rose-dark", None),          # subtitles of two rows merged: every other row chains
     ("chirp", "search", "sunset-dark-large", None),     # the search field's icon and a tab's stay out
 ])
+@pytest.mark.slow
 def test_every_item_of_a_regular_list_is_found(perception, app, screen, theme, opened):
     items, predicted, _ = perceived_items(perception, shown(app, screen, theme, opened=opened))
     assert items and found(items, predicted) == len(items)
@@ -52,6 +53,7 @@ def test_rows_with_a_leading_and_a_trailing_icon_are_rows_not_a_grid(perception)
     assert not [b for b in predicted if b.width < 0.2 * SIZE[0]]  # no item of a lone icon
 
 
+@pytest.mark.slow
 def test_two_items_alone_on_screen_are_a_list(perception):
     """The deals under the category grid: two complete items and a third cut by the tab bar."""
     phone = shown("bazaar", "home", "dark")
@@ -60,6 +62,7 @@ def test_two_items_alone_on_screen_are_a_list(perception):
     assert len(deals) == 3 and found(deals, predicted) == 3
 
 
+@pytest.mark.slow
 def test_a_grid_keeps_its_row_cut_by_the_tab_bar(perception):
     phone = shown("bazaar", "category", "ocean")
     items, predicted, _ = perceived_items(perception, phone)
@@ -68,6 +71,7 @@ def test_a_grid_keeps_its_row_cut_by_the_tab_bar(perception):
     assert found(items, predicted) == len(items)
 
 
+@pytest.mark.slow
 def test_one_row_of_a_grid_and_its_cut_second_row_are_four_cells(perception):
     phone = shown("shop", "home", "ocean")
     items, predicted, _ = perceived_items(perception, phone)
@@ -80,11 +84,13 @@ def test_one_row_of_a_grid_and_its_cut_second_row_are_four_cells(perception):
     ("bazaar", "cart", "sunset-dark-large"),      # its picture read by OCR as "0"
     ("headlines", "home", "rose-dark"),           # the lead story's card
 ])
+@pytest.mark.slow
 def test_a_list_of_one_is_found_by_its_shape(perception, app, screen, theme):
     items, predicted, _ = perceived_items(perception, shown(app, screen, theme))
     assert items and found(items, predicted) == len(items)
 
 
+@pytest.mark.slow
 def test_a_profile_header_is_not_a_list_item(perception):
     phone = shown("lingo", "profile", "sand")
     avatar = next(n.bounds for n in phone.nodes() if n.vins == "Image")

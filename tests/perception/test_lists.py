@@ -1,4 +1,5 @@
 """DBSCAN list grouping: rows, grids, votes, and no lists where nothing repeats."""
+import pytest
 import numpy as np
 from PIL import Image
 
@@ -48,6 +49,7 @@ def test_a_column_votes_its_class_onto_a_misread_member():
     assert elements[4].cls == "Icon"
 
 
+@pytest.mark.slow
 def test_a_painted_list_is_found_at_any_resolution(perception, painted):
     for factor in (1.0, 0.5):
         size = (round(1080 * factor), round(2340 * factor))

@@ -29,6 +29,7 @@ def rapidocr():
     return RapidOcrReader()
 
 
+@pytest.mark.slow
 def test_rapidocr_reads_a_painted_screen(rapidocr, painted):
     truths = [t for t in painted.truth if t.text and t.cls != "EditText"]
     texts = rapidocr.read(painted.image)
@@ -38,6 +39,7 @@ def test_rapidocr_reads_a_painted_screen(rapidocr, painted):
             assert any(e.box.iou(t.box) >= 0.5 for e in texts), t.text
 
 
+@pytest.mark.slow
 def test_rapidocr_reads_light_text_on_dark(rapidocr):
     from painter import contacts_screen
 
@@ -46,6 +48,7 @@ def test_rapidocr_reads_light_text_on_dark(rapidocr):
     assert accuracy(truths, rapidocr.read(painted.image)) >= 0.98
 
 
+@pytest.mark.slow
 def test_a_crop_read_before_is_not_read_again(rapidocr, painted):
     first = rapidocr.read(painted.image)
     entries = len(rapidocr.read_crops.entries)
@@ -105,6 +108,7 @@ def test_text_accuracy_compares_what_an_ellipsis_shows():
     assert text_errors("Send", "Bend")[1] == 1
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(shutil.which("tesseract") is None, reason="Debian tesseract-ocr is not installed")
 def test_tesseract_reads_dark_text_on_light(painted):
     reader = get_registry().create("ocr", {"name": "tesseract"})

@@ -1,4 +1,5 @@
 """Reading order (recursive XY-cut, rows) and the IoA hierarchy, on boxes and on a painted screen."""
+import pytest
 from periguru.elements import Element
 from periguru.geometry import Box
 from periguru.perception.hierarchy import build_tree
@@ -55,6 +56,7 @@ def test_equal_boxes_nest_by_kind_and_icons_hold_nothing():
     assert {id(c) for c in item.children} == {id(icon), id(text)} and icon.children == []
 
 
+@pytest.mark.slow
 def test_sorters_arrange_a_perceived_screen_consistently(perception, painted):
     screen = perception.perceive(painted.image)
     flat = [e for e in screen.walk()]

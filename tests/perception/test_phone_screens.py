@@ -30,6 +30,7 @@ def scores(perception):
     return out
 
 
+@pytest.mark.slow
 def test_elements_lists_texts_and_order_match_the_ground_truth(scores):
     result = summary(scores)
     assert result["element_f1_50"] >= 0.85
@@ -39,6 +40,7 @@ def test_elements_lists_texts_and_order_match_the_ground_truth(scores):
     assert result["order_kendall_tau"] >= 0.9
 
 
+@pytest.mark.slow
 def test_a_focused_field_opens_a_keyboard_perception_sees(perception):
     phone = shown("messages", "contacts", "dark")
     field = next(n for n in phone.nodes() if n.vins == "EditText")
@@ -50,6 +52,7 @@ def test_a_focused_field_opens_a_keyboard_perception_sees(perception):
     assert not keys & {e.text for e in screen.walk()}
 
 
+@pytest.mark.slow
 def test_the_document_of_a_phone_screen_reads_like_the_papers(perception):
     from periguru.formatters.document import render_document
 
@@ -61,6 +64,7 @@ def test_the_document_of_a_phone_screen_reads_like_the_papers(perception):
     assert sum(name in document for name in names) >= 3
 
 
+@pytest.mark.slow
 def test_the_benchmark_prints_its_figures_as_one_json_line():
     done = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "perception.py"), "--json", "--apps",
                            "messages", "--limit", "2", "--no-keyboard"], capture_output=True, text=True,
@@ -75,6 +79,7 @@ def test_the_benchmark_prints_its_figures_as_one_json_line():
     assert 0 < result["element_f1_50"] <= 1 and result["stage_ms_p50"]["ocr"] > 0
 
 
+@pytest.mark.slow
 def test_the_detector_benchmark_scores_both_detectors_at_three_ious():
     done = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "detector.py"), "--json", "--limit", "2",
                            "--detectors", "uied"], capture_output=True, text=True, timeout=300, cwd=ROOT)

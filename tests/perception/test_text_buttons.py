@@ -17,6 +17,7 @@ def classes_on(screen, box):
     return [e.cls for e in screen.walk() if e.box.iou(box) >= 0.5]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("theme", ["slate-dark-compact", "sunset-dark-large", "light"])
 def test_tabs_are_buttons_filling_their_cells_at_any_display_size(perception, theme):
     phone, screen = perceived(perception, "campus", "home", theme)
@@ -30,6 +31,7 @@ def test_tabs_are_buttons_filling_their_cells_at_any_display_size(perception, th
     ("messages", "settings", "sand"),
     ("headlines", "settings", "grape"),
 ])
+@pytest.mark.slow
 def test_a_section_overline_in_the_accent_colour_stays_text(perception, app, screen, theme):
     phone, perceived_screen = perceived(perception, app, screen, theme)
     overlines = [n for n in phone.nodes() if n.vins == "Text" and n.text == "Notifications"]
@@ -38,6 +40,7 @@ def test_a_section_overline_in_the_accent_colour_stays_text(perception, app, scr
         assert classes_on(perceived_screen, node.bounds) == ["Text"], node.bounds
 
 
+@pytest.mark.slow
 def test_a_flat_button_in_the_accent_colour_is_a_button(perception):
     phone, screen = perceived(perception, "headlines", "article", "ocean")
     button = next(n for n in phone.nodes() if n.vins == "TextButton" and n.text == "Read comments")

@@ -33,6 +33,7 @@ def test_it_finds_the_widgets_of_screens_in_held_out_themes(detector):
     assert hits / truths_seen >= 0.85 and hits / found_seen >= 0.85, (hits, truths_seen, found_seen)
 
 
+@pytest.mark.slow
 def test_the_pipeline_built_on_it_reads_lists_and_sees_the_keyboard(yolo_perception):
     perception = yolo_perception
     phone = Phone("messages", theme="grape-dark", start="contacts")

@@ -23,6 +23,7 @@ def few():
     return list(samples(8, seed=3, input_size=SIZE))
 
 
+@pytest.mark.slow
 def test_training_screens_carry_the_visible_widgets_in_letterboxed_pixels(few):
     assert len(few) == 8 and {s.name.split("/")[0] for s in few} == {"app", "generated"}
     for s in few:
@@ -72,6 +73,7 @@ def test_a_box_is_learnt_at_its_own_cell_and_by_anchors_of_its_shape():
     assert len(loss._assigned(target, 2, 32, 11, 5)[0]) == 0  # far from every stride-32 anchor
 
 
+@pytest.mark.slow
 def test_a_short_training_run_lowers_the_loss_and_exports_a_model_the_plugin_runs(tmp_path, few):
     out = tmp_path / "weights"
     code = trainer.main(["--images", "16", "--val", "4", "--epochs", "3", "--batch", "8", "--lr", "0.01",

@@ -24,6 +24,7 @@ def test_reference_solution_solves_the_task(task):
     assert replay(task, phone), f"after the reference solution the state is {phone.state}"
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("index", range(len(LOOKS)))
 def test_reference_solutions_hold_under_other_looks(index):
     theme, size = LOOKS[index]

@@ -21,6 +21,7 @@ def test_ten_apps_over_the_four_domains():
     assert all(len(apps) >= 2 for apps in domains.values()), domains
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("app", APPS)
 def test_start_screen_renders_in_every_theme(app):
     shots = {}

@@ -46,6 +46,7 @@ def test_same_seed_same_tasks_other_seed_other_tasks():
     assert [t.instruction for t in first] != [t.instruction for t in other]
 
 
+@pytest.mark.slow
 def test_generation_does_not_depend_on_the_process_hash_seed():
     code = ("from periguru.sim.generated import make_tasks; "
             "print([(t.instruction, t.theme, t.success.source) for t in make_tasks(16, seed=3)])")

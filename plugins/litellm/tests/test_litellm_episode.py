@@ -1,11 +1,13 @@
 """A whole episode on the simulated phone with the litellm backend talking HTTP to a local server:
 unusable replies become feedback in the next prompt, and the same one three times ends it."""
+import pytest
 from hydra import compose, initialize_config_module
 from openai_stub import Answer, OpenAIStub, chat_completion
 
 from periguru.runner import run_task
 
 
+@pytest.mark.slow
 def test_bad_replies_become_feedback_and_three_identical_ones_end_the_episode(tmp_path, key):
     answers = [Answer(chat_completion("I would like to help!")),            # no function at all
                Answer(chat_completion(None, tool=("tap", {"id": 9999}))),   # an id not on the screen

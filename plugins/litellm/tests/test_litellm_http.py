@@ -75,6 +75,7 @@ def test_a_refused_request_is_not_retried_and_says_why(prompt, key):
     assert "Incorrect API key" in str(caught.value)
 
 
+@pytest.mark.slow
 def test_a_server_that_does_not_answer_in_time_fails_after_the_retries(prompt, key):
     with OpenAIStub(Answer(chat_completion("Function: Back()"), delay_s=3.0)) as stub:
         with pytest.raises(PeriguruError, match="no answer after 2 tries"):

@@ -1,6 +1,7 @@
 """The logs of a real run against the loopback stub: litellm and httpx say nothing below WARNING
 unless asked for with hydra.verbose, and then each of their lines appears once."""
 
+import pytest
 import subprocess
 import sys
 
@@ -24,6 +25,7 @@ def run_against(stub, tmp_path, *overrides):
     return result.stdout + result.stderr
 
 
+@pytest.mark.slow
 def test_a_plain_run_prints_its_steps_and_no_library_chatter(tmp_path):
     with OpenAIStub(Answer(chat_completion("Function: Finish()"))) as stub:
         output = run_against(stub, tmp_path)
@@ -31,6 +33,7 @@ def test_a_plain_run_prints_its_steps_and_no_library_chatter(tmp_path):
     assert "LiteLLM" not in output and "HTTP Request" not in output
 
 
+@pytest.mark.slow
 def test_hydra_verbose_litellm_prints_each_litellm_line_once(tmp_path):
     with OpenAIStub(Answer(chat_completion("Function: Finish()"))) as stub:
         output = run_against(stub, tmp_path, "hydra.verbose=litellm")

@@ -26,6 +26,7 @@ def llm():
     "task, screen",
     [("Turn on Wi-Fi", settings()), ("Play the third song", songs()), ('Send "hi" to Alice', chat(keyboard=True))],
 )
+@pytest.mark.slow
 def test_every_reply_is_one_valid_action_over_the_screens_ids(llm, task, screen):
     reply = llm.decide(prompt_for(task, screen))
     action = parse_action(reply.text)
@@ -49,6 +50,7 @@ def test_the_grammar_offers_typing_only_on_a_keyboard_and_only_the_quoted_text()
         LlamaGrammar.from_string(grammar, verbose=False)
 
 
+@pytest.mark.slow
 def test_a_prompt_longer_than_the_context_is_refused_clearly():
     llm = get_registry().create("llm", {"name": "local", "n_ctx": 256})
     long_task = "Turn on Wi-Fi " + "and then check it again " * 80
