@@ -30,3 +30,12 @@ class BadTargetError(ActionError):
     """A target that cannot be touched: a grid cell outside the grid, a cell where ids are elements."""
 
     reason = "bad_target"
+
+
+class RectifyError(PeriguruError):
+    """A camera frame with no usable screen (no phone, part of it, dark, glare, too small, a bad fit):
+    `reason` names which; `retry` is True where a fresh frame may help (something moved or flickered)."""
+
+    def __init__(self, message: str, reason: str = "unusable", retry: bool = False):
+        super().__init__(message)
+        self.reason, self.retry = reason, retry

@@ -28,6 +28,8 @@ CORE_PACKAGE = "periguru"
 DEFAULT_PLUGINS = (
     "periguru.sim.plugins.screenshot",
     "periguru.rectifiers.identity",
+    "periguru.rectifiers.markers",
+    "periguru.rectifiers.contour",
     "periguru.perception.uied",
     "periguru.perception.yolo",
     "periguru.perception.rapidocr_reader",
@@ -47,6 +49,7 @@ DEFAULT_PLUGINS = (
     "periguru.llms.replay",
     "periguru.llms.scripted",
     "periguru.sim.plugins.direct",
+    "periguru.guard.confirmers",
 )
 
 # Names first-party plugin distributions provide, so that an unknown name can say what to install.
@@ -57,8 +60,7 @@ PROVIDED_ELSEWHERE = {
 # Names the architecture plans (docs/architecture.md) that no distribution provides yet.
 PLANNED = {("icon_labeller", "vlm"),
            ("camera", "mujoco"), ("actuator", "mujoco"), ("actuator", "dofbot"), ("actuator", "adb"),
-           ("camera", "adb"), ("camera", "webcam"), ("camera", "files"), ("rectifier", "markers"),
-           ("rectifier", "contour")}
+           ("camera", "adb"), ("camera", "webcam"), ("camera", "files")}
 
 
 @dataclass(frozen=True)

@@ -4,8 +4,8 @@ from __future__ import annotations
 import numpy as np
 
 from .. import hookimpl
-from ..screen import Frame
 from ..perception.image_checks import checked_image
+from ..screen import Frame
 
 
 class IdentityRectifier:

@@ -5,6 +5,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+import numpy as np
+
 
 @dataclass(frozen=True)
 class Marker:
@@ -68,3 +70,41 @@ class PhoneCase:
             (marker.x_mm + h, marker.y_mm + h),
             (marker.x_mm - h, marker.y_mm + h),
         ]
+
+    @property
+    def marker_ids(self) -> tuple[int, ...]:
+        return tuple(marker.id for marker in self.markers)
+
+    def aruco_dictionary(self):
+        """The OpenCV ArUco dictionary the markers come from."""
+        import cv2
+
+        return cv2.aruco.getPredefinedDictionary(getattr(cv2.aruco, self.dictionary))
+
+    def sheet_extent_mm(self, margin_mm: float | None = None) -> tuple[float, float, float, float]:
+        """The holder plate's (left, top, right, bottom) in mm from the screen's top-left corner: the
+        markers and a white quiet zone of `margin_mm` (default half a marker) around them."""
+        margin = self.marker_side_mm / 2 if margin_mm is None else margin_mm
+        h = self.marker_side_mm / 2
+        xs = [m.x_mm for m in self.markers] + [0.0, self.screen_width_mm]
+        ys = [m.y_mm for m in self.markers] + [0.0, self.screen_height_mm]
+        return min(xs) - h - margin, min(ys) - h - margin, max(xs) + h + margin, max(ys) + h + margin
+
+    def marker_sheet(self, px_per_mm: float = 300 / 25.4, margin_mm: float | None = None) -> np.ndarray:
+        """The holder plate as a grey image (white paper, black markers, the screen's outline in light
+        grey), `px_per_mm` pixels per millimetre (default 300 dpi: print it at that size and measure)."""
+        import cv2
+
+        left, top, right, bottom = self.sheet_extent_mm(margin_mm)
+        width, height = round((right - left) * px_per_mm), round((bottom - top) * px_per_mm)
+        sheet = np.full((height, width), 255, np.uint8)
+        corner = (round(-left * px_per_mm), round(-top * px_per_mm))
+        far = (round((self.screen_width_mm - left) * px_per_mm), round((self.screen_height_mm - top) * px_per_mm))
+        cv2.rectangle(sheet, corner, far, 200, max(1, round(px_per_mm / 2)))
+        dictionary = self.aruco_dictionary()
+        side = round(self.marker_side_mm * px_per_mm)
+        for marker in self.markers:
+            x0 = round((marker.x_mm - self.marker_side_mm / 2 - left) * px_per_mm)
+            y0 = round((marker.y_mm - self.marker_side_mm / 2 - top) * px_per_mm)
+            sheet[y0:y0 + side, x0:x0 + side] = cv2.aruco.generateImageMarker(dictionary, marker.id, side)
+        return sheet
