@@ -7,6 +7,7 @@ reused while the rig stays the same and refused, with the command that makes a n
 By default it lives in $PERIGURU_CALIBRATION_DIR, else ~/.cache/periguru/calibration, named by a hash
 of the rig's configuration (camera pose, arm base, phone case).
 """
+
 from __future__ import annotations
 
 import datetime
@@ -28,8 +29,8 @@ if TYPE_CHECKING:
 
 CALIBRATION_DIR_VARIABLE = "PERIGURU_CALIBRATION_DIR"
 HOW_TO_CALIBRATE = "periguru calibrate +rig=mujoco"
-DOT_MIN_AREA_PX = 40     # in the rectified screenshot: a dot of a few mm is hundreds of pixels
-DOT_LEVEL = 50           # grey levels a dot is darker than the screen around it
+DOT_MIN_AREA_PX = 40  # in the rectified screenshot: a dot of a few mm is hundreds of pixels
+DOT_LEVEL = 50  # grey levels a dot is darker than the screen around it
 
 
 class CalibrationError(PeriguruError):
@@ -57,11 +58,13 @@ class Calibration:
     camera_pose: dict = field(default_factory=dict)
     nominal_base: list[float] = field(default_factory=list)
     made_at: str = ""
-    residual_mm: float = 0.0        # root mean square over the calibration points
+    residual_mm: float = 0.0  # root mean square over the calibration points
     max_residual_mm: float = 0.0
     points: list[dict] = field(default_factory=list)  # {"screen": [u, v], "arm": [x, y]}
 
-    def to_arm(self, u: float, v: float, width: float | None = None, height: float | None = None) -> tuple[float, float]:
+    def to_arm(
+        self, u: float, v: float, width: float | None = None, height: float | None = None
+    ) -> tuple[float, float]:
         """A point of a screen of `width` x `height` pixels (default the calibrated size), in the arm's frame."""
         sx = self.screen_size[0] / width if width else 1.0
         sy = self.screen_size[1] / height if height else 1.0
@@ -81,20 +84,25 @@ class Calibration:
             data = json.loads(Path(path).read_text())
             return cls(**data)
         except (OSError, ValueError, TypeError) as exc:
-            raise CalibrationError(f"the calibration file {path} cannot be read ({exc}): make a new one with "
-                                   f"`{HOW_TO_CALIBRATE}`") from None
+            raise CalibrationError(
+                f"the calibration file {path} cannot be read ({exc}): make a new one with `{HOW_TO_CALIBRATE}`"
+            ) from None
 
 
 def require_calibration(path: Path, rig_id: str, how: str = HOW_TO_CALIBRATE) -> Calibration:
     """The calibration at `path` if it was made for this rig; else a CalibrationError saying how to make one."""
     if not Path(path).exists():
-        raise CalibrationError(f"the rig has no calibration (looked for {path}): make one with `{how}` "
-                               f"(it taps a grid of points on a calibration screen and takes about a minute)")
+        raise CalibrationError(
+            f"the rig has no calibration (looked for {path}): make one with `{how}` "
+            f"(it taps a grid of points on a calibration screen and takes about a minute)"
+        )
     calibration = Calibration.load(path)
     if calibration.rig_id != rig_id:
-        raise CalibrationError(f"the calibration {path} is stale: it was made on {calibration.made_at or 'an unknown date'} "
-                               f"for another rig (id {calibration.rig_id}; this rig is {rig_id}: the camera pose, the "
-                               f"arm's base or the phone case changed). Make a new one with `{how}`")
+        raise CalibrationError(
+            f"the calibration {path} is stale: it was made on {calibration.made_at or 'an unknown date'} "
+            f"for another rig (id {calibration.rig_id}; this rig is {rig_id}: the camera pose, the "
+            f"arm's base or the phone case changed). Make a new one with `{how}`"
+        )
     return calibration
 
 
@@ -106,21 +114,31 @@ def fit_homography(screen_points, arm_points) -> tuple[np.ndarray, np.ndarray]:
         raise CalibrationError(f"a homography needs at least 4 calibration points, not {len(src)}")
     homography, _ = cv2.findHomography(src, dst, 0)
     if homography is None:
-        raise CalibrationError("the calibration points fit no homography (all on one line?): tap a grid that "
-                               "spans the screen")
+        raise CalibrationError(
+            "the calibration points fit no homography (all on one line?): tap a grid that spans the screen"
+        )
     mapped = cv2.perspectiveTransform(src.reshape(-1, 1, 2), homography).reshape(-1, 2)
     return homography, np.linalg.norm(mapped - dst, axis=1) * 1000.0
 
 
-def new_calibration(screen_points, arm_points, screen_size, rig_id: str, camera_pose: dict | None = None,
-                    nominal_base=None) -> Calibration:
+def new_calibration(
+    screen_points, arm_points, screen_size, rig_id: str, camera_pose: dict | None = None, nominal_base=None
+) -> Calibration:
     homography, residuals = fit_homography(screen_points, arm_points)
-    return Calibration(homography=homography.tolist(), screen_size=[int(v) for v in screen_size], rig_id=rig_id,
-                       camera_pose=dict(camera_pose or {}), nominal_base=list(nominal_base or []),
-                       made_at=datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
-                       residual_mm=float(np.sqrt(np.mean(residuals ** 2))), max_residual_mm=float(residuals.max()),
-                       points=[{"screen": [float(u), float(v)], "arm": [float(x), float(y)]}
-                               for (u, v), (x, y) in zip(np.asarray(screen_points), np.asarray(arm_points))])
+    return Calibration(
+        homography=homography.tolist(),
+        screen_size=[int(v) for v in screen_size],
+        rig_id=rig_id,
+        camera_pose=dict(camera_pose or {}),
+        nominal_base=list(nominal_base or []),
+        made_at=datetime.datetime.now(datetime.UTC).isoformat(timespec="seconds"),
+        residual_mm=float(np.sqrt(np.mean(residuals**2))),
+        max_residual_mm=float(residuals.max()),
+        points=[
+            {"screen": [float(u), float(v)], "arm": [float(x), float(y)]}
+            for (u, v), (x, y) in zip(np.asarray(screen_points), np.asarray(arm_points))
+        ],
+    )
 
 
 def find_dots(screen: np.ndarray, shrink: int = 4) -> list[tuple[float, float]]:
@@ -128,8 +146,9 @@ def find_dots(screen: np.ndarray, shrink: int = 4) -> list[tuple[float, float]]:
     pixels: blobs darker than their surroundings by DOT_LEVEL, found at 1/`shrink` size, away from the
     screen's edges (the rectified border may show a sliver of the bezel)."""
     grey = cv2.cvtColor(screen, cv2.COLOR_RGB2GRAY) if screen.ndim == 3 else screen
-    small = cv2.resize(grey, (max(1, grey.shape[1] // shrink), max(1, grey.shape[0] // shrink)),
-                       interpolation=cv2.INTER_AREA)
+    small = cv2.resize(
+        grey, (max(1, grey.shape[1] // shrink), max(1, grey.shape[0] // shrink)), interpolation=cv2.INTER_AREA
+    )
     kernel = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (31, 31))
     background = cv2.morphologyEx(small, cv2.MORPH_CLOSE, kernel)  # the screen with its dots filled in
     darker = cv2.subtract(background, small)
@@ -139,12 +158,14 @@ def find_dots(screen: np.ndarray, shrink: int = 4) -> list[tuple[float, float]]:
     count, _, stats, _ = cv2.connectedComponentsWithStats(mask, connectivity=8)
     dots = []
     for i in range(1, count):
-        x0, y0, w, h, area = (int(stats[i, k]) for k in (cv2.CC_STAT_LEFT, cv2.CC_STAT_TOP, cv2.CC_STAT_WIDTH,
-                                                           cv2.CC_STAT_HEIGHT, cv2.CC_STAT_AREA))
+        x0, y0, w, h, area = (
+            int(stats[i, k])
+            for k in (cv2.CC_STAT_LEFT, cv2.CC_STAT_TOP, cv2.CC_STAT_WIDTH, cv2.CC_STAT_HEIGHT, cv2.CC_STAT_AREA)
+        )
         if area * shrink * shrink < DOT_MIN_AREA_PX or max(w, h) > 3 * min(w, h):
             continue  # specks, and lines rather than dots
-        weight = darker[y0:y0 + h, x0:x0 + w].astype(np.float64)
-        ys, xs = np.mgrid[y0:y0 + h, x0:x0 + w]
+        weight = darker[y0 : y0 + h, x0 : x0 + w].astype(np.float64)
+        ys, xs = np.mgrid[y0 : y0 + h, x0 : x0 + w]
         total = weight.sum()
         u, v = (xs * weight).sum() / total, (ys * weight).sum() / total
         dots.append(((u + 0.5) * shrink - 0.5, (v + 0.5) * shrink - 0.5))
@@ -173,8 +194,9 @@ def calibrate_command(cfg: DictConfig) -> None:
         try:
             calibrator = getattr(importlib.import_module(module), function)
         except (ImportError, AttributeError) as exc:
-            raise CalibrationError(f"the rig's calibrator {target} cannot be loaded ({exc}); is its plugin "
-                                   f"installed?") from None
+            raise CalibrationError(
+                f"the rig's calibrator {target} cannot be loaded ({exc}); is its plugin installed?"
+            ) from None
         calibrator(cfg)
     except PeriguruError as error:
         print(f"periguru calibrate: error: {error}", file=sys.stderr)

@@ -10,6 +10,7 @@ The stylus tip is the centre of its rubber ball. The stylus points straight down
 add up to pi; `solve` keeps it vertical when it can and tilts it (the tip ahead of the wrist) only as
 far as the target needs.
 """
+
 from __future__ import annotations
 
 import math
@@ -67,7 +68,9 @@ class ArmGeometry:
         out = []
         for name, value, lo, hi in zip(JOINTS, q, self.lower, self.upper):
             if not lo - 1e-9 <= value <= hi + 1e-9:
-                out.append(f"{name} {math.degrees(value):.1f} deg (limits {math.degrees(lo):.0f}..{math.degrees(hi):.0f})")
+                out.append(
+                    f"{name} {math.degrees(value):.1f} deg (limits {math.degrees(lo):.0f}..{math.degrees(hi):.0f})"
+                )
         return out
 
 
@@ -108,7 +111,7 @@ def _planar_solutions(geometry: ArmGeometry, r: float, z: float, tilt: float) ->
     r_wrist = r - geometry.hand * math.sin(tilt)
     z_wrist = z + geometry.hand * math.cos(tilt) - geometry.shoulder_height
     l1, l2 = geometry.upper_arm, geometry.forearm
-    cos_elbow = (r_wrist ** 2 + z_wrist ** 2 - l1 ** 2 - l2 ** 2) / (2 * l1 * l2)
+    cos_elbow = (r_wrist**2 + z_wrist**2 - l1**2 - l2**2) / (2 * l1 * l2)
     if abs(cos_elbow) > 1.0:
         return []
     out = []
@@ -135,8 +138,14 @@ def tilt_of(q) -> float:
     return math.pi - float(q[1] + q[2] + q[3])
 
 
-def solve(geometry: ArmGeometry, target, current=None, roll: float = 0.0, tilt_step: float = math.radians(1.0),
-          keep_tilt: bool = False) -> np.ndarray:
+def solve(
+    geometry: ArmGeometry,
+    target,
+    current=None,
+    roll: float = 0.0,
+    tilt_step: float = math.radians(1.0),
+    keep_tilt: bool = False,
+) -> np.ndarray:
     """Joint angles that put the stylus tip at `target` (x, y, z in the arm's frame), the stylus as
     near vertical as the limits allow (with `keep_tilt`, as near the tilt of `current` as they allow:
     a path then moves smoothly); of two elbow solutions, the one nearer `current`.
@@ -150,16 +159,22 @@ def solve(geometry: ArmGeometry, target, current=None, roll: float = 0.0, tilt_s
     lower, upper = np.asarray(geometry.lower), np.asarray(geometry.upper)
     where = f"({x * 1000:.0f}, {y * 1000:.0f}, {z * 1000:.0f}) mm"
     if not lower[0] <= yaw <= upper[0]:
-        raise UnreachableError(f"the point {where} lies {math.degrees(yaw):.0f} deg around the base, beyond its "
-                               f"limits of {math.degrees(lower[0]):.0f}..{math.degrees(upper[0]):.0f} deg")
+        raise UnreachableError(
+            f"the point {where} lies {math.degrees(yaw):.0f} deg around the base, beyond its "
+            f"limits of {math.degrees(lower[0]):.0f}..{math.degrees(upper[0]):.0f} deg"
+        )
     longest = geometry.reach + geometry.hand
     distance = math.hypot(r, z - geometry.shoulder_height)
     if distance > longest:
-        raise UnreachableError(f"the point {where} is {distance * 1000:.0f} mm from the shoulder, beyond the arm's "
-                               f"reach of {longest * 1000:.0f} mm")
+        raise UnreachableError(
+            f"the point {where} is {distance * 1000:.0f} mm from the shoulder, beyond the arm's "
+            f"reach of {longest * 1000:.0f} mm"
+        )
     if r < geometry.base_radius and z < geometry.shoulder_height:
-        raise UnreachableError(f"the point {where} is within {geometry.base_radius * 1000:.0f} mm of the base's "
-                               f"axis, inside the arm's own base")
+        raise UnreachableError(
+            f"the point {where} is within {geometry.base_radius * 1000:.0f} mm of the base's "
+            f"axis, inside the arm's own base"
+        )
     if z < geometry.floor:
         raise UnreachableError(f"the point {where} lies below the table the arm stands on")
     roll = min(max(roll, lower[4]), upper[4])
@@ -172,9 +187,11 @@ def solve(geometry: ArmGeometry, target, current=None, roll: float = 0.0, tilt_s
                 candidates.append(q)
         if candidates:
             return min(candidates, key=lambda q: float(np.sum((q - current) ** 2)))
-    raise UnreachableError(f"no joint angles within the limits put the stylus tip at {where} with the stylus "
-                           f"within {math.degrees(geometry.max_tilt):.0f} deg of vertical (the target is "
-                           f"{r * 1000:.0f} mm out from the base and {z * 1000:.0f} mm up)")
+    raise UnreachableError(
+        f"no joint angles within the limits put the stylus tip at {where} with the stylus "
+        f"within {math.degrees(geometry.max_tilt):.0f} deg of vertical (the target is "
+        f"{r * 1000:.0f} mm out from the base and {z * 1000:.0f} mm up)"
+    )
 
 
 def reachable(geometry: ArmGeometry, target) -> bool:

@@ -4,6 +4,7 @@ a line on the glass, and moves between poses, every segment slowed to the servos
 A `Trajectory` is a list of keyframes (time, joint angles); between keyframes the joints move
 linearly, and `at(t)` samples it. The arm's frame and angles are those of `kinematics`.
 """
+
 from __future__ import annotations
 
 import math
@@ -18,7 +19,7 @@ from .kinematics import ArmGeometry, solve
 class Keyframe:
     t: float
     q: np.ndarray
-    label: str = ""     # hover | press | hold | lift | park | path: what the arm is doing from here on
+    label: str = ""  # hover | press | hold | lift | park | path: what the arm is doing from here on
     hold_error: bool = False  # the servos keep the error they had at the keyframe before (no new random error)
 
 
@@ -44,13 +45,6 @@ class Trajectory:
                 return a.q + (b.q - a.q) * f
         return frames[-1].q
 
-    def segment_at(self, t: float) -> int:
-        """The index of the keyframe whose segment holds time t."""
-        for i, (a, b) in enumerate(zip(self.keyframes, self.keyframes[1:])):
-            if t <= b.t:
-                return i
-        return len(self.keyframes) - 1
-
 
 @dataclass(frozen=True)
 class Motion:
@@ -62,13 +56,13 @@ class Motion:
     press_depth: float = 0.006
     tap_hold: float = 0.15
     long_press_hold: float = 0.6
-    descent_speed: float = 0.08   # m/s from hover down to the approach gap, and for lifting
-    approach_gap: float = 0.002   # m over the glass where the tip pauses before it presses
-    settle: float = 0.05          # s of that pause: the servos catch up with their commands
-    press_speed: float = 0.04     # m/s from the approach gap into the glass
-    swipe_speed: float = 0.12     # m/s along the glass
-    swipe_rest: float = 0.2       # s: rest at the end of a swipe so it lifts without flinging
-    path_step: float = 0.003      # m between IK waypoints of a straight line of the tip
+    descent_speed: float = 0.08  # m/s from hover down to the approach gap, and for lifting
+    approach_gap: float = 0.002  # m over the glass where the tip pauses before it presses
+    settle: float = 0.05  # s of that pause: the servos catch up with their commands
+    press_speed: float = 0.04  # m/s from the approach gap into the glass
+    swipe_speed: float = 0.12  # m/s along the glass
+    swipe_rest: float = 0.2  # s: rest at the end of a swipe so it lifts without flinging
+    path_step: float = 0.003  # m between IK waypoints of a straight line of the tip
 
 
 def move_time(geometry: ArmGeometry, q_from, q_to, minimum: float = 0.0) -> float:
@@ -91,15 +85,25 @@ class Planner:
         """The tip ball's centre over (x, y) with its lowest point `above` the glass (negative: pressed in)."""
         return x, y, self.glass_z + self.tip_radius + above
 
-    def _append(self, trajectory: Trajectory, q, label: str, duration: float | None = None,
-                hold_error: bool = False) -> None:
+    def _append(
+        self, trajectory: Trajectory, q, label: str, duration: float | None = None, hold_error: bool = False
+    ) -> None:
         last = trajectory.keyframes[-1]
         if duration is None:
             duration = move_time(self.geometry, last.q, q)
         trajectory.keyframes.append(Keyframe(last.t + duration, np.asarray(q, dtype=float), label, hold_error))
 
-    def _vertical(self, trajectory: Trajectory, x: float, y: float, above_from: float, above_to: float,
-                  label: str, speed: float, fresh: bool = False) -> None:
+    def _vertical(
+        self,
+        trajectory: Trajectory,
+        x: float,
+        y: float,
+        above_from: float,
+        above_to: float,
+        label: str,
+        speed: float,
+        fresh: bool = False,
+    ) -> None:
         """A straight vertical line of the tip (IK every `path_step`): joint-space interpolation between
         two far poses would curve and meet the glass off target. The servos keep the error of the pose
         before unless `fresh` (a new pose reached through the air): a touching tip must not slide."""
@@ -109,8 +113,13 @@ class Planner:
             above = above_from + (above_to - above_from) * i / steps
             q = solve(self.geometry, self.tip_target(x, y, above), trajectory.end, keep_tilt=True)
             step_time = abs(above_to - above_from) / steps / speed
-            self._append(trajectory, q, label if i == 1 else "path", move_time(self.geometry, trajectory.end, q, step_time),
-                         hold_error=i > 1 or not fresh)
+            self._append(
+                trajectory,
+                q,
+                label if i == 1 else "path",
+                move_time(self.geometry, trajectory.end, q, step_time),
+                hold_error=i > 1 or not fresh,
+            )
 
     def _down(self, trajectory: Trajectory, x: float, y: float) -> None:
         """From hover straight down to the approach gap, a pause, then slowly into the glass."""
@@ -145,8 +154,12 @@ class Planner:
         path = [q]
         for i in range(1, steps + 1):
             f = i / steps
-            q = solve(self.geometry, self.tip_target(x0 + (x1 - x0) * f, y0 + (y1 - y0) * f, -m.press_depth), q,
-                      keep_tilt=True)
+            q = solve(
+                self.geometry,
+                self.tip_target(x0 + (x1 - x0) * f, y0 + (y1 - y0) * f, -m.press_depth),
+                q,
+                keep_tilt=True,
+            )
             path.append(q)
         trajectory = Trajectory([Keyframe(0.0, np.asarray(start, dtype=float), "start")])
         self._append(trajectory, hover, "hover")

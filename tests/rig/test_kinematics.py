@@ -1,4 +1,5 @@
 """Forward and inverse kinematics of the DOFBOT-class arm: round trips, limits, unreachable targets."""
+
 import math
 
 import numpy as np
@@ -53,12 +54,17 @@ def test_fk_then_ik_round_trips_random_poses():
         done += 1
 
 
-@pytest.mark.parametrize("target, why", [((0.5, 0.0, GLASS), "beyond the arm's reach"),
-                                         ((-0.12, 0.01, GLASS), "around the base"),
-                                         ((0.0, 0.0, 0.4), "no joint angles"),
-                                         ((0.02, 0.0, 0.02), "inside the arm's own base"),
-                                         ((0.12, 0.0, -0.01), "below the table"),
-                                         ((float("nan"), 0.0, 0.0), "not a finite point")])
+@pytest.mark.parametrize(
+    "target, why",
+    [
+        ((0.5, 0.0, GLASS), "beyond the arm's reach"),
+        ((-0.12, 0.01, GLASS), "around the base"),
+        ((0.0, 0.0, 0.4), "no joint angles"),
+        ((0.02, 0.0, 0.02), "inside the arm's own base"),
+        ((0.12, 0.0, -0.01), "below the table"),
+        ((float("nan"), 0.0, 0.0), "not a finite point"),
+    ],
+)
 def test_an_unreachable_target_raises_a_clear_error(target, why):
     with pytest.raises(UnreachableError, match=why):
         solve(ARM, target)

@@ -1,4 +1,5 @@
 """Trajectories: hover -> descend -> press -> hold -> lift, swipes along the glass, under speed limits."""
+
 import numpy as np
 import pytest
 
@@ -45,7 +46,7 @@ def test_a_swipe_stays_on_the_glass_along_its_line():
     first = max(i for i, k in enumerate(frames) if k.label == "press")
     first = next(i for i in range(first, len(frames)) if forward(ARM, frames[i].q).tip[2] < GLASS_Z + TIP - 0.0059)
     last = next(i for i, k in enumerate(frames) if k.label == "rest")
-    on_glass = frames[first:last + 1]
+    on_glass = frames[first : last + 1]
     assert len(on_glass) > 10
     for k in on_glass:
         tip = forward(ARM, k.q).tip

@@ -1,11 +1,12 @@
 """PeriGuru plugin: the simulated rig. A MuJoCo scene of the phone on a holder plate with ArUco markers,
 a fixed camera (`camera: mujoco`) and a DOFBOT-class arm with a capacitive stylus (`actuator: mujoco`),
 both driving one `MujocoRig` per session. `+rig=mujoco` picks camera, rectifier and actuator together."""
+
 import os
 
 os.environ.setdefault("MUJOCO_GL", "egl")  # offscreen rendering; set MUJOCO_GL=osmesa where EGL is missing
 
-from periguru import hookimpl  # noqa: E402
+from periguru import hookimpl
 
 
 @hookimpl

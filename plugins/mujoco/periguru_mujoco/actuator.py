@@ -10,6 +10,7 @@ What it reports: `changed` is whether the phone redrew (the screen texture the c
 not register (too light, or off the glass), "nothing_changed", "no_keyboard", "cannot_type",
 "cannot_scroll" as the direct actuator does.
 """
+
 from __future__ import annotations
 
 import re
@@ -28,15 +29,17 @@ from .contact_touch import TouchLog
 from .keyboard_keys import perceived_keys
 from .rig import rig_of
 
-NAV_BAR_DP, DP_PER_WIDTH = 48.0, 411.43   # Android's navigation bar, and the width of a phone in dp
-SCROLL_TOP_DP = 80.0                       # swipes start below the status and tool bars
-TEXT_MATCH = 0.92                          # how alike the typed and the read text must be (OCR slack)
+NAV_BAR_DP, DP_PER_WIDTH = 48.0, 411.43  # Android's navigation bar, and the width of a phone in dp
+SCROLL_TOP_DP = 80.0  # swipes start below the status and tool bars
+TEXT_MATCH = 0.92  # how alike the typed and the read text must be (OCR slack)
 
 
 class MujocoActuator:
     """`scroll_fraction`: how much of the scrollable area one Scroll swipes; `back`: "button" (tap the
     navigation bar's back button) or "edge" (the edge swipe); `verify_text`: after typing, read the
     screen through the camera (rectifier `markers`, OCR `rapidocr`) and say when the text is not seen."""
+
+    simulated = True  # nothing it touches is real: the guard applies guard.simulated
 
     def __init__(self, session=None, scroll_fraction: float = 0.5, back: str = "button", verify_text: bool = True):
         if back not in ("button", "edge"):
@@ -46,7 +49,7 @@ class MujocoActuator:
         self.rig = rig_of(session)
         self.calibration = load_calibration(self.rig)
         self.scroll_fraction, self.back, self.verify_text = scroll_fraction, back, verify_text
-        self.last_touch: TouchLog | None = None   # what the stylus did in the last action (for benchmarks)
+        self.last_touch: TouchLog | None = None  # what the stylus did in the last action (for benchmarks)
         self._reader = None
 
     # ------------------------------------------------------------------ the protocol
@@ -76,8 +79,10 @@ class MujocoActuator:
 
     def _target_point(self, target, screen: Screen) -> Point:
         if isinstance(target, Cell):
-            raise BadTargetError("a grid cell is not something the arm can touch: the grid formatter must turn "
-                                 f"cell {target.index} into a point first")
+            raise BadTargetError(
+                "a grid cell is not something the arm can touch: the grid formatter must turn "
+                f"cell {target.index} into a point first"
+            )
         if isinstance(target, Point):
             return target
         if isinstance(target, bool) or not isinstance(target, int):
@@ -94,14 +99,29 @@ class MujocoActuator:
         try:
             log = motion()
         except UnreachableError as exc:
-            return Outcome(False, f"the arm cannot reach the {what} at ({point.x:.0f}, {point.y:.0f}): {exc}",
-                           _rounded(point), _rounded(end), changed=False, reason="unreachable")
+            return Outcome(
+                False,
+                f"the arm cannot reach the {what} at ({point.x:.0f}, {point.y:.0f}): {exc}",
+                _rounded(point),
+                _rounded(end),
+                changed=False,
+                reason="unreachable",
+            )
         self.last_touch = log
         if not log.registered:
-            why = (f"the stylus pressed too lightly ({log.max_force:.2f} N) to register" if log.contact
-                   else "the stylus did not touch the screen's glass")
-            return Outcome(False, f"the {what} at ({point.x:.0f}, {point.y:.0f}) did not register: {why}",
-                           _rounded(point), _rounded(end), changed=self.rig.phone.version != before, reason="missed")
+            why = (
+                f"the stylus pressed too lightly ({log.max_force:.2f} N) to register"
+                if log.contact
+                else "the stylus did not touch the screen's glass"
+            )
+            return Outcome(
+                False,
+                f"the {what} at ({point.x:.0f}, {point.y:.0f}) did not register: {why}",
+                _rounded(point),
+                _rounded(end),
+                changed=self.rig.phone.version != before,
+                reason="missed",
+            )
         self._version_before = before
         return log
 
@@ -115,8 +135,13 @@ class MujocoActuator:
             return done
         return self._changed(point)
 
-    def _changed(self, point: Point | None, end: Point | None = None, unchanged: str = "nothing changed on the screen",
-                 reason: str = "nothing_changed") -> Outcome:
+    def _changed(
+        self,
+        point: Point | None,
+        end: Point | None = None,
+        unchanged: str = "nothing changed on the screen",
+        reason: str = "nothing_changed",
+    ) -> Outcome:
         if self.rig.phone.version == self._version_before:
             return Outcome(True, unchanged, _rounded(point), _rounded(end), changed=False, reason=reason)
         return Outcome(True, "", _rounded(point), _rounded(end), changed=True)
@@ -150,8 +175,9 @@ class MujocoActuator:
         done = self._swipe(start, end, screen, f"swipe {action.direction}")
         if isinstance(done, Outcome):
             return done
-        return self._changed(start, end, f"nothing moved: the screen cannot scroll {action.direction} here",
-                             "cannot_scroll")
+        return self._changed(
+            start, end, f"nothing moved: the screen cannot scroll {action.direction} here", "cannot_scroll"
+        )
 
     def _back(self, screen: Screen) -> Outcome:
         width, height = self._size(screen)
@@ -185,11 +211,16 @@ class MujocoActuator:
             keys = perceived_keys(keyboard.box, self._size(screen)[0], page, shift)
             key = keys.get(code) or keys.get(code.lower())
             if key is None:
-                return Outcome(False, f"no key for {code!r} on the keyboard", _rounded(last),
-                               changed=self.rig.phone.version != before, reason="cannot_type")
+                return Outcome(
+                    False,
+                    f"no key for {code!r} on the keyboard",
+                    _rounded(last),
+                    changed=self.rig.phone.version != before,
+                    reason="cannot_type",
+                )
             last = key.center
             x, y = self._arm_point(last, screen)
-            done = self._touch(lambda: self.rig.tap(x, y), f"key {code!r}", last)
+            done = self._touch(lambda x=x, y=y: self.rig.tap(x, y), f"key {code!r}", last)
             if isinstance(done, Outcome):
                 done.feedback = f"typing {text!r} stopped: {done.feedback}"
                 done.changed = self.rig.phone.version != before
@@ -197,8 +228,13 @@ class MujocoActuator:
             page, shift = _next_state(code, page, shift)
         changed = self.rig.phone.version != before
         if not changed:
-            return Outcome(True, f"typed {text!r} but nothing changed on the screen", _rounded(last), changed=False,
-                           reason="nothing_changed")
+            return Outcome(
+                True,
+                f"typed {text!r} but nothing changed on the screen",
+                _rounded(last),
+                changed=False,
+                reason="nothing_changed",
+            )
         note = self._check_typed(text) if self.verify_text else ""
         return Outcome(True, note, _rounded(last), changed=True)
 
@@ -212,16 +248,20 @@ class MujocoActuator:
         best = max(lines, key=lambda line: _similarity(text, line), default="")
         if _similarity(text, best) >= TEXT_MATCH:
             return ""
-        return (f"typed {text!r}, but the screen does not show it" + (f" (the closest text seen: {best!r})" if best else "")
-                + ": a key may have been missed")
+        return (
+            f"typed {text!r}, but the screen does not show it"
+            + (f" (the closest text seen: {best!r})" if best else "")
+            + ": a key may have been missed"
+        )
 
     def _rectified(self):
         from periguru.plugins import get_registry
 
         if not hasattr(self, "_rectifier"):
             phone = self.rig.phone
-            self._rectifier = get_registry().create("rectifier", {"name": "markers", "width": phone.width,
-                                                                  "height": phone.height})
+            self._rectifier = get_registry().create(
+                "rectifier", {"name": "markers", "width": phone.width, "height": phone.height}
+            )
         return self._rectifier.rectify(self.rig.capture())
 
     def _ocr(self):
@@ -237,8 +277,9 @@ def back_button(screen: Screen, dp: float) -> Point:
     else where Android draws it (a quarter of the width in, in the middle of the 48 dp bar)."""
     width, height = float(screen.width), float(screen.height)
     bar_top = height - NAV_BAR_DP * dp
-    candidates = [e for e in screen.walk() if e.box.center.y >= bar_top and e.box.center.x < width / 2
-                  and e.box.width < width / 3]
+    candidates = [
+        e for e in screen.walk() if e.box.center.y >= bar_top and e.box.center.x < width / 2 and e.box.width < width / 3
+    ]
     if candidates:
         best = min(candidates, key=lambda e: abs(e.box.center.x - width / 4))
         if abs(best.box.center.x - width / 4) < 36 * dp:
@@ -279,7 +320,7 @@ def _similarity(typed: str, seen: str) -> float:
     best = matcher.find_longest_match(0, len(a), 0, len(b))
     # the read line may hold more than the field (a hint, a label): compare with its best-aligned part
     start = max(0, best.b - best.a)
-    return SequenceMatcher(None, a, b[start:start + len(a)]).ratio()
+    return SequenceMatcher(None, a, b[start : start + len(a)]).ratio()
 
 
 def _rounded(point: Point | None) -> Point | None:

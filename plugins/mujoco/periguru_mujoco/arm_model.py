@@ -1,6 +1,7 @@
 """The arm in MJCF: five position-controlled hinge joints with the limits of `kinematics.ArmGeometry`,
 standing at its *true* base pose (nominal pose + offset, unknown to the actuator), and a capacitive
 stylus whose rubber tip rides on a sprung slide joint, so that pressing deeper presses harder."""
+
 from __future__ import annotations
 
 import math
@@ -9,7 +10,7 @@ from periguru.rig.kinematics import JOINTS
 
 from .settings import ArmSettings
 
-ARM_GROUP = 2          # geom group of every arm part (hidden to prove the camera's view is clear)
+ARM_GROUP = 2  # geom group of every arm part (hidden to prove the camera's view is clear)
 TIP_GEOM, TIP_JOINT = "stylus_tip", "stylus_spring"
 JOINT_NAMES = tuple(f"arm_{name}" for name in JOINTS)
 SERVO_KP, SERVO_KV = 200.0, 2.5
@@ -66,7 +67,9 @@ def arm_bodies_xml(arm: ArmSettings) -> str:
 
 def arm_actuators_xml(arm: ArmSettings) -> str:
     g = arm.geometry()
-    lines = [f'    <position name="servo_{name}" joint="{joint}" kp="{SERVO_KP}" kv="{SERVO_KV}" '
-             f'ctrlrange="{lo:.6f} {hi:.6f}" forcerange="-{2.0 * math.pi:.3f} {2.0 * math.pi:.3f}"/>'
-             for name, joint, lo, hi in zip(JOINTS, JOINT_NAMES, g.lower, g.upper)]
+    lines = [
+        f'    <position name="servo_{name}" joint="{joint}" kp="{SERVO_KP}" kv="{SERVO_KV}" '
+        f'ctrlrange="{lo:.6f} {hi:.6f}" forcerange="-{2.0 * math.pi:.3f} {2.0 * math.pi:.3f}"/>'
+        for name, joint, lo, hi in zip(JOINTS, JOINT_NAMES, g.lower, g.upper)
+    ]
     return "  <actuator>\n" + "\n".join(lines) + "\n  </actuator>"

@@ -2,6 +2,7 @@
 calibration screen, the camera (through the rig's rectifier) finds each dot, and the homography from
 screen pixels to arm coordinates is fitted and saved. `ensure_calibrated(rig)` reuses a valid file or
 makes one: the benchmark's one call. `periguru calibrate +rig=mujoco` runs `calibrate_from_config`."""
+
 from __future__ import annotations
 
 import math
@@ -9,8 +10,14 @@ import math
 import numpy as np
 
 from periguru.errors import PeriguruError
-from periguru.rig.calibration import (Calibration, CalibrationError, calibration_path, find_new_dot, new_calibration,
-                                      require_calibration)
+from periguru.rig.calibration import (
+    Calibration,
+    CalibrationError,
+    calibration_path,
+    find_new_dot,
+    new_calibration,
+    require_calibration,
+)
 from periguru.rig.kinematics import UnreachableError
 
 from .calibration_screen import CalibrationScreen
@@ -18,7 +25,7 @@ from .rig import MujocoRig
 from .settings import RigSettings
 
 HOW = "periguru calibrate +rig=mujoco"
-MARGIN = (0.12, 0.08)   # the grid keeps this share of the screen's width / height from its edges
+MARGIN = (0.12, 0.08)  # the grid keeps this share of the screen's width / height from its edges
 
 
 def rig_id(rig: MujocoRig) -> str:
@@ -62,35 +69,53 @@ def calibrate(rig: MujocoRig, rectifier=None, grid: int | None = None, log=None)
             try:
                 touch = rig.tap(x, y)
             except UnreachableError as exc:
-                raise CalibrationError(f"calibration point {i + 1} is out of the arm's reach ({exc}): move the arm "
-                                       f"nearer the phone or fix rig.arm.nominal_base") from None
+                raise CalibrationError(
+                    f"calibration point {i + 1} is out of the arm's reach ({exc}): move the arm "
+                    f"nearer the phone or fix rig.arm.nominal_base"
+                ) from None
             after = rectifier.rectify(rig.capture())
             dot = find_new_dot(before, after)
             if dot is None:
                 why = "the tap did not register" if not touch.registered else "the camera did not see its dot"
-                raise CalibrationError(f"calibration point {i + 1} at arm ({x * 1000:.0f}, {y * 1000:.0f}) mm: {why} "
-                                       f"(max force {touch.max_force:.2f} N); check rig.arm.touch_force and the light")
+                raise CalibrationError(
+                    f"calibration point {i + 1} at arm ({x * 1000:.0f}, {y * 1000:.0f}) mm: {why} "
+                    f"(max force {touch.max_force:.2f} N); check rig.arm.touch_force and the light"
+                )
             seen.append(dot)
             tapped.append((x, y))
             before = after
             if log:
-                log(f"  point {i + 1:>2}/{grid * grid}: arm ({x * 1000:6.1f}, {y * 1000:6.1f}) mm -> screen "
-                    f"({dot[0]:6.1f}, {dot[1]:6.1f}) px")
+                log(
+                    f"  point {i + 1:>2}/{grid * grid}: arm ({x * 1000:6.1f}, {y * 1000:6.1f}) mm -> screen "
+                    f"({dot[0]:6.1f}, {dot[1]:6.1f}) px"
+                )
     finally:
         rig.show(phone)
     c = rig.settings.camera
-    return new_calibration(seen, tapped, (phone.width, phone.height), rig_id(rig),
-                           camera_pose={"position": c.position, "look_at": c.look_at, "roll_deg": c.roll_deg,
-                                        "fovy_deg": c.fovy_deg, "resolution": [c.width, c.height]},
-                           nominal_base=rig.settings.arm.nominal_base)
+    return new_calibration(
+        seen,
+        tapped,
+        (phone.width, phone.height),
+        rig_id(rig),
+        camera_pose={
+            "position": c.position,
+            "look_at": c.look_at,
+            "roll_deg": c.roll_deg,
+            "fovy_deg": c.fovy_deg,
+            "resolution": [c.width, c.height],
+        },
+        nominal_base=rig.settings.arm.nominal_base,
+    )
 
 
 def check_quality(calibration: Calibration, rig: MujocoRig) -> None:
     limit = rig.settings.calibration.max_error_mm
     if not math.isfinite(calibration.residual_mm) or calibration.residual_mm > limit:
-        raise CalibrationError(f"the calibration's residual error is {calibration.residual_mm:.2f} mm, above "
-                               f"rig.calibration.max_error_mm = {limit}: the dots were found poorly (light, blur?) "
-                               f"or the arm is loose; try again or raise the limit")
+        raise CalibrationError(
+            f"the calibration's residual error is {calibration.residual_mm:.2f} mm, above "
+            f"rig.calibration.max_error_mm = {limit}: the dots were found poorly (light, blur?) "
+            f"or the arm is loose; try again or raise the limit"
+        )
 
 
 def load_calibration(rig: MujocoRig) -> Calibration:
@@ -122,11 +147,16 @@ def calibrate_from_config(cfg) -> Calibration:
     size = (int(phone_cfg.get("width", 1080)), int(phone_cfg.get("height", 2340)))
     rig = MujocoRig(CalibrationScreen(*size), settings, seed=int(cfg.get("seed", 0)))
     try:
-        rectifier_cfg = OmegaConf.to_container(cfg.rectifier, resolve=True) if cfg.get("rectifier") else {"name": "markers"}
+        rectifier_cfg = (
+            OmegaConf.to_container(cfg.rectifier, resolve=True) if cfg.get("rectifier") else {"name": "markers"}
+        )
         rectifier_cfg.setdefault("width", size[0])
         rectifier_cfg.setdefault("height", size[1])
         rectifier = get_registry().create("rectifier", rectifier_cfg)
-        print(f"Calibrating the rig {rig_id(rig)}: {settings.calibration.grid}x{settings.calibration.grid} taps", flush=True)
+        print(
+            f"Calibrating the rig {rig_id(rig)}: {settings.calibration.grid}x{settings.calibration.grid} taps",
+            flush=True,
+        )
         calibration = calibrate(rig, rectifier, log=lambda line: print(line, flush=True))
         check_quality(calibration, rig)
         path = calibration.save(file_of(rig))
@@ -134,6 +164,9 @@ def calibrate_from_config(cfg) -> Calibration:
         raise
     finally:
         rig.close()
-    print(f"Calibration written to {path}: residual {calibration.residual_mm:.2f} mm RMS "
-          f"(max {calibration.max_residual_mm:.2f} mm) over {len(calibration.points)} points", flush=True)
+    print(
+        f"Calibration written to {path}: residual {calibration.residual_mm:.2f} mm RMS "
+        f"(max {calibration.max_residual_mm:.2f} mm) over {len(calibration.points)} points",
+        flush=True,
+    )
     return calibration

@@ -1,6 +1,7 @@
 """The calibration screen the simulated phone shows while the rig calibrates: plain light grey with a
 faint grid, and a dark dot wherever it is touched (what a calibration app on a real phone would draw).
 It takes the phone's touches and shows pixels, which is all the rig asks of a phone."""
+
 from __future__ import annotations
 
 import cv2
@@ -21,9 +22,9 @@ class CalibrationScreen:
         self._image = np.full((self.height, self.width, 3), BACKGROUND, np.uint8)
         step = self.width // 6
         for x in range(step, self.width, step):
-            self._image[:, x - 1:x + 1] = GRID
+            self._image[:, x - 1 : x + 1] = GRID
         for y in range(step, self.height, step):
-            self._image[y - 1:y + 1, :] = GRID
+            self._image[y - 1 : y + 1, :] = GRID
 
     def touch(self, events) -> None:
         for event in events:

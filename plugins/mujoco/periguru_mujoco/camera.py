@@ -1,4 +1,5 @@
 """Camera `mujoco`: the rig's fixed camera looking at the phone on the table (the arm parked out of view)."""
+
 from __future__ import annotations
 
 from periguru.screen import Frame

@@ -2,6 +2,7 @@
 time, as a capacitive screen would report them. A contact lighter than the force threshold does not
 register; once down, the touch holds until the force has stayed under half the threshold for
 DEBOUNCE_S (a sliding rubber tip chatters on the glass for a step or two)."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -11,8 +12,8 @@ import numpy as np
 
 from periguru.sim.runtime.gestures import TouchEvent
 
-MOVE_EVERY_S = 0.01   # a held touch reports its position this often
-DEBOUNCE_S = 0.02     # a touch lifts only after the force has stayed low this long (as touch controllers do)
+MOVE_EVERY_S = 0.01  # a held touch reports its position this often
+DEBOUNCE_S = 0.02  # a touch lifts only after the force has stayed low this long (as touch controllers do)
 
 
 @dataclass
@@ -20,8 +21,8 @@ class TouchLog:
     """What one motion did on the glass."""
 
     events: list[TouchEvent] = field(default_factory=list)
-    max_force: float = 0.0          # N, the strongest tip-on-glass contact seen
-    contact: bool = False           # the tip touched the glass at all
+    max_force: float = 0.0  # N, the strongest tip-on-glass contact seen
+    contact: bool = False  # the tip touched the glass at all
 
     @property
     def registered(self) -> bool:

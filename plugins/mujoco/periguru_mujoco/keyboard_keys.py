@@ -1,6 +1,7 @@
 """The soft keyboard's keys as the camera sees them: the standard layout (periguru.sim.runtime.keyboard,
 the same rows any Android-like keyboard draws) scaled into the perceived Keyboard element's box. The box
 spans the four key rows; the layout puts them 8 dp under the keyboard's top and 56 dp apart."""
+
 from __future__ import annotations
 
 from periguru.geometry import Box

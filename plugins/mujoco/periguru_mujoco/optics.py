@@ -1,4 +1,5 @@
 """What the camera's sensor and lens do to the rendered image: exposure, a glare spot, blur, noise."""
+
 from __future__ import annotations
 
 import cv2
@@ -40,7 +41,7 @@ class Sensor:
         c = self.camera
         image = rendered
         if c.exposure_ev:
-            image = cv2.convertScaleAbs(image, alpha=2.0 ** c.exposure_ev)
+            image = cv2.convertScaleAbs(image, alpha=2.0**c.exposure_ev)
         if self.keep is not None and image.shape[:2] == (c.height, c.width):
             image = image.copy() if image is rendered else image
             lit = cv2.add(cv2.multiply(image[self.window].astype(np.float32), self.keep), self.veil)

@@ -5,6 +5,7 @@ physics and its renderer. Built once per running Session (`rig_of(session)`).
     frame = rig.capture()                                 # parks the arm out of view first
     log = rig.tap(*rig.nominal_screen_to_arm(540, 1200))  # arm-frame metres; returns the TouchLog
 """
+
 from __future__ import annotations
 
 import math
@@ -28,14 +29,15 @@ from .settings import GLASS_Z, RigSettings
 from .textures import TextureSlot
 
 SHARED_KEY = "periguru_mujoco.rig"
-SETTLE_S = 0.08   # physics time after a motion for the servos to come to rest
+SETTLE_S = 0.08  # physics time after a motion for the servos to come to rest
 
 
 class MujocoRig:
     def __init__(self, phone, settings: RigSettings | None = None, seed: int | None = None):
         if phone is None or not hasattr(phone, "screenshot"):
-            raise PluginError("the mujoco rig shows a simulated phone and this run has none: run a simulated "
-                              "task (task.id=...)")
+            raise PluginError(
+                "the mujoco rig shows a simulated phone and this run has none: run a simulated task (task.id=...)"
+            )
         self.phone = phone
         self.settings = settings or RigSettings()
         self.seed = self.settings.seed if seed is None else seed
@@ -49,16 +51,19 @@ class MujocoRig:
         self.nominal_base = arm.nominal()
         self.planner = Planner(self.geometry, GLASS_Z, arm.tip_radius, arm.motion())
         self.servos = ServoErrors(len(JOINT_NAMES), arm.repeatability_deg, arm.backlash_deg, seed=self.seed)
-        self.qpos_index = [int(self.model.jnt_qposadr[mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_JOINT, n)])
-                           for n in JOINT_NAMES]
+        self.qpos_index = [
+            int(self.model.jnt_qposadr[mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_JOINT, n)])
+            for n in JOINT_NAMES
+        ]
         self.park_q = np.clip(np.array(arm.park_angles()), self.geometry.lower, self.geometry.upper)
-        self.command = self.park_q.copy()   # what the servos were last told (without their errors)
+        self.command = self.park_q.copy()  # what the servos were last told (without their errors)
         self.data.qpos[self.qpos_index] = self.park_q
         self.data.ctrl[:] = self.park_q
         self.parked = True
         mujoco.mj_forward(self.model, self.data)
-        self.sensor = GlassSensor(self.model, self._geom(TIP_GEOM), self._geom(GLASS_GEOM), self.world_to_screen,
-                                  arm.touch_force)
+        self.sensor = GlassSensor(
+            self.model, self._geom(TIP_GEOM), self._geom(GLASS_GEOM), self.world_to_screen, arm.touch_force
+        )
         camera = self.settings.camera
         self.renderer = mujoco.Renderer(self.model, camera.height, camera.width)
         self._finalizer = weakref.finalize(self, self.renderer.close)
@@ -81,8 +86,9 @@ class MujocoRig:
 
     def screen_to_world(self, u: float, v: float) -> np.ndarray:
         w_mm, h_mm = self.case.screen_width_mm, self.case.screen_height_mm
-        return np.array([(u / self.phone.width - 0.5) * w_mm / 1000, (0.5 - v / self.phone.height) * h_mm / 1000,
-                         GLASS_Z])
+        return np.array(
+            [(u / self.phone.width - 0.5) * w_mm / 1000, (0.5 - v / self.phone.height) * h_mm / 1000, GLASS_Z]
+        )
 
     def nominal_screen_to_arm(self, u: float, v: float) -> tuple[float, float]:
         """Where a screen pixel is in the arm's frame *if* the arm stood at its nominal base: what one
@@ -98,8 +104,10 @@ class MujocoRig:
     def show(self, phone) -> None:
         """Put another phone (of the same size) on the glass; the next frame shows it."""
         if (phone.width, phone.height) != (self.phone.width, self.phone.height):
-            raise PluginError(f"the rig was built for a {self.phone.width}x{self.phone.height} screen, not "
-                              f"{phone.width}x{phone.height}: build another rig")
+            raise PluginError(
+                f"the rig was built for a {self.phone.width}x{self.phone.height} screen, not "
+                f"{phone.width}x{phone.height}: build another rig"
+            )
         self.phone, self.shown_version = phone, None
 
     def tip_world(self) -> np.ndarray:
@@ -203,5 +211,9 @@ def rig_of(session) -> MujocoRig:
 
     if session is None or getattr(session, "phone", None) is None:
         raise PluginError("the mujoco rig needs the simulated phone: run a simulated task (task.id=...)")
-    return session.shared(SHARED_KEY, lambda: MujocoRig(session.phone, RigSettings.from_dict(session.rig),
-                                                        seed=int(getattr(session, "seed", 0) or 0)))
+    return session.shared(
+        SHARED_KEY,
+        lambda: MujocoRig(
+            session.phone, RigSettings.from_dict(session.rig), seed=int(getattr(session, "seed", 0) or 0)
+        ),
+    )

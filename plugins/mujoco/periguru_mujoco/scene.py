@@ -1,5 +1,6 @@
 """The MJCF of the rig: a table, the holder plate with its markers, the phone (body, bezel, glass, screen),
 the arm with its sprung stylus (arm_model), the lamp and the camera. Compiled with the textures written."""
+
 from __future__ import annotations
 
 import math
@@ -13,8 +14,8 @@ from .arm_model import arm_actuators_xml, arm_bodies_xml
 from .settings import GLASS_Z, RigSettings
 from .textures import PLATE_PX_PER_MM, TextureSlot, plate_image, plate_size_mm
 
-BEZEL_SIDE_MM, BEZEL_END_MM = 3.0, 6.0   # phone body beyond the glass: left/right, top/bottom
-PLATE_PRINT_BELOW = 0.0003               # the plate's print lies this far under the glass (flush holder)
+BEZEL_SIDE_MM, BEZEL_END_MM = 3.0, 6.0  # phone body beyond the glass: left/right, top/bottom
+PLATE_PRINT_BELOW = 0.0003  # the plate's print lies this far under the glass (flush holder)
 
 # names the rest of the package looks up
 GLASS_GEOM, SCREEN_FACE, SCREEN_TEXTURE, PLATE_TEXTURE, CAMERA = "glass", "screen_face", "screen", "plate", "rig_camera"

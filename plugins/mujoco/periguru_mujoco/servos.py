@@ -1,6 +1,7 @@
 """Hobby servos fall short of their commands: each move lands within about +-1 degree of where it was
 sent (repeatability), and a servo that turns around first takes up its gear backlash. Applied to a
 trajectory's keyframes, so the arm's physics follows what the servos really do."""
+
 from __future__ import annotations
 
 import math

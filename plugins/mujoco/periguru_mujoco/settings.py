@@ -3,6 +3,7 @@
 World frame: the table top is z = 0, the screen's centre lies over the origin, the screen's right edge
 points to +x and its top edge to +y. The arm stands beside the phone's right edge, facing it.
 """
+
 from __future__ import annotations
 
 import dataclasses
@@ -37,7 +38,7 @@ class CameraSettings:
     exposure_ev: float = 0.0
     noise: float = 2.0
     blur: float = 0.6
-    samples: int = 0          # multisample anti-aliasing (4 costs ~3x the render time on llvmpipe)
+    samples: int = 0  # multisample anti-aliasing (4 costs ~3x the render time on llvmpipe)
 
 
 @dataclass
@@ -52,7 +53,7 @@ class LightSettings:
     glare_at: list[float] = field(default_factory=lambda: [0.58, 0.42])
     glare_radius: float = 0.08
     glare_strength: float = 0.25
-    shadows: bool = False     # the lamp's shadows (~0.4 s more per 1920x1080 frame on llvmpipe)
+    shadows: bool = False  # the lamp's shadows (~0.4 s more per 1920x1080 frame on llvmpipe)
 
 
 @dataclass
@@ -73,9 +74,9 @@ class ArmSettings:
     backlash_deg: float = 0.5
     max_speed_deg_s: float = 90.0
     tip_radius: float = 0.003
-    tip_stiffness: float = 150.0     # N/m of the sprung tip
-    touch_force: float = 0.3         # N: lighter contact does not register on the glass
-    press_depth: float = 0.006       # m the tip is driven past the surface (servo errors move it +-3 mm)
+    tip_stiffness: float = 150.0  # N/m of the sprung tip
+    touch_force: float = 0.3  # N: lighter contact does not register on the glass
+    press_depth: float = 0.006  # m the tip is driven past the surface (servo errors move it +-3 mm)
     hover_height: float = 0.02
     tap_hold: float = 0.15
     long_press_hold: float = 0.6
@@ -85,12 +86,21 @@ class ArmSettings:
     def geometry(self) -> ArmGeometry:
         upper_arm, forearm, hand = self.links
         speed = math.radians(self.max_speed_deg_s)
-        return ArmGeometry(shoulder_height=self.shoulder_height, upper_arm=upper_arm, forearm=forearm, hand=hand,
-                           max_speed=(speed,) * 4 + (speed * 4 / 3,))
+        return ArmGeometry(
+            shoulder_height=self.shoulder_height,
+            upper_arm=upper_arm,
+            forearm=forearm,
+            hand=hand,
+            max_speed=(speed,) * 4 + (speed * 4 / 3,),
+        )
 
     def motion(self) -> Motion:
-        return Motion(hover_height=self.hover_height, press_depth=self.press_depth, tap_hold=self.tap_hold,
-                      long_press_hold=self.long_press_hold)
+        return Motion(
+            hover_height=self.hover_height,
+            press_depth=self.press_depth,
+            tap_hold=self.tap_hold,
+            long_press_hold=self.long_press_hold,
+        )
 
     def nominal(self) -> BasePose:
         x, y, yaw = self.nominal_base
@@ -123,7 +133,7 @@ class RigSettings:
     arm: ArmSettings = field(default_factory=ArmSettings)
     calibration: CalibrationSettings = field(default_factory=CalibrationSettings)
     physics_timestep: float = 0.002
-    texture_scale: float = 1.0       # the screen texture's size relative to the phone's pixels
+    texture_scale: float = 1.0  # the screen texture's size relative to the phone's pixels
     seed: int = 0
 
     @classmethod
@@ -143,10 +153,17 @@ class RigSettings:
         """A hash of what a calibration depends on: the camera's pose, the arm's base (nominal and true),
         its links, the phone case and the screen's pixels. Light, noise and servo errors are left out."""
         c = self.camera
-        parts = {"camera": [c.position, c.look_at, c.roll_deg, c.fovy_deg, c.width, c.height],
-                 "arm": [self.arm.nominal_base, self.arm.base_offset, self.arm.shoulder_height, self.arm.links,
-                         self.arm.tip_radius],
-                 "case": dataclasses.asdict(self.case(width_px, height_px))}
+        parts = {
+            "camera": [c.position, c.look_at, c.roll_deg, c.fovy_deg, c.width, c.height],
+            "arm": [
+                self.arm.nominal_base,
+                self.arm.base_offset,
+                self.arm.shoulder_height,
+                self.arm.links,
+                self.arm.tip_radius,
+            ],
+            "case": dataclasses.asdict(self.case(width_px, height_px)),
+        }
         text = json.dumps(parts, sort_keys=True, default=str)
         return hashlib.sha256(text.encode()).hexdigest()[:16]
 

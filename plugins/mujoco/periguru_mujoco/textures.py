@@ -3,6 +3,7 @@
 
 A 2D texture on a plane geom is stretched over the plane once, its first row at the plane's +y edge
 and its first column at the -x edge, which is the screen's own orientation in this scene."""
+
 from __future__ import annotations
 
 import cv2
@@ -11,7 +12,7 @@ import numpy as np
 
 from periguru.rig.phone_case import PhoneCase
 
-PLATE_MARGIN_MM = 30.0   # the plate reaches this far beyond the screen's edges
+PLATE_MARGIN_MM = 30.0  # the plate reaches this far beyond the screen's edges
 PLATE_PX_PER_MM = 8.0
 
 
@@ -31,8 +32,8 @@ def plate_image(case: PhoneCase, px_per_mm: float = PLATE_PX_PER_MM) -> np.ndarr
         left = round((marker.x_mm + PLATE_MARGIN_MM - case.marker_side_mm / 2) * px_per_mm)
         top = round((marker.y_mm + PLATE_MARGIN_MM - case.marker_side_mm / 2) * px_per_mm)
         white = round(case.marker_side_mm * px_per_mm / 6)  # a quiet zone as wide as one marker cell
-        image[top - white:top + side + white, left - white:left + side + white] = 255
-        image[top:top + side, left:left + side] = glyph[:, :, None]
+        image[top - white : top + side + white, left - white : left + side + white] = 255
+        image[top : top + side, left : left + side] = glyph[:, :, None]
     return image
 
 
@@ -55,7 +56,9 @@ class TextureSlot:
         if self.channels == 4:
             image = np.concatenate([image, np.full(image.shape[:2] + (1,), 255, np.uint8)], axis=2)
         size = self.height * self.width * self.channels
-        self.model.tex_data[self.address:self.address + size] = np.ascontiguousarray(image[:, :, :self.channels]).reshape(-1)
+        self.model.tex_data[self.address : self.address + size] = np.ascontiguousarray(
+            image[:, :, : self.channels]
+        ).reshape(-1)
 
     def upload(self, renderer: mujoco.Renderer) -> None:
         renderer._gl_context.make_current()

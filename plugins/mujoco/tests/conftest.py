@@ -6,9 +6,9 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 pytest.importorskip("mujoco", reason="the rig needs MuJoCo: bash scripts/setup.sh --mujoco")
 pytest.importorskip("periguru_mujoco", reason="the rig plugin is not installed: bash scripts/setup.sh --mujoco")
 
-from periguru.sim.runtime.phone import Phone  # noqa: E402
-from periguru_mujoco.rig import MujocoRig  # noqa: E402
-from periguru_mujoco.settings import RigSettings  # noqa: E402
+from periguru.sim.runtime.phone import Phone
+from periguru_mujoco.rig import MujocoRig
+from periguru_mujoco.settings import RigSettings
 
 
 def small_settings(width: int = 640, height: int = 360, **arm) -> RigSettings:

@@ -1,4 +1,5 @@
 """Actuator `mujoco`: the agent's actions as motions of the calibrated arm, with their Outcomes."""
+
 import pytest
 
 from periguru.actions import Back, LongPress, Scroll, Tap, Text
@@ -35,8 +36,13 @@ def seen(phone) -> Screen:
     elements = [Element(i + 1, "TextButton", node.bounds) for i, node in enumerate(phone.nodes()) if node.clickable]
     keys = phone.keyboard_keys()
     if keys:
-        elements.append(Element(len(elements) + 1, "Keyboard", Box(0, min(k.box.y0 for k in keys), phone.width,
-                                                                   max(k.box.y1 for k in keys))))
+        elements.append(
+            Element(
+                len(elements) + 1,
+                "Keyboard",
+                Box(0, min(k.box.y0 for k in keys), phone.width, max(k.box.y1 for k in keys)),
+            )
+        )
     screen.elements = elements
     return screen
 

@@ -1,4 +1,5 @@
 """The arm in the physics: touches come from the stylus tip's contact with the glass, in simulation time."""
+
 import numpy as np
 import pytest
 from conftest import small_settings

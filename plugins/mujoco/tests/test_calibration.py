@@ -1,5 +1,6 @@
 """Calibration the peripheral way: the arm taps, the camera finds the dots, a homography maps screen
 pixels to arm coordinates; saved, reused, and refused with the command to run when missing or stale."""
+
 import json
 
 import numpy as np
@@ -24,7 +25,7 @@ def test_calibration_finds_the_arms_real_base_to_about_a_millimetre():
             real = np.array(rig.true_screen_to_arm(u, v))
             truth.append(np.linalg.norm(np.array(calibration.to_arm(u, v)) - real) * 1000)
             uncalibrated.append(np.linalg.norm(np.array(rig.nominal_screen_to_arm(u, v)) - real) * 1000)
-    assert np.mean(uncalibrated) > 4.0        # the configured base offset: taps would miss by mm
+    assert np.mean(uncalibrated) > 4.0  # the configured base offset: taps would miss by mm
     assert np.mean(truth) < 1.5 and max(truth) < 3.0
     assert 0 < calibration.residual_mm < 2.5 and len(calibration.points) == 16
     rig.close()

@@ -1,5 +1,6 @@
 """`+rig=mujoco` picks the camera, the rectifier and the actuator together and carries the rig's own
 parameters to the session; the camera and the actuator share one rig."""
+
 import pytest
 from hydra import compose, initialize_config_module
 from omegaconf import OmegaConf

@@ -1,5 +1,6 @@
 """The MuJoCo scene seen through the rig's camera: markers where PhoneCase says, the phone's screen
 re-uploaded when it redraws, the arm parked out of the view."""
+
 import cv2
 import numpy as np
 from conftest import small_settings
@@ -66,3 +67,17 @@ def test_camera_settings_change_the_frame():
         images.append(rig.capture().image.astype(float).mean())
         rig.close()
     assert images[0] > images[1] * 1.5
+
+
+def test_after_a_tap_the_arm_parks_out_of_the_view_before_the_frame(news_rig):
+    news_rig.tap(*news_rig.true_screen_to_arm(540, 1170))
+    assert not news_rig.parked
+    screen_face = news_rig._geom(SCREEN_FACE)
+    hovering = news_rig.render(segmentation=True)[:, :, 0]
+    clear = news_rig.render(segmentation=True, hide_arm=True)[:, :, 0]
+    assert ((clear == screen_face) & (hovering != screen_face)).sum() > 500  # the hovering arm hides the screen
+    news_rig.capture()
+    assert news_rig.parked
+    seen = news_rig.render(segmentation=True)[:, :, 0]
+    unhidden = news_rig.render(segmentation=True, hide_arm=True)[:, :, 0]
+    assert ((seen == screen_face) == (unhidden == screen_face)).all()
