@@ -90,8 +90,8 @@ class Agent:
                     return self._end(episode, "failed", f"{failures} failed steps in a row; last: "
                                                         f"{step.outcome.feedback}")
             return self._end(episode, "step_limit", f"no Finish() within {self.settings.max_steps} steps")
-        except KeyboardInterrupt:
-            self._end(episode, "interrupted", "stopped by the user")
+        except KeyboardInterrupt as interrupt:
+            self._end(episode, "interrupted", str(interrupt) or "stopped by the user")
             raise
         except PeriguruError as error:
             return self._end(episode, "error", str(error))

@@ -47,10 +47,59 @@ def with_reply_cache(llm: Llm, cfg: DictConfig) -> Llm:
     return wrapped
 
 
+# The run's own values, checked before anything is built: key -> (what is allowed, check).
+MAX_STEPS_LIMIT = 10_000
+PHONE_SIDE = (16, 10_000)  # px, as periguru.perception.image_checks accepts
+
+
+def _whole(value: Any, low: int | None = None, high: int | None = None) -> bool:
+    return (isinstance(value, int) and not isinstance(value, bool)
+            and (low is None or value >= low) and (high is None or value <= high))
+
+
+def _text_or_null(value: Any) -> bool:
+    return value is None or isinstance(value, str)
+
+
+RUN_VALUES: dict[str, tuple[str, Any]] = {
+    "seed": ("a whole number, e.g. seed=0", _whole),
+    "phone.width": (f"a whole number of pixels, {PHONE_SIDE[0]} to {PHONE_SIDE[1]}", lambda v: _whole(v, *PHONE_SIDE)),
+    "phone.height": (f"a whole number of pixels, {PHONE_SIDE[0]} to {PHONE_SIDE[1]}", lambda v: _whole(v, *PHONE_SIDE)),
+    "phone.seed": ("a whole number, e.g. phone.seed=0", _whole),
+    "phone.theme": ("a theme's name, or null", _text_or_null),
+    "task.id": ("a task id such as news.open_top_story, or null", _text_or_null),
+    "task.instruction": ('a sentence in quotes, task.instruction="...", or null', _text_or_null),
+    "agent.max_steps": (f"a whole number from 1 to {MAX_STEPS_LIMIT}", lambda v: _whole(v, 1, MAX_STEPS_LIMIT)),
+    "agent.max_failures": ("a whole number of at least 1", lambda v: _whole(v, 1)),
+}
+for _name, _field in AgentSettings.__dataclass_fields__.items():  # every other agent switch: its type
+    if isinstance(_field.default, bool):
+        RUN_VALUES.setdefault(f"agent.{_name}", ("true or false", lambda v: isinstance(v, bool)))
+    elif isinstance(_field.default, int):
+        RUN_VALUES.setdefault(f"agent.{_name}", ("a whole number", _whole))
+
+
+def check_run_values(cfg: DictConfig) -> None:
+    """Every value of RUN_VALUES the config holds is of the allowed kind, else one PeriguruError that
+    names each wrong key, its value and what is allowed (before the episode starts)."""
+    from omegaconf import OmegaConf
+
+    problems = []
+    for key, (allowed, fits) in RUN_VALUES.items():
+        value = OmegaConf.select(cfg, key, default=None, throw_on_missing=False)
+        if value is None:
+            continue  # not set (or null): the default applies
+        if not fits(value):
+            problems.append(f"{key}={value!r} is not allowed: {key} must be {allowed}")
+    if problems:
+        raise PeriguruError("; ".join(problems))
+
+
 def agent_settings(cfg: DictConfig) -> AgentSettings:
     values = dict(cfg.get("agent", {}))
     known = AgentSettings.__dataclass_fields__
     unknown = [k for k in values if k not in known]
     if unknown:
         raise PeriguruError(f"agent has no setting {', '.join(unknown)}; its settings: {', '.join(known)}")
+    check_run_values(cfg)
     return AgentSettings(**values)

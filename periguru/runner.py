@@ -8,7 +8,7 @@ from omegaconf import DictConfig, OmegaConf
 
 from .actions import format_action
 from .agent import Agent
-from .assembly import agent_settings, build_stages
+from .assembly import agent_settings, build_stages, check_run_values
 from .episode import Episode, Step
 from .errors import PeriguruError
 from .logging_policy import quiet_third_party_loggers
@@ -53,6 +53,7 @@ def write_video(run_dir: Path, quiet: bool) -> None:
 
 def run_task(cfg: DictConfig, run_dir: Path, quiet: bool = False) -> Episode:
     quiet_third_party_loggers()
+    check_run_values(cfg)  # a wrong value is said before anything is built or written
     task, phone = open_task(cfg)
     instruction = cfg.get("task", {}).get("instruction") or (task.instruction if task else None)
     if not instruction:
