@@ -280,6 +280,10 @@ def part_taps_rectify_calibration(args, parts: set[str], bar) -> dict:
                         tap_wall_s.append(time.perf_counter() - wall)
                         down = log.down_point
                         hits.append(down is not None and box.contains(Point(*down)))
+                        if not hits[-1]:
+                            where = "did not register" if down is None else f"registered at ({down[0]:.0f}, {down[1]:.0f})"
+                            print(f"taps: {name}: missed {box.rounded()} (centre {centre.x:.0f}, {centre.y:.0f}): "
+                                  f"{where}", file=sys.stderr)
                         if down is not None:
                             errors.append(math.dist(down, (centre.x, centre.y)))
         finally:
