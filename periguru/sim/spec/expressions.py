@@ -6,12 +6,21 @@ template over a record that is not set yet shows nothing instead of failing.
 from __future__ import annotations
 
 import ast
+import re
 from dataclasses import dataclass, field
 from typing import Any
 
 from ..errors import SpecError
 
 STR_METHODS = frozenset({"lower", "upper", "strip", "startswith", "endswith", "replace", "title"})
+
+# Bounds on what one expression may cost; passing one is a SpecError at the expression's file:line.
+MAX_SOURCE_CHARS = 2_000  # an expression's text
+MAX_DEPTH = 40  # operators and calls nested in each other
+MAX_SIZE = 100_000  # characters or items of a value built with `*` or `+` (or str.replace)
+MAX_WORK = 1_000_000  # per evaluation: comprehension steps plus the sizes of values built
+MAX_FORMAT_WIDTH = 1_000  # width and precision in fmt(value, spec)
+MAX_INT_BITS = 4_096  # a product of whole numbers
 
 _ALLOWED = (
     ast.Expression, ast.BoolOp, ast.And, ast.Or, ast.UnaryOp, ast.Not, ast.USub, ast.UAdd,
@@ -54,7 +63,17 @@ def _upper(value) -> str:
 def _fmt(value, spec: str = "") -> str:
     if value is None:
         return ""
-    return format(value, str(spec))
+    spec = str(spec)
+    if len(spec) > 40 or any(int(n) > MAX_FORMAT_WIDTH for n in re.findall(r"\d+", spec)):
+        raise ValueError(f"the format {spec[:40]!r} asks for a width or precision over {MAX_FORMAT_WIDTH}")
+    return format(value, spec)
+
+
+def _sum(values, start=0):
+    """sum() of numbers (a list or text start would copy the total again at every item)."""
+    if isinstance(start, bool) or not isinstance(start, (int, float)):
+        raise ValueError("sum() adds numbers; to join lists or texts use join()")
+    return sum(values, start)
 
 
 def _join(values, separator: str = ", ") -> str:
@@ -63,7 +82,7 @@ def _join(values, separator: str = ", ") -> str:
 
 FUNCTIONS = {
     "len": lambda v: 0 if v is None else len(v), "str": str, "int": int, "float": float,
-    "round": round, "min": min, "max": max, "sum": sum, "any": any, "all": all, "sorted": sorted,
+    "round": round, "min": min, "max": max, "sum": _sum, "any": any, "all": all, "sorted": sorted,
     "lower": _lower, "upper": _upper, "contains": _contains, "count": _count, "ids": _ids,
     "find": _find, "fmt": _fmt, "join": _join,
 }
@@ -73,14 +92,67 @@ CONTEXT_NAMES = frozenset({"item", "index", "row", "screen", "stack", "modal", "
                            "focus", "toast", "taps", "value"})
 
 
+def _sized(value):
+    size = len(value) if isinstance(value, (str, list, tuple)) else 0
+    if size > MAX_SIZE:
+        raise ValueError(f"the value would have {size} items or characters, more than {MAX_SIZE}")
+    return value
+
+
+def _replace(text: str):
+    def replace(old, new, count=-1):
+        if isinstance(old, str) and isinstance(new, str):
+            hits = text.count(old) if old else len(text) + 1
+            hits = hits if count is None or count < 0 else min(hits, count)
+            if len(text) + hits * (len(new) - len(old)) > MAX_SIZE:
+                raise ValueError(f"replace() would make more than {MAX_SIZE} characters")
+        return text.replace(old, new, count)
+    return replace
+
+
 def _get(obj, name: str):
     if obj is None:
         return None
     if isinstance(obj, dict):
         return obj.get(name)
     if isinstance(obj, str) and name in STR_METHODS:
-        return getattr(obj, name)
+        return _replace(obj) if name == "replace" else getattr(obj, name)
     raise TypeError(f"{type(obj).__name__} has no field {name!r}")
+
+
+class _Budget:
+    """What one evaluation may spend (MAX_WORK): comprehension steps and the sizes of built values."""
+
+    def __init__(self) -> None:
+        self.left = MAX_WORK
+
+    def spend(self, units: int) -> None:
+        self.left -= units
+        if self.left < 0:
+            raise ValueError(f"the expression does more than {MAX_WORK} steps (loops over loops, "
+                             f"or values built again and again)")
+
+    def iterate(self, values):
+        for value in values:
+            self.spend(1)
+            yield value
+
+    def mul(self, a, b):
+        for seq, times in ((a, b), (b, a)):
+            if isinstance(seq, (str, list, tuple)) and isinstance(times, int):
+                size = len(seq) * max(times, 0)
+                if size > MAX_SIZE:
+                    raise ValueError(f"repeating {len(seq)} items {times} times makes more than {MAX_SIZE}")
+                self.spend(size)
+        if isinstance(a, int) and isinstance(b, int) and a.bit_length() + b.bit_length() > MAX_INT_BITS:
+            raise ValueError(f"the product has more than {MAX_INT_BITS} bits")
+        return a * b
+
+    def add(self, a, b):
+        result = _sized(a + b)
+        if isinstance(result, (str, list, tuple)):
+            self.spend(len(result))
+        return result
 
 
 class _Rewrite(ast.NodeTransformer):
@@ -91,6 +163,31 @@ class _Rewrite(ast.NodeTransformer):
         return ast.copy_location(
             ast.Call(func=ast.Name(id="_get", ctx=ast.Load()),
                      args=[node.value, ast.Constant(node.attr)], keywords=[]), node)
+
+    def visit_BinOp(self, node):
+        """`a * b` and `a + b` are counted and bounded (MAX_SIZE, MAX_WORK)."""
+        self.generic_visit(node)
+        if isinstance(node.op, (ast.Mult, ast.Add)):
+            name = "_mul" if isinstance(node.op, ast.Mult) else "_add"
+            return ast.copy_location(ast.Call(func=ast.Name(id=name, ctx=ast.Load()),
+                                              args=[node.left, node.right], keywords=[]), node)
+        return node
+
+    def visit_comprehension(self, node):
+        """Each step of a comprehension is counted (MAX_WORK)."""
+        self.generic_visit(node)
+        node.iter = ast.Call(func=ast.Name(id="_iter", ctx=ast.Load()), args=[node.iter], keywords=[])
+        return node
+
+
+def _depth(tree: ast.AST) -> int:
+    """How deeply the expression's nodes nest (without recursion)."""
+    deepest, todo = 0, [(tree, 1)]
+    while todo:
+        node, depth = todo.pop()
+        deepest = max(deepest, depth)
+        todo.extend((child, depth + 1) for child in ast.iter_child_nodes(node))
+    return deepest
 
 
 def _check(tree: ast.AST, source: str, known: frozenset | None) -> None:
@@ -127,7 +224,9 @@ class Expr:
     names: tuple = field(default=(), repr=False, compare=False)   # the variables it reads
 
     def evaluate(self, namespace: dict):
-        scope = {"__builtins__": {}, "_get": _get, **FUNCTIONS, **namespace}
+        budget = _Budget()
+        scope = {"__builtins__": {}, "_get": _get, **FUNCTIONS, **namespace,
+                 "_iter": budget.iterate, "_mul": budget.mul, "_add": budget.add}
         try:
             return eval(self.code, scope)
         except Exception as exc:  # any failure inside the expression is the spec's fault
@@ -160,16 +259,28 @@ def compile_expr(source, file: str = "", line: int = 0, known: frozenset | None 
         source = repr(source)
     if not isinstance(source, str) or not source.strip():
         raise SpecError("an expression must be a non-empty string", file, line)
+    if len(source) > MAX_SOURCE_CHARS:
+        raise SpecError(f"an expression of {len(source)} characters: at most {MAX_SOURCE_CHARS} "
+                        f"(split it, or compute the value in data)", file, line)
     try:
         tree = ast.parse(source.strip(), mode="eval")
+        if _depth(tree) > MAX_DEPTH:
+            raise ValueError(f"it nests more than {MAX_DEPTH} deep")
         _check(tree, source, known)
+        names = _read_names(tree)
+        tree = ast.fix_missing_locations(_Rewrite().visit(tree))
+        code = compile(tree, f"{file}:{line}", "eval")
     except SyntaxError as exc:
-        raise SpecError(f"`{source}` is not a valid expression: {exc.msg}", file, line) from None
+        raise SpecError(f"`{_short(source)}` is not a valid expression: {exc.msg}", file, line) from None
     except ValueError as exc:
-        raise SpecError(f"in `{source}`: {exc}", file, line) from None
-    names = _read_names(tree)
-    tree = ast.fix_missing_locations(_Rewrite().visit(tree))
-    return Expr(source, file, line, compile(tree, f"{file}:{line}", "eval"), names)
+        raise SpecError(f"in `{_short(source)}`: {exc}", file, line) from None
+    except (RecursionError, MemoryError):
+        raise SpecError(f"`{_short(source)}` nests too deeply (at most {MAX_DEPTH} levels)", file, line) from None
+    return Expr(source, file, line, code, names)
+
+
+def _short(source: str, limit: int = 120) -> str:
+    return source if len(source) <= limit else source[:limit] + "…"
 
 
 @dataclass

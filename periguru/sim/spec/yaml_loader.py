@@ -48,26 +48,66 @@ class SpecList(list):
         return self.item_lines[index] if 0 <= index < len(self.item_lines) else self.line
 
 
-def _convert(node, loader, file: str):
+MAX_VALUES = 200_000  # values in one file once aliases are expanded (a "billion laughs" stops here)
+MAX_DEPTH = 100  # mappings and lists nested in each other
+_MERGE = "tag:yaml.org,2002:merge"
+
+
+class _Budget:
+    def __init__(self, file: str):
+        self.file, self.left = file, MAX_VALUES
+
+    def spend(self, node, depth: int) -> None:
+        self.left -= 1
+        line = node.start_mark.line + 1
+        if self.left < 0:
+            raise SpecError(f"more than {MAX_VALUES} values once its aliases (*name) are expanded: "
+                            f"an alias bomb? write the values out, or use fewer aliases", self.file, line)
+        if depth > MAX_DEPTH:
+            raise SpecError(f"mappings and lists nested more than {MAX_DEPTH} deep", self.file, line)
+
+
+def _merged(node, loader, file: str, budget: _Budget, depth: int) -> list:
+    """The (key node, converted value, line) pairs a merge key (`<<: *base`) brings in."""
+    sources = node.value if isinstance(node, yaml.SequenceNode) else [node]
+    pairs = []
+    for source in sources:
+        if not isinstance(source, yaml.MappingNode):
+            raise SpecError("a merge key (<<) takes a mapping or a list of mappings", file,
+                            source.start_mark.line + 1)
+        converted = _convert(source, loader, file, budget, depth + 1)
+        pairs.extend((key, value, converted.line_of(key)) for key, value in converted.items())
+    return pairs
+
+
+def _convert(node, loader, file: str, budget: _Budget, depth: int = 0):
+    budget.spend(node, depth)
     if isinstance(node, yaml.MappingNode):
-        loader.flatten_mapping(node)
         result = SpecMap()
         result.file, result.line = file, node.start_mark.line + 1
+        merged: list = []
         for key_node, value_node in node.value:
+            if key_node.tag == _MERGE:
+                merged.extend(_merged(value_node, loader, file, budget, depth))
+                continue
             key = loader.construct_object(key_node, deep=True)
             line = key_node.start_mark.line + 1
             if not isinstance(key, (str, int, float, bool)):
                 raise SpecError("a mapping key must be a plain word or number", file, line)
             if key in result:
                 raise SpecError(f"duplicate key {key!r}", file, line)
-            result[key] = _convert(value_node, loader, file)
+            result[key] = _convert(value_node, loader, file, budget, depth + 1)
             result.key_lines[key] = line
+        for key, value, line in merged:  # keys written out win over merged ones, earlier merges over later
+            if key not in result:
+                result[key] = value
+                result.key_lines[key] = line
         return result
     if isinstance(node, yaml.SequenceNode):
         result = SpecList()
         result.file, result.line = file, node.start_mark.line + 1
         for item in node.value:
-            result.append(_convert(item, loader, file))
+            result.append(_convert(item, loader, file, budget, depth + 1))
             result.item_lines.append(item.start_mark.line + 1)
         return result
     return loader.construct_object(node, deep=True)
@@ -77,13 +117,15 @@ def parse_yaml(text: str, file: str = "<string>"):
     loader = _Loader(text)
     try:
         node = loader.get_single_node()
-        return None if node is None else _convert(node, loader, file)
+        return None if node is None else _convert(node, loader, file, _Budget(file))
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         line = mark.line + 1 if mark else 0
         raise SpecError(f"not valid YAML: {exc.problem or exc}", file, line) from None
     except yaml.YAMLError as exc:
         raise SpecError(f"not valid YAML: {exc}", file) from None
+    except RecursionError:
+        raise SpecError("nested too deeply to read", file) from None
     finally:
         loader.dispose()
 
