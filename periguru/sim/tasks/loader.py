@@ -9,6 +9,7 @@ Suites: `load_suite("single" | "multi" | "generated" | ...)`; see periguru.sim.t
 """
 from __future__ import annotations
 
+import logging
 from collections.abc import Iterator
 from dataclasses import dataclass, field
 from functools import lru_cache
@@ -104,7 +105,7 @@ class Task:
 def add_task_dir(path) -> None:
     """Also load the task files of this folder."""
     _search.add(path)
-    _all_file_tasks.cache_clear()
+    _loaded.cache_clear()
 
 
 def task_dirs() -> list[Path]:
@@ -269,15 +270,36 @@ def task_files() -> list[Path]:
 
 
 @lru_cache(maxsize=1)
-def _all_file_tasks() -> tuple[Task, ...]:
-    tasks, where = [], {}
+def _loaded() -> tuple[tuple[Task, ...], tuple[SpecError, ...]]:
+    """Every task file's tasks, and the error of each file that could not be loaded: one broken
+    file (or the broken app it names) is reported and skipped, the other files' tasks still load."""
+    tasks, where, broken = [], {}, []
     for path in task_files():
-        for task in load_task_file(path):
-            if task.id in where:
-                raise SpecError(f"duplicate task id {task.id!r} (also in {where[task.id]})", task.file, task.line)
-            where[task.id] = task.file
-            tasks.append(task)
-    return tuple(tasks)
+        try:
+            file_tasks_ = load_task_file(path)
+            for task in file_tasks_:
+                if task.id in where:
+                    raise SpecError(f"duplicate task id {task.id!r} (also in {where[task.id]})", task.file, task.line)
+        except SpecError as error:
+            broken.append(error)
+            logging.getLogger(__name__).warning("skipped a task file: %s", error)
+            continue
+        except PeriguruError as error:
+            broken.append(SpecError(str(error), str(path)))
+            logging.getLogger(__name__).warning("skipped a task file: %s: %s", path, error)
+            continue
+        where.update((task.id, task.file) for task in file_tasks_)
+        tasks.extend(file_tasks_)
+    return tuple(tasks), tuple(broken)
+
+
+def _all_file_tasks() -> tuple[Task, ...]:
+    return _loaded()[0]
+
+
+def broken_task_files() -> list[SpecError]:
+    """The errors of the task files that were skipped (each names its file and line)."""
+    return list(_loaded()[1])
 
 
 def file_tasks() -> list[Task]:
@@ -295,8 +317,9 @@ def get_task(task_id: str) -> Task:
         return task
     apps = sorted({t.app for t in _all_file_tasks()})
     examples = ", ".join(t.id for t in _all_file_tasks()[:4])
+    skipped = "".join(f"; skipped, broken: {error}" for error in broken_task_files())
     raise TaskError(f"unknown task {task_id!r}. Task ids look like <app>.<name> (apps with tasks: "
-                    f"{', '.join(apps) or 'none'}; e.g. {examples})")
+                    f"{', '.join(apps) or 'none'}; e.g. {examples}){skipped}")
 
 
 def load_suite(name: str) -> list[Task]:
