@@ -6,6 +6,8 @@ defaults:
   - _self_
   - experiment: null
 
+guard: {mode: allow}   # never ask during a benchmark; summary.json's guard_would_ask counts the risky actions
+
 bench:
   name: default
   suites: [single, multi, generated]

@@ -5,6 +5,7 @@
 # their preset changes.
 defaults:
   - schema@agent: agent   # periguru.agent.AgentSettings: max_steps, max_failures, use_image, feedback, keep_screens
+  - schema@guard: guard   # periguru.guard.settings.GuardSettings: mode (ask|deny|allow|dry-run), simulated, words
   - _self_
 
 task:
@@ -35,6 +36,7 @@ formatter: {name: document}
 retriever: {name: none}
 llm: {name: heuristic}
 actuator: {name: direct}
+confirmer: {name: terminal}   # who says yes to an action that may not be undone (guard.mode=ask)
 
 hydra:
   run:

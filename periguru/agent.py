@@ -9,6 +9,7 @@ from typing import Any, TypeVar
 from .actions import Action, ActionParseError, Finish, format_action, parse_action
 from .episode import Episode, Outcome, Step
 from .errors import ActionError, PeriguruError
+from .guard.guard import ActionGuard, dry_run_guard
 from .interrupts import deferred
 from .prompt import build_prompt
 from .recorder import EpisodeRecorder
@@ -29,6 +30,7 @@ class AgentSettings:
     feedback: bool = True
     keep_screens: bool = True  # write each step's perceived screen into the record (never read by the loop)
     video: bool = False  # write episode.mp4: the camera view with each action drawn
+    dry_run: bool = False  # plan and show each action, never touch (the same as guard.mode=dry-run)
 
 
 @dataclass
@@ -59,6 +61,7 @@ class Agent:
     settings: AgentSettings = field(default_factory=AgentSettings)
     recorder: EpisodeRecorder | None = None
     on_step: Callable[[Step], None] | None = None
+    guard: ActionGuard | None = None  # asks before an action that may not be undone (periguru.guard)
     memory: EpisodeMemory = field(default_factory=EpisodeMemory, repr=False)
 
     def run(self, task: str, task_id: str = "", app: str = "", config: dict[str, Any] | None = None) -> Episode:
@@ -136,14 +139,15 @@ class Agent:
         except ActionParseError as error:
             outcome = Outcome(False, f"your reply could not be used: {error}", reason=error.reason)
         else:
-            outcome = self._act(action, prompt.targets, screen, timings)
+            outcome = self._act(action, prompt.targets, screen, timings, prompt.task)
         self.memory.screens.append(replace(screen, image=None))
         step = Step(index=index, prompt=prompt.text, reply=reply.text, action=action, outcome=outcome,
                     timings=timings, usage=reply.usage,
                     screen=screen.to_dict() if self.settings.keep_screens else None)
         return step, screen, frame
 
-    def _act(self, action: Action, targets: Targets, screen: Screen, timings: dict[str, float]) -> Outcome:
+    def _act(self, action: Action, targets: Targets, screen: Screen, timings: dict[str, float],
+             task: str = "") -> Outcome:
         """Resolve the reply's target (grid cells become points; an element id must be on the
         screen), then let the actuator perform it. Every failure says why in `Outcome.reason`."""
         try:
@@ -154,6 +158,10 @@ class Agent:
             return Outcome(False, str(error), reason="error")
         if isinstance(concrete, Finish):
             return Outcome(True, "finished")
+        if self.settings.dry_run and self.guard is None:  # never touch, even with no guard configured
+            self.guard = dry_run_guard()
+        if self.guard is not None and (held := self.guard.review(concrete, screen, task)) is not None:
+            return held
         start = time.perf_counter()
         try:
             outcome = self.stages.actuator.perform(concrete, screen)

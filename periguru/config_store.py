@@ -16,6 +16,7 @@ from functools import lru_cache
 from typing import TYPE_CHECKING
 
 from .agent import AgentSettings
+from .guard.settings import GuardSettings
 from .plugins import Registration, config_schema, get_registry
 
 if TYPE_CHECKING:
@@ -51,6 +52,7 @@ def store_schemas() -> None:
 
     store = ConfigStore.instance()
     store.store(group="schema", name="agent", node=AgentSettings, provider="periguru")
+    store.store(group="schema", name="guard", node=GuardSettings, provider="periguru")
     for entries in get_registry().entries.values():
         for registration in entries.values():
             store_plugin_node(store, registration)

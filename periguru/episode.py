@@ -22,6 +22,7 @@ REASONS = (
     "missed",  # the arm's touch did not register on the glass (too light, off target)
     "calibration",  # no usable calibration for the rig
     "hardware",  # the rig or device failed
+    "denied",  # the guard held back an action that may not be undone and the user did not allow it
     "error",  # any other stage error
 )
 

@@ -11,6 +11,7 @@ from .agent import Agent
 from .assembly import agent_settings, build_stages, check_run_values
 from .episode import Episode, Step
 from .errors import PeriguruError
+from .guard.build import build_guard
 from .logging_policy import quiet_third_party_loggers
 from .recorder import EpisodeRecorder
 from .session import Session
@@ -62,12 +63,12 @@ def run_task(cfg: DictConfig, run_dir: Path, quiet: bool = False) -> Episode:
                       rig=OmegaConf.to_container(cfg.rig, resolve=True) if cfg.get("rig") else {})
     stages = build_stages(cfg, session)
     agent = Agent(stages, agent_settings(cfg), EpisodeRecorder(run_dir),
-                  on_step=None if quiet else print_step)
+                  on_step=None if quiet else print_step, guard=build_guard(cfg, session, stages.actuator))
     if not quiet:
         print(f"Task: {instruction}" + (f"  [{task.id}, app {task.app}]" if task else ""), flush=True)
     episode = agent.run(instruction, task_id=task.id if task else "", app=task.app if task else "",
                         config=OmegaConf.to_container(cfg, resolve=True))
-    if task is not None:
+    if task is not None and getattr(stages.actuator, "simulated", False):  # a real phone's state is not the sim's
         episode.success = bool(task.is_solved(phone))
         agent.recorder.save(episode)
     if getattr(agent.settings, "video", False):

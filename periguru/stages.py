@@ -19,6 +19,7 @@ import numpy as np
 from .actions import Action
 from .elements import Element
 from .episode import Outcome, Step, Usage
+from .guard.request import ConfirmRequest
 from .screen import Frame, Screen
 from .targets import ElementTargets, Targets
 
@@ -139,6 +140,14 @@ class Actuator(Protocol):
 
 
 @runtime_checkable
+class Confirmer(Protocol):
+    """Says yes or no to an action that may not be undone (pay, send, delete, ...), which the guard
+    (`periguru.guard`) holds back until then: at a terminal, by voice, in a GUI."""
+
+    def confirm(self, request: ConfirmRequest) -> bool: ...
+
+
+@runtime_checkable
 class Perceiver(Protocol):
     """What the agent needs of perception: a structured screen from a picture. Not a stage of its
     own: `periguru.perception.pipeline.Perception` chains the five perception stages into one."""
@@ -187,6 +196,7 @@ STAGE_TABLE: tuple[StageSpec, ...] = (
     StageSpec("retriever", Retriever, "nearest", "example retriever", "decide"),
     StageSpec("llm", Llm, "decide", "LLM backend", "decide"),
     StageSpec("actuator", Actuator, "perform", "actuator", "act"),
+    StageSpec("confirmer", Confirmer, "confirm", "action confirmer", "act"),
 )
 
 STAGES: tuple[str, ...] = tuple(stage.name for stage in STAGE_TABLE)

@@ -13,6 +13,7 @@ from omegaconf import DictConfig, OmegaConf
 
 from ..episode import Episode
 from ..errors import PeriguruError
+from ..guard.guard import count_decisions
 from ..runner import run_task
 from .metrics import route_summary
 from .results import TaskResult, append_result, load_results
@@ -119,6 +120,7 @@ def run_benchmark(cfg: DictConfig, out_dir: Path, progress: bool = True) -> dict
     summary = route_summary(results, routes)
     summary["config"] = describe_config(cfg, routes)
     summary["wall_s_this_run"] = time.perf_counter() - started
+    summary["guard_would_ask"] = count_decisions(out_dir)  # actions the guard would have asked the user about
     import json
 
     (out_dir / "summary.json").write_text(json.dumps(summary, indent=1))

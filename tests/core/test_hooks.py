@@ -15,6 +15,7 @@ from periguru import hookspecs
 from periguru.actions import Back
 from periguru.elements import Element
 from periguru.geometry import Box
+from periguru.guard.request import ConfirmRequest
 from periguru.plugins import Registry, get_plugin_manager, get_registry
 from periguru.screen import Frame, Screen
 from periguru.stages import PROTOCOLS, STAGE_TABLE, STAGES, Prompt
@@ -72,6 +73,7 @@ def sample_inputs(stage: str) -> tuple:
         "retriever": ("open the settings", "settings"),
         "llm": (prompt,),
         "actuator": (Back(), screen),
+        "confirmer": (ConfirmRequest("Tap(1)", "it touches 'Send'", "send the photo", "Send"),),
     }[stage]
 
 

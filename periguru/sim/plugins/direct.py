@@ -18,6 +18,8 @@ from ..runtime.keyboard import find_key, plan_typing
 
 
 class DirectActuator:
+    simulated = True  # nothing it touches is real: the guard applies guard.simulated
+
     def __init__(self, session=None, snap_to_interactive: bool = True, tap_hold_s: float = 0.08,
                  long_press_s: float = 0.8, swipe_s: float = 0.4, scroll_fraction: float = 0.5):
         phone = getattr(session, "phone", None)

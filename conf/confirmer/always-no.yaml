@@ -1,0 +1,3 @@
+# Say no to every guarded action.
+defaults:
+  - /schema/confirmer/always-no@_here_
