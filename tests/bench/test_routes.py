@@ -39,7 +39,7 @@ def test_without_a_rig_only_plan_sr_runs_and_with_one_both_do():
 
 
 def test_the_plan_route_swaps_the_rig_for_the_software_stages_and_keeps_the_decision():
-    cfg = composed("camera.name=mujoco", "+camera.width=640", "rectifier.name=markers", "actuator.name=mujoco",
+    cfg = composed("camera.name=mujoco", "rectifier.name=markers", "actuator.name=mujoco", "+rig.camera.width=640",
                    "+rig.name=mujoco", "formatter.name=labels", "llm.name=oracle", "agent.feedback=false")
     plan = route_config(cfg, "plan")
     assert dict(plan.camera) == {"name": "screenshot"} and dict(plan.rectifier) == {"name": "identity"}
