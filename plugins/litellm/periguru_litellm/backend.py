@@ -49,7 +49,31 @@ def _retryable(litellm, error: Exception) -> bool:
     return isinstance(error, transient)
 
 
+_CONNECTION_ERRORS = ("ConnectError", "APIConnectionError", "ConnectTimeout")
+
+
+def _connection_failure(error: BaseException) -> str | None:
+    """What went wrong when the server could not be reached at all (litellm reports a refused
+    connection as InternalServerError, HTTP 500): found in the exception's chain."""
+    seen: set[int] = set()
+    cause: BaseException | None = error
+    while cause is not None and id(cause) not in seen:
+        seen.add(id(cause))
+        if isinstance(cause, ConnectionRefusedError):
+            return "connection refused (is the server running, and is api_base right?)"
+        if isinstance(cause, OSError) and "Name or service not known" in str(cause):
+            return "the server's name does not resolve (check api_base, or the network)"
+        if type(cause).__name__ in _CONNECTION_ERRORS:
+            found = _connection_failure(cause.__cause__ or cause.__context__) if (cause.__cause__ or cause.__context__) else None
+            return found or f"cannot connect: {' '.join(str(cause).split())[:200]}"
+        cause = cause.__cause__ or cause.__context__
+    return None
+
+
 def _describe(error: Exception) -> str:
+    connection = _connection_failure(error)
+    if connection:
+        return f"connection error: {connection}"
     status = _status(error)
     text = " ".join(str(error).split())
     return f"{type(error).__name__}{f' (HTTP {status})' if status else ''}: {text[:300]}"
