@@ -244,6 +244,9 @@ def place_text_field(ctx, widget, x, y, width, ns):
     text_x = x + pad + (ctx.px(36) if icon else 0)
     text_w = width - (text_x - x) - pad
     shown = "•" * len(value) if p.get("password") else value
+    if not multiline:  # one line shows the end of the value: measure no more than a line can hold
+        from ..render.fonts import MAX_LINE_CHARS
+        shown = shown[-MAX_LINE_CHARS:]
     m = ctx.measure(shown, "body", text_w, 0 if multiline else 1) if shown else None
     if multiline:
         h = max(ctx.px(96), (m.height if m else 0) + ctx.px(32))
@@ -268,10 +271,9 @@ def place_text_field(ctx, widget, x, y, width, ns):
     if m is not None:
         if not multiline:
             from ..render import fonts
-            shown_line = shown
-            while len(shown_line) > 1 and fonts.text_width(m.family, m.weight, m.size, shown_line) > text_w:
-                shown_line = shown_line[1:]
-            m = ctx.measure(shown_line, "body", text_w + 1, 1)
+            keep = fonts.largest_fitting(len(shown), lambda k: fonts.text_width(
+                m.family, m.weight, m.size, shown[len(shown) - k:]) <= text_w)  # the longest tail that fits
+            m = ctx.measure(shown[len(shown) - keep:], "body", text_w + 1, 1)
         ctx.draw_text(m, text_x, line_y, t.on_surface)
         end_x = text_x + (ctx.measure(m.lines[-1], "body").width if m.lines else 0)
         end_y = line_y + (len(m.lines) - 1) * m.line_height

@@ -12,6 +12,8 @@ from ...episode import Outcome
 from ...errors import ActionError, BadTargetError, PluginError
 from ...geometry import Box, Point
 from ...targets import point_on_screen
+
+MAX_TEXT_CHARS = 500  # one Text() types at most this many keys
 from ...screen import Screen
 from ..runtime.gestures import long_press_events, swipe_events, tap_events
 from ..runtime.keyboard import find_key, plan_typing
@@ -110,6 +112,9 @@ class DirectActuator:
 
     # ------------------------------------------------------------------ typing
     def _type(self, text: str, screen: Screen) -> Outcome:
+        if len(text) > MAX_TEXT_CHARS:  # each key is a touch and a new layout: bounded, and said
+            return Outcome(False, f"cannot type {len(text)} characters at once: at most {MAX_TEXT_CHARS} "
+                           f"per Text()", changed=False, reason="cannot_type")
         if not self.phone.keyboard_visible:
             return Outcome(False, "no keyboard on screen: tap a text field first", changed=False, reason="no_keyboard")
         try:

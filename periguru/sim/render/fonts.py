@@ -84,25 +84,49 @@ def text_width(family: str, weight: str, size_px: int, text: str) -> float:
     return sum(run_font(family, weight, size_px, fallback).getlength(piece) for fallback, piece in pieces)
 
 
+MAX_LINE_CHARS = 512  # no line of any screen holds more characters; longer runs are cut before measuring
+
+
+def largest_fitting(n: int, fits) -> int:
+    """The largest k in 1..n with fits(k), for a fits() that holds up to some k (a binary search:
+    log n measurements, never one a character); 1 when nothing fits."""
+    lo, hi = 1, max(1, n)
+    while lo < hi:
+        mid = (lo + hi + 1) // 2
+        if fits(mid):
+            lo = mid
+        else:
+            hi = mid - 1
+    return lo
+
+
 def wrap(family: str, weight: str, size_px: int, text: str, width: float, max_lines: int = 0) -> list[str]:
     """Break text into lines no wider than `width`; with `max_lines`, end the last with '…'."""
+    def fits(piece: str) -> bool:
+        return text_width(family, weight, size_px, piece) <= width
+
     lines: list[str] = []
     for paragraph in str(text).split("\n"):
         words, current = paragraph.split(" "), ""
         for word in words:
+            if max_lines and len(lines) > max_lines:
+                break  # the rest is cut anyway
             candidate = word if not current else current + " " + word
-            if text_width(family, weight, size_px, candidate) <= width or not current:
+            if (len(candidate) <= MAX_LINE_CHARS and fits(candidate)) or not current:
                 current = candidate
             else:
                 lines.append(current)
                 current = word
-            while text_width(family, weight, size_px, current) > width and len(current) > 1:
-                cut = len(current)
-                while cut > 1 and text_width(family, weight, size_px, current[:cut]) > width:
-                    cut -= 1
+            while len(current) > 1 and (len(current) > MAX_LINE_CHARS or not fits(current)):
+                window = current[:MAX_LINE_CHARS]
+                cut = largest_fitting(len(window), lambda k: fits(window[:k]))
                 lines.append(current[:cut])
                 current = current[cut:]
+                if max_lines and len(lines) > max_lines:
+                    break
         lines.append(current)
+        if max_lines and len(lines) > max_lines:
+            break
     if max_lines and len(lines) > max_lines:
         lines = lines[:max_lines]
         lines[-1] = ellipsize(family, weight, size_px, lines[-1] + " …", width, force=True)
@@ -110,9 +134,13 @@ def wrap(family: str, weight: str, size_px: int, text: str, width: float, max_li
 
 
 def ellipsize(family: str, weight: str, size_px: int, text: str, width: float, force: bool = False) -> str:
-    if not force and text_width(family, weight, size_px, text) <= width:
+    if not force and len(text) <= MAX_LINE_CHARS and text_width(family, weight, size_px, text) <= width:
         return text
-    base = text[:-2] if force else text
-    while base and text_width(family, weight, size_px, base.rstrip() + "…") > width:
-        base = base[:-1]
-    return base.rstrip() + "…"
+    base = (text[:-2] if force else text)[:MAX_LINE_CHARS]
+
+    def fits(k: int) -> bool:
+        return text_width(family, weight, size_px, base[:k].rstrip() + "…") <= width
+
+    if not base or not fits(1):
+        return "…"
+    return base[:largest_fitting(len(base), fits)].rstrip() + "…"
