@@ -14,6 +14,8 @@ LADDER = (6, 8, 10, 12, 14, 17, 20, 24, 28, 34, 40, 50, 65, 80, 100, 125, 150, 1
 MIN_FILL, MAX_FILL = 0.85, 1.1  # region area / its quadrilateral's area
 MAX_HOLE = 0.3         # the largest dark hole inside, as a share of the region (a plate around a phone fails)
 BORDER_PX = 2
+RING_PX = 3
+MAX_SURROUND = 0.8     # the ring around a screen (its bezel) is darker than the screen by at least this
 MAX_CUT_SHARE = 0.5    # a region cut by the frame's edge and larger than this share of it is the table
 
 
@@ -70,6 +72,20 @@ def fit_sides(outline: np.ndarray, corners: np.ndarray, near_px: float = 3.0) ->
     return fitted if np.abs(fitted - corners).max() < 0.1 * np.linalg.norm(corners[0] - corners[2]) else corners
 
 
+def surround_ratio(gray: np.ndarray, contour: np.ndarray) -> float:
+    """Mean brightness of a thin ring just outside the region over that inside it: a lit screen in a
+    dark bezel is far below 1, a patch of table cut out by a threshold is near it."""
+    x, y, w, h = cv2.boundingRect(contour)
+    pad = RING_PX + 1
+    x0, y0 = max(0, x - pad), max(0, y - pad)
+    x1, y1 = min(gray.shape[1], x + w + pad), min(gray.shape[0], y + h + pad)
+    inside = np.zeros((y1 - y0, x1 - x0), np.uint8)
+    cv2.drawContours(inside, [contour - (x0, y0)], -1, 1, -1)
+    ring = cv2.dilate(inside, np.ones((2 * RING_PX + 1, 2 * RING_PX + 1), np.uint8)) - inside
+    patch = gray[y0:y1, x0:x1]
+    return float(patch[ring > 0].mean()) / max(1.0, float(patch[inside > 0].mean())) if ring.any() else 1.0
+
+
 def find_bright_quads(gray: np.ndarray, min_area: float) -> Search:
     height, width = gray.shape
     otsu, _ = cv2.threshold(gray, 0, 255, cv2.THRESH_BINARY + cv2.THRESH_OTSU)
@@ -94,6 +110,8 @@ def find_bright_quads(gray: np.ndarray, min_area: float) -> Search:
             quad_area = signed_area(corners)
             fill = area / quad_area if quad_area > 0 else 0.0
             if not MIN_FILL <= fill <= MAX_FILL:
+                continue
+            if surround_ratio(gray, contour) > MAX_SURROUND:
                 continue
             x, y, w, h = cv2.boundingRect(contour)
             touched = (x <= BORDER_PX) + (y <= BORDER_PX) + (x + w >= width - BORDER_PX) + (y + h >= height - BORDER_PX)

@@ -22,6 +22,8 @@ from .rectangle_aspect import rectangle_aspect
 from .screen_orientation import check_top_rule, orient
 from .screen_quad import ScreenQuad, check_quad
 
+SIDE_NAMES = ("top", "right", "bottom", "left")
+MIN_EDGE_SEEN = 0.6   # each side's edge must show along this share of its length
 OUTWARD_SHARE = 0.07  # the true edge may lie this share of the long side beyond the rough one (dark content)
 WORK_PX = 960
 FRAME_GLARE_SHARE = 0.002  # of the frame: a glare patch this large can hide a screen's edge
@@ -81,7 +83,14 @@ class ContourRectifier:
         _, corners, _ = max(fitting, key=lambda item: item[0].area)
         inward = 3.0 / scale + 4.0
         outward = max(inward, OUTWARD_SHARE * float(np.linalg.norm(corners - np.roll(corners, -1, axis=0), axis=1).max()))
-        corners = orient(refine_quad(gray.astype(np.float32), corners, inward, outward), self.top)
+        corners, seen = refine_quad(gray.astype(np.float32), corners, inward, outward)
+        corners, seen = orient(corners, self.top, seen)
+        if seen.min() < MIN_EDGE_SEEN:
+            sides = " and ".join(side for side, share in zip(SIDE_NAMES, seen) if share < MIN_EDGE_SEEN)
+            raise RectifyError(f"the screen's {sides} edge is seen along only {100 * seen.min():.0f}% of its length "
+                               f"(dark content against the dark bezel, or glare): the screen would come out "
+                               f"cropped; brighten the screen or use a light theme, or put the phone in the "
+                               f"marker case (rectifier=markers)", "faint_edge", retry=True)
         quad = ScreenQuad(corners, self.size)
         check_quad(quad, frame_size, self.min_screen_px, "screen outline")
         error = self.aspect_error(corners, frame_size)

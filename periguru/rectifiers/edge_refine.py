@@ -13,6 +13,7 @@ ACROSS_PX = (-2.0, -1.0, 0.0, 1.0, 2.0)  # each profile is averaged over this ru
 MIN_POINTS = 8
 WINDOW_PX = 4.0   # each profile's step is looked for this close to the side's mean edge (the rough side's tilt)
 MIN_STEP = 0.5    # grey levels per pixel, after smoothing: weaker steps in one profile are noise, not an edge
+DARK_BAND = 0.35  # grey levels: as dark as the bezel
 MIN_MEAN_STEP = 0.2  # the same in a side's mean profile (hundreds of samples: a dark bar against the bezel)
 
 
@@ -36,8 +37,11 @@ def _peak(drop: np.ndarray, k: int) -> float:
 
 
 def _edge_index(profile: np.ndarray, drop: np.ndarray, min_step: float) -> int | None:
-    """The outermost falling step of at least `min_step` before the darkest point (the bezel)."""
-    darkest = int(np.argmin(profile[1:-1]))
+    """The outermost falling step of at least `min_step` before the bezel: the outermost point as
+    dark as the darkest (within DARK_BAND), so that a dark bar inside the screen, a shade brighter
+    than the bezel, is not taken for it."""
+    inner = profile[1:-1]
+    darkest = int(np.nonzero(inner <= inner.min() + DARK_BAND)[0][-1])
     inside = drop[:darkest + 1]
     if len(inside) < 3:
         return None
@@ -47,7 +51,7 @@ def _edge_index(profile: np.ndarray, drop: np.ndarray, min_step: float) -> int |
 
 def _side_points(gray: np.ndarray, start: np.ndarray, end: np.ndarray, inward: float, outward: float) -> np.ndarray:
     """Edge points along one side: where the side's mean profile puts the edge, then each profile's
-    own strongest step near there."""
+    own strongest step near there (none where a profile shows no step)."""
     direction = end - start
     length = float(np.linalg.norm(direction))
     along = direction / length
@@ -69,9 +73,6 @@ def _side_points(gray: np.ndarray, start: np.ndarray, end: np.ndarray, inward: f
         k = window.start + int(np.argmax(drop[row, window]))
         if drop[row, k] >= MIN_STEP:
             points.append(base[row] + (offsets[k + 1] + _peak(drop[row], k) * STEP_PX) * normal)
-    if len(points) < MIN_POINTS:  # an edge too faint for each profile alone: the mean's, parallel to the rough side
-        offset = offsets[mean_edge + 1] + _peak(mean_drop, mean_edge) * STEP_PX
-        return base + offset * normal
     return np.array(points).reshape(-1, 2)
 
 
@@ -84,13 +85,16 @@ def _intersection(line_a, line_b) -> np.ndarray | None:
     return np.array([xa + ta * dxa, ya + ta * dya])
 
 
-def refine_quad(gray: np.ndarray, corners: np.ndarray, inward: float, outward: float) -> np.ndarray:
+def refine_quad(gray: np.ndarray, corners: np.ndarray, inward: float,
+                outward: float) -> tuple[np.ndarray, np.ndarray]:
     """Corners (clockwise) moved onto the screen's edges in `gray` (float32), searching `inward` and
-    `outward` px across each side of the rough quad; a side with too few edge points keeps its line."""
-    lines = []
+    `outward` px across each side of the rough quad, and the share of each side along which the edge
+    was seen (side i runs from corner i to i + 1; a side seen nowhere keeps its rough line)."""
+    lines, seen = [], []
     for i in range(4):
         start, end = corners[i], corners[(i + 1) % 4]
         points = _side_points(gray, start, end, inward, outward)
+        seen.append(len(points) / np.clip(np.linalg.norm(end - start) / 4, MIN_POINTS, 80))
         if len(points) >= MIN_POINTS:
             dx, dy, x, y = cv2.fitLine(points.astype(np.float32), cv2.DIST_HUBER, 0, 0.01, 0.01).ravel()
             lines.append((float(dx), float(dy), float(x), float(y)))
@@ -101,6 +105,6 @@ def refine_quad(gray: np.ndarray, corners: np.ndarray, inward: float, outward: f
     for i in range(4):
         point = _intersection(lines[i - 1], lines[i])
         if point is None or np.linalg.norm(point - corners[i]) > 3 * max(inward, outward):
-            return corners
+            return corners, np.zeros(4)
         refined.append(point)
-    return np.array(refined)
+    return np.array(refined), np.array(seen)

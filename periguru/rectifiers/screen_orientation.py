@@ -19,8 +19,9 @@ def check_top_rule(top: str) -> str:
     return top
 
 
-def orient(corners: np.ndarray, top: str) -> np.ndarray:
-    """Clockwise corners, rolled so that they start at the screen's top-left."""
+def orient(corners: np.ndarray, top: str, sides: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Clockwise corners, rolled so that they start at the screen's top-left, and `sides` (a value
+    per side, side i from corner i to i + 1) rolled alike: top, right, bottom, left."""
     lengths = np.linalg.norm(corners - np.roll(corners, -1, axis=0), axis=1)
     first_short = 0 if lengths[0] + lengths[2] < lengths[1] + lengths[3] else 1
     towards = np.array(_TOWARDS[top], np.float64)
@@ -37,4 +38,4 @@ def orient(corners: np.ndarray, top: str) -> np.ndarray:
                            f"or set rectifier.top (image_top, image_bottom, image_left, image_right)",
                            "orientation")
     top_side = first_short if scores[0] > scores[1] else first_short + 2
-    return np.roll(corners, -top_side, axis=0)
+    return np.roll(corners, -top_side, axis=0), np.roll(sides, -top_side)

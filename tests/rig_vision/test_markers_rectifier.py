@@ -15,6 +15,8 @@ from periguru.rig.rectify_scoring import corner_errors_px, ssim
 from periguru.rig.synthetic_camera import Lighting
 from periguru.screen import Frame
 
+pytestmark = pytest.mark.slow
+
 
 def rectified(synthetic, **params):
     rectifier = MarkersRectifier(**params)
