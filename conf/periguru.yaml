@@ -38,6 +38,11 @@ llm: {name: heuristic}
 actuator: {name: direct}
 confirmer: {name: terminal}   # who says yes to an action that may not be undone (guard.mode=ask)
 
+# privacy.redact: mask card numbers, IBANs, phone numbers, e-mail addresses and one-time codes in the
+# prompt, and blur them on its picture, before the LLM backend gets it (do this with a remote model).
+privacy:
+  redact: false
+
 hydra:
   run:
     dir: outputs/${now:%Y-%m-%d}/${now:%H-%M-%S}

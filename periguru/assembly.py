@@ -10,6 +10,7 @@ from .agent import AgentSettings, Stages
 from .errors import PeriguruError
 from .perception.pipeline import Perception
 from .plugins import get_registry
+from .privacy.redacting_llm import with_redaction
 from .session import Session
 from .stages import PERCEPTION_STAGES, Llm
 
@@ -29,7 +30,7 @@ def build_stages(cfg: DictConfig, session: Session) -> Stages:
         perception=perception,
         formatter=make("formatter"),
         retriever=make("retriever"),
-        llm=with_reply_cache(make("llm"), cfg),
+        llm=with_redaction(with_reply_cache(make("llm"), cfg), cfg),
         actuator=make("actuator"),
     )
 

@@ -12,6 +12,7 @@ from PIL import Image
 from .actions import format_action
 from .annotate import draw_elements, draw_touch
 from .episode import Episode, Step
+from .privacy.secrets import scrub_data
 from .screen import Frame, Screen
 
 STEPS_FILE = "steps.jsonl"
@@ -64,13 +65,13 @@ class EpisodeRecorder:
         if is_camera_view(frame, screen):
             _save_image(self.folder / camera_file(step.index), frame.image, quality=90)
         with self.steps_path.open("a") as handle:
-            handle.write(json.dumps(step.to_dict()) + "\n")
+            handle.write(json.dumps(scrub_data(step.to_dict())) + "\n")  # no API key is ever written
             handle.flush()
             os.fsync(handle.fileno())
         self.save(episode)
 
     def save(self, episode: Episode) -> None:
-        _write_atomically(self.folder / EPISODE_FILE, json.dumps(episode.to_dict(), indent=1))
+        _write_atomically(self.folder / EPISODE_FILE, json.dumps(scrub_data(episode.to_dict()), indent=1))
 
 
 def annotated(screen: Screen, step: Step) -> np.ndarray:

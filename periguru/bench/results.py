@@ -6,6 +6,8 @@ import os
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
+from ..privacy.secrets import scrub_data
+
 RESULTS_FILE = "results.jsonl"
 
 
@@ -51,6 +53,6 @@ def load_results(folder: Path) -> list[TaskResult]:
 
 def append_result(folder: Path, result: TaskResult) -> None:
     with (Path(folder) / RESULTS_FILE).open("a") as handle:
-        handle.write(json.dumps(asdict(result)) + "\n")
+        handle.write(json.dumps(scrub_data(asdict(result))) + "\n")  # no API key is ever written
         handle.flush()
         os.fsync(handle.fileno())
