@@ -114,6 +114,7 @@ def test_a_video_is_made_from_the_command_line_and_an_empty_folder_says_why(tmp_
     assert empty.returncode == 2 and "no recorded episode" in empty.stderr and "Traceback" not in empty.stderr
 
 
+@pytest.mark.slow
 def test_agent_video_true_writes_the_video_after_the_verdict(tmp_path):
     from hydra import compose, initialize_config_module
 

@@ -25,6 +25,7 @@ def test_finds_the_icons_buttons_field_and_switch(painted):
             assert cls in classes_at(found, t.box), (cls, t.box)
 
 
+@pytest.mark.slow
 def test_thresholds_follow_the_screen_size(painted):
     """The same screen at half and double resolution gives the same widgets, scaled."""
     full = UiedDetector().detect(painted.image)

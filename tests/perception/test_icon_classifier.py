@@ -148,6 +148,7 @@ def test_a_tiny_training_run_exports_a_model_the_plugin_loads(tiny_run):
     assert all(e.label in {spoken_name(n) for n in labels} for e in labelled)
 
 
+@pytest.mark.slow
 def test_a_model_and_class_list_that_disagree_are_refused(tiny_run, tmp_path):
     model = tmp_path / "icon-classifier.onnx"
     model.write_bytes((tiny_run / "icon-classifier.onnx").read_bytes())
@@ -176,6 +177,7 @@ def test_an_older_label_file_gets_its_spoken_names_from_the_conversion_step(tiny
     assert [c.spoken for c in IconClassifier(model=str(model)).classes] == [c["spoken"] for c in shipped_form]
 
 
+@pytest.mark.slow
 @shipped
 def test_the_runtime_labeller_and_pipeline_import_nothing_of_the_simulator():
     """The shipped labels carry the spoken names: perception at run time needs no periguru.sim."""

@@ -22,6 +22,7 @@ def test_an_open_keyboard_is_one_element_and_its_keys_stay_out(perception, paint
     assert "Alice Johnson" in texts
 
 
+@pytest.mark.slow
 def test_no_keyboard_when_none_is_shown(perceived):
     assert perceived.keyboard is None
 

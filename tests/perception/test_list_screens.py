@@ -45,6 +45,7 @@ def test_every_item_of_a_regular_list_is_found(perception, app, screen, theme, o
     assert items and found(items, predicted) == len(items)
 
 
+@pytest.mark.slow
 def test_rows_with_a_leading_and_a_trailing_icon_are_rows_not_a_grid(perception):
     phone = shown("campus", "home", "sunset-dark-large", opened="course")
     items, predicted, _ = perceived_items(perception, phone)

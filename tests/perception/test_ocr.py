@@ -57,6 +57,7 @@ def test_a_crop_read_before_is_not_read_again(rapidocr, painted):
     assert [(e.text, e.box) for e in again] == [(e.text, e.box) for e in first]
 
 
+@pytest.mark.slow
 def test_the_engine_loads_once_per_process():
     registry = get_registry()
     a = registry.create("ocr", {"name": "rapidocr"})

@@ -35,6 +35,7 @@ def test_training_screens_carry_the_visible_widgets_in_letterboxed_pixels(few):
     assert {"Text", "Icon"} <= names
 
 
+@pytest.mark.slow
 def test_the_same_seed_draws_the_same_screens(few):
     again = list(samples(2, seed=3, input_size=SIZE))
     assert np.array_equal(again[0].image, few[0].image) and np.array_equal(again[1].labels, few[1].labels)

@@ -1,4 +1,5 @@
 """The adb actuator's gestures, read back from the FAKE adb's phone (fake_adb_server.py)."""
+import pytest
 import numpy as np
 
 from periguru.actions import Back, LongPress, Scroll, Tap, Text
@@ -12,6 +13,7 @@ def shell_lines(fake):
     return [c[3] for c in fake.status()["commands"] if c[2:3] == ["shell"] and c[3].startswith("input")]
 
 
+@pytest.mark.slow
 def test_gestures_become_input_commands_at_the_phones_pixels(fake_adb):
     fake = fake_adb()
     actuator = AdbActuator(settle_s=0)
@@ -28,18 +30,21 @@ def test_gestures_become_input_commands_at_the_phones_pixels(fake_adb):
     assert lines[3] == "input keyevent KEYCODE_BACK"
 
 
+@pytest.mark.slow
 def test_a_point_off_the_screen_is_refused_before_adb_is_asked(fake_adb):
     fake_adb()
     outcome = AdbActuator(settle_s=0).perform(Tap(Point(5000, 10)), Screen(image=None, width=1080, height=2340))
     assert not outcome.ok and outcome.reason == "bad_target"
 
 
+@pytest.mark.slow
 def test_text_the_phone_cannot_take_says_what_to_install(fake_adb):
     fake_adb()
     outcome = AdbActuator(settle_s=0).perform(Text("crème brûlée"), Screen(image=None, width=1080, height=2340))
     assert not outcome.ok and outcome.reason == "cannot_type" and "ADBKeyBoard" in outcome.feedback
 
 
+@pytest.mark.slow
 def test_the_camera_gives_the_phones_pixels(fake_adb):
     fake_adb()
     frame = AdbCamera().capture()

@@ -21,18 +21,21 @@ def periguru_error(env, tmp_path):
     return lines[0]
 
 
+@pytest.mark.slow
 def test_an_unplugged_phone_is_one_line_that_says_to_plug_it_in(fake_adb, tmp_path):
     fake = fake_adb(devices="")
     line = periguru_error(fake.env, tmp_path)
     assert "no Android phone is connected" in line and "USB debugging" in line and "adb devices" in line
 
 
+@pytest.mark.slow
 def test_an_unauthorized_phone_is_one_line_that_says_to_allow_it(fake_adb, tmp_path):
     fake = fake_adb(devices="R58M123:unauthorized")
     line = periguru_error(fake.env, tmp_path)
     assert "R58M123 has not allowed this computer" in line and "Allow USB debugging" in line
 
 
+@pytest.mark.slow
 def test_adb_not_installed_is_one_line_that_says_what_to_install(tmp_path):
     python_only = os.path.dirname(sys.executable)
     assert shutil.which("adb", path=python_only) is None
@@ -45,6 +48,7 @@ def test_adb_not_installed_is_one_line_that_says_what_to_install(tmp_path):
     ("A1:device,B2:device", "", "several phones are connected (A1, B2): pick one with rig.serial"),
     ("A1:device", "ZZ9", "no phone with serial 'ZZ9' is connected (connected: A1)"),
 ])
+@pytest.mark.slow
 def test_other_device_problems_say_what_to_check(fake_adb, devices, serial, says):
     fake_adb(devices=devices)
     with pytest.raises(AdbError) as error:
@@ -52,6 +56,7 @@ def test_other_device_problems_say_what_to_check(fake_adb, devices, serial, says
     assert says in str(error.value) and "\n" not in str(error.value)
 
 
+@pytest.mark.slow
 def test_the_phone_is_chosen_by_serial_and_its_size_and_density_are_read(fake_adb):
     fake_adb(devices="A1:device,FAKE0001:device")
     device = AdbDevice(serial="FAKE0001")
@@ -60,6 +65,7 @@ def test_the_phone_is_chosen_by_serial_and_its_size_and_density_are_read(fake_ad
     assert device.screencap_png().startswith(b"\x89PNG")
 
 
+@pytest.mark.slow
 def test_a_phone_that_goes_away_raises_device_lost(fake_adb):
     fake = fake_adb()
     device = AdbDevice()

@@ -1,6 +1,7 @@
 """A whole episode on a phone over adb — here a FAKE adb backed by the simulated phone
 (fake_adb.py, fake_adb_server.py): the real `periguru` command, the real adb plugin, and every
 screenshot and touch through `adb` subprocesses, as with a phone on a cable."""
+import pytest
 import json
 import shutil
 import subprocess
@@ -13,6 +14,7 @@ def run_periguru(fake, run_dir, *overrides):
     return subprocess.run(command, env=fake.env, capture_output=True, text=True, timeout=600)
 
 
+@pytest.mark.slow
 def test_the_heuristic_solves_a_task_on_the_phone_over_adb(fake_adb, tmp_path):
     fake = fake_adb(task="news.open_top_story")
     done = run_periguru(fake, tmp_path / "run", "task.id=news.open_top_story")
@@ -27,6 +29,7 @@ def test_the_heuristic_solves_a_task_on_the_phone_over_adb(fake_adb, tmp_path):
     assert ["-s", "FAKE0001", "shell", "wm size"] in status["commands"]
 
 
+@pytest.mark.slow
 def test_a_phone_lost_mid_episode_ends_it_with_one_line_and_keeps_the_steps(fake_adb, tmp_path):
     fake = fake_adb(task="news.open_top_story")
     fake.control("lose-after", "1")  # one screenshot, then the cable is pulled

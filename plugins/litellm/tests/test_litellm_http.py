@@ -17,6 +17,7 @@ def backend(stub, key, **params):
     return LitellmLlm(**params)
 
 
+@pytest.mark.slow
 def test_tool_call_becomes_the_function_line_with_tokens_and_cost(prompt, key):
     answer = chat_completion("Observation: the Wi-Fi row.\nThought: it is off.\nAction: tap the switch.",
                              tool=("tap", {"id": 6}), prompt_tokens=1000, completion_tokens=50)

@@ -28,6 +28,7 @@ def test_a_named_key_variable_must_be_set(monkeypatch):
                                       "api_base": "http://127.0.0.1:9/v1", "api_key_env": "MY_PROXY_KEY"})
 
 
+@pytest.mark.slow
 def test_litellm_is_imported_only_when_the_backend_answers():
     code = ("import sys\nfrom periguru.plugins import get_registry\n"
             "llm = get_registry().create('llm', {'name': 'litellm', 'model': 'openai/x', "
