@@ -39,3 +39,8 @@ class RectifyError(PeriguruError):
     def __init__(self, message: str, reason: str = "unusable", retry: bool = False):
         super().__init__(message)
         self.reason, self.retry = reason, retry
+
+
+class HardwareError(PeriguruError):
+    """A camera, phone or arm that cannot be used (missing, unplugged, not allowed, lost mid-run); the
+    message is one line that says what to check."""

@@ -27,6 +27,7 @@ CORE_PACKAGE = "periguru"
 
 DEFAULT_PLUGINS = (
     "periguru.sim.plugins.screenshot",
+    "periguru.cameras.webcam",
     "periguru.rectifiers.identity",
     "periguru.rectifiers.markers",
     "periguru.rectifiers.contour",
@@ -56,11 +57,13 @@ DEFAULT_PLUGINS = (
 PROVIDED_ELSEWHERE = {
     ("llm", "litellm"): "periguru-litellm (pip install -e plugins/litellm)",
     ("llm", "local"): "periguru-llamacpp (bash plugins/llamacpp/setup-hook.sh && pip install -e plugins/llamacpp)",
+    ("camera", "adb"): "periguru-adb (pip install -e plugins/adb)",
+    ("actuator", "adb"): "periguru-adb (pip install -e plugins/adb)",
+    ("actuator", "dofbot"): "periguru-dofbot (pip install -e plugins/dofbot)",
 }
 # Names the architecture plans (docs/architecture.md) that no distribution provides yet.
 PLANNED = {("icon_labeller", "vlm"),
-           ("camera", "mujoco"), ("actuator", "mujoco"), ("actuator", "dofbot"), ("actuator", "adb"),
-           ("camera", "adb"), ("camera", "webcam"), ("camera", "files")}
+           ("camera", "mujoco"), ("actuator", "mujoco"), ("camera", "files")}
 
 
 @dataclass(frozen=True)

@@ -12,13 +12,13 @@ import shutil
 import subprocess
 from dataclasses import dataclass
 
-from periguru.errors import PeriguruError
+from periguru.errors import HardwareError
 
 SERIAL_VARIABLE = "ANDROID_SERIAL"  # adb's own variable for the device to use
 CHECK = "check `adb devices`"
 
 
-class AdbError(PeriguruError):
+class AdbError(HardwareError):
     """adb is missing or the phone cannot be used; the message says what to check."""
 
 
