@@ -15,7 +15,7 @@ from ..rig.phone_case import PhoneCase
 from ..screen import Frame
 from .bright_quads import find_bright_quads
 from .edge_refine import refine_quad
-from .frame_quality import check_frame_lit, check_screen_readable, largest_saturated_share, luminance
+from .frame_quality import check_frame_lit, check_screen_readable, dim_error, largest_saturated_share, luminance
 from .light_correction import check_light_correction, correct_light
 from .output_size import output_size
 from .rectangle_aspect import rectangle_aspect
@@ -118,7 +118,7 @@ class ContourRectifier:
                                 f"not the screen's {self.expected:.2f} ({self.size[0]}x{self.size[1]}): it is not "
                                 f"the phone's screen, or the phone is partly covered; show the whole screen, or "
                                 f"set the rectifier's width and height to your phone's", "implausible")
-        return RectifyError(f"no phone screen in view: nothing in the {width}x{height} frame looks like a lit "
+        return dim_error(image, "the screen's outline") or RectifyError(f"no phone screen in view: nothing in the {width}x{height} frame looks like a lit "
                             f"screen inside a dark bezel (at least {self.min_screen_px:.0f} px across); put the "
                             f"phone, screen on and up, under the camera", "no_phone")
 

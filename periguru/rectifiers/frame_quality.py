@@ -7,6 +7,7 @@ import numpy as np
 
 from ..errors import RectifyError
 
+DIM_LEVEL = 25        # a frame whose median is below this is dim: the room unlit, or underexposed
 DARK_LEVEL = 40        # the brightest 1% of a usable frame or screen is above this (of 255)
 SATURATED_LEVEL = 250  # a pixel whose darkest channel reaches this has clipped: glare or overexposure
 CHECK_WIDTH = 270      # the screen is checked at this width: enough to see a glare patch, cheap
@@ -27,6 +28,16 @@ def largest_saturated_share(image: np.ndarray) -> float:
     count, _, stats, _ = cv2.connectedComponentsWithStats(saturated, connectivity=8)
     largest = int(stats[1:, cv2.CC_STAT_AREA].max()) if count > 1 else 0
     return largest / float(saturated.size)
+
+
+def dim_error(image: np.ndarray, missing: str) -> RectifyError | None:
+    """Where nothing was found in a frame whose middle brightness is low (a dark room around a
+    self-lit screen), the light is the likelier cause than a missing phone."""
+    middle = float(np.median(luminance(image)[::4, ::4]))
+    if middle >= DIM_LEVEL:
+        return None
+    return RectifyError(f"the camera frame is too dark to find {missing} (half of it below {middle:.0f} of 255): "
+                        f"turn the light on or raise the camera's exposure", "dark", retry=True)
 
 
 def check_frame_lit(image: np.ndarray) -> None:

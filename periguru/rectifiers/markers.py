@@ -11,7 +11,7 @@ from ..errors import RectifyError
 from ..perception.image_checks import checked_image
 from ..rig.phone_case import PhoneCase
 from ..screen import Frame
-from .frame_quality import check_frame_lit, check_screen_readable, luminance
+from .frame_quality import check_frame_lit, check_screen_readable, dim_error, luminance
 from .light_correction import check_light_correction, correct_light
 from .output_size import output_size
 from .screen_quad import CORNER_NAMES, ScreenQuad, check_quad
@@ -96,7 +96,7 @@ class MarkersRectifier:
             return
         missing = [f"{i} ({self._where[i]})" for i in self.case.marker_ids if i not in found]
         if not found:
-            raise RectifyError(f"no phone case in view: none of the ArUco markers {list(self.case.marker_ids)} "
+            raise dim_error(image, "the markers") or RectifyError(f"no phone case in view: none of the ArUco markers {list(self.case.marker_ids)} "
                                f"({self.case.dictionary}) is in the {image.shape[1]}x{image.shape[0]} frame; "
                                f"put the phone in its case under the camera, or use rectifier=contour for a "
                                f"phone without markers", "no_phone")
