@@ -7,24 +7,26 @@ cd "$(dirname "$0")/.."
 
 usage() {
   cat <<'EOF'
-usage: bash scripts/setup.sh [--local-llm] [--train] [--mujoco] [--dev] [--all]
+usage: bash scripts/setup.sh [--local-llm] [--train] [--mujoco] [--browser] [--dev] [--all]
   (plain)      the core, the test/sweep/report extras and every plugin without a flag below
   --local-llm  plugins/llamacpp: builds llama-cpp-python from source (about 6 min on 2 cores)
   --train      the [train] extra: torch==2.13.0 (CPU) and onnx, to retrain the shipped models
   --mujoco     plugins/mujoco: the MuJoCo rig simulator, with Debian's headless GL (EGL, OSMesa) and ffmpeg
+  --browser    Debian's chromium, for the test that opens the episode report in a headless browser
   --dev        the [dev] extra: ruff, mypy and pre-commit (what .ci/run checks with)
   --all        all of the above (what .ci/run passes)
 EOF
 }
 
-LOCAL_LLM=0 TRAIN=0 MUJOCO=0 DEV=0
+LOCAL_LLM=0 TRAIN=0 MUJOCO=0 BROWSER=0 DEV=0
 for arg in "$@"; do
   case "$arg" in
     --local-llm) LOCAL_LLM=1 ;;
     --train) TRAIN=1 ;;
     --mujoco) MUJOCO=1 ;;
+    --browser) BROWSER=1 ;;
     --dev) DEV=1 ;;
-    --all) LOCAL_LLM=1 TRAIN=1 MUJOCO=1 DEV=1 ;;
+    --all) LOCAL_LLM=1 TRAIN=1 MUJOCO=1 BROWSER=1 DEV=1 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "setup: unknown option $arg" >&2; usage >&2; exit 2 ;;
   esac
@@ -58,10 +60,11 @@ sys.exit(not (pathlib.Path(sysconfig.get_path("stdlib")) / "EXTERNALLY-MANAGED")
   exit 1
 fi
 
-# Debian packages: fonts and OCR for the simulated phone; headless GL and ffmpeg for MuJoCo.
+# Debian packages: fonts and OCR for the simulated phone; headless GL and ffmpeg for MuJoCo; chromium.
 APT_PACKAGES=(fonts-roboto fonts-material-design-icons-iconfont fonts-dejavu-core
               tesseract-ocr tesseract-ocr-eng libgl1 libglib2.0-0)
 [ "$MUJOCO" = 1 ] && APT_PACKAGES+=(libegl1 libgl1-mesa-dri libosmesa6 ffmpeg)
+[ "$BROWSER" = 1 ] && APT_PACKAGES+=(chromium)
 missing=()
 for package in "${APT_PACKAGES[@]}"; do
   dpkg -s "$package" >/dev/null 2>&1 || missing+=("$package")
