@@ -28,6 +28,7 @@ CORE_PACKAGE = "periguru"
 DEFAULT_PLUGINS = (
     "periguru.sim.plugins.screenshot",
     "periguru.cameras.webcam",
+    "periguru.cameras.files",
     "periguru.rectifiers.identity",
     "periguru.rectifiers.markers",
     "periguru.rectifiers.contour",
@@ -63,7 +64,7 @@ PROVIDED_ELSEWHERE = {
 }
 # Names the architecture plans (docs/architecture.md) that no distribution provides yet.
 PLANNED = {("icon_labeller", "vlm"),
-           ("camera", "mujoco"), ("actuator", "mujoco"), ("camera", "files")}
+           ("camera", "mujoco"), ("actuator", "mujoco")}
 
 
 @dataclass(frozen=True)
