@@ -456,10 +456,10 @@ def main(argv=None) -> int:
         grid = len(settings_grid(quick, args.width, args.height))
         total = grid * ((args.taps_per_setting if "taps" in shared else 0)
                         + (args.screens_per_setting if "rectify" in shared else 0))
-        with tqdm(total=total, desc="taps and rectified frames", file=sys.stderr, dynamic_ncols=True) as bar:
+        with tqdm(total=total, desc="taps and rectified frames", file=sys.stderr, dynamic_ncols=True, mininterval=2) as bar:
             run_part("+".join(sorted(shared)), lambda: part_taps_rectify_calibration(args, shared, bar), results)
     if "perception" in parts:
-        with tqdm(total=args.perception_screens, desc="perception", file=sys.stderr, dynamic_ncols=True) as bar:
+        with tqdm(total=args.perception_screens, desc="perception", file=sys.stderr, dynamic_ncols=True, mininterval=2) as bar:
             run_part("perception", lambda: part_perception(args, bar), results)
     if "oracle" in parts:
         run_part("oracle", lambda: part_oracle(args), results)
