@@ -25,7 +25,10 @@ from .rig import MujocoRig
 from .settings import RigSettings
 
 HOW = "periguru calibrate +rig=mujoco"
-MARGIN = (0.12, 0.08)  # the grid keeps this share of the screen's width / height from its edges
+MARGIN = (
+    0.2,
+    0.12,
+)  # the grid keeps this share of the screen's width / height from its edges: room for a base ~1 cm off
 
 
 def rig_id(rig: MujocoRig) -> str:

@@ -38,7 +38,7 @@ class CameraSettings:
     exposure_ev: float = 0.0
     noise: float = 2.0
     blur: float = 0.6
-    samples: int = 0  # multisample anti-aliasing (4 costs ~3x the render time on llvmpipe)
+    samples: int = 4  # multisample anti-aliasing: a real camera does not alias (+~0.1 s per 1920x1080 frame)
 
 
 @dataclass
@@ -122,7 +122,7 @@ class CalibrationSettings:
 
     dir: str = ""
     path: str = ""
-    grid: int = 4
+    grid: int = 5
     max_error_mm: float = 2.0
 
 

@@ -13,6 +13,8 @@ from periguru.sim.runtime.phone import Phone
 from periguru_mujoco.calibrate import ensure_calibrated
 from periguru_mujoco.rig import rig_of
 
+pytestmark = pytest.mark.slow  # calibrates a rig or runs an episode in a subprocess
+
 
 @pytest.fixture(scope="module")
 def rig_config(tmp_path_factory):

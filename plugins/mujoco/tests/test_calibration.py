@@ -15,6 +15,7 @@ from periguru_mujoco.calibration_screen import CalibrationScreen
 from periguru_mujoco.rig import MujocoRig
 
 
+@pytest.mark.slow
 def test_calibration_finds_the_arms_real_base_to_about_a_millimetre():
     rig = MujocoRig(Phone("news"), small_settings())
     calibration = calibrate(rig)
@@ -27,10 +28,11 @@ def test_calibration_finds_the_arms_real_base_to_about_a_millimetre():
             uncalibrated.append(np.linalg.norm(np.array(rig.nominal_screen_to_arm(u, v)) - real) * 1000)
     assert np.mean(uncalibrated) > 4.0  # the configured base offset: taps would miss by mm
     assert np.mean(truth) < 1.5 and max(truth) < 3.0
-    assert 0 < calibration.residual_mm < 2.5 and len(calibration.points) == 16
+    assert 0 < calibration.residual_mm < 2.5 and len(calibration.points) == 25
     rig.close()
 
 
+@pytest.mark.slow
 def test_a_calibration_is_saved_reused_and_stale_for_another_camera(tmp_path):
     settings = small_settings()
     rig = MujocoRig(Phone("news"), settings)

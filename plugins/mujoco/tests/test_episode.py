@@ -6,7 +6,12 @@ import os
 import subprocess
 import sys
 
+import pytest
+
 SMALL = ["rig.camera.width=960", "rig.camera.height=540"]
+
+
+pytestmark = pytest.mark.slow  # calibrates a rig or runs an episode in a subprocess
 
 
 def periguru(*args, env, cwd):

@@ -18,7 +18,7 @@ rig:
     exposure_ev: 0.0
     noise: 2.0                        # grey levels (std)
     blur: 0.6                         # px (Gaussian sigma)
-    samples: 0                        # multisampling
+    samples: 4                        # multisampling (0: faster, but edges alias into dashes)
   light:
     lamp_position: [-0.25, 0.25, 0.55]
     lamp_strength: 0.5
@@ -37,4 +37,4 @@ rig:
   calibration:
     dir: ""                           # default $PERIGURU_CALIBRATION_DIR, else ~/.cache/periguru/calibration
     path: ""
-    grid: 4
+    grid: 5                           # taps per side (grid x grid points)
