@@ -1,18 +1,12 @@
 """The pipeline's contract: timings, ids in reading order, a screen that survives JSON, and the
-stage plugins and their config files."""
-import inspect
+stage plugins (their config files are checked in tests/core/test_config.py)."""
 import json
-from pathlib import Path
 
 import pytest
-import yaml
 
 from periguru.plugins import get_registry
 from periguru.screen import Screen
 
-CONF = Path(__file__).resolve().parents[2] / "conf"
-OURS = {"rectifier": ["identity"], "detector": ["uied"], "ocr": ["rapidocr", "tesseract", "paddleocr"],
-        "icon_labeller": ["none"], "clusterer": ["dbscan", "none"], "sorter": ["xycut", "rows"]}
 
 
 def test_every_stage_is_timed(perceived):
@@ -40,16 +34,6 @@ def test_the_document_shows_lists_as_list_items(perceived):
     document = render_document(perceived)
     assert 'class="List"' in document and document.count('class="ListItem"') == 6
     assert "Alice Johnson" in document
-
-
-@pytest.mark.parametrize("stage,name", [(s, n) for s, names in OURS.items() for n in names])
-def test_each_config_file_names_its_plugin_and_its_defaults(stage, name):
-    data = yaml.safe_load((CONF / stage / f"{name}.yaml").read_text())
-    assert data.pop("name") == name
-    cls = get_registry().get(stage, name).cls
-    defaults = {k: (list(p.default) if isinstance(p.default, tuple) else p.default)
-                for k, p in inspect.signature(cls).parameters.items() if k != "session"}
-    assert data == defaults
 
 
 def test_the_identity_rectifier_checks_the_frame(painted):
