@@ -35,13 +35,14 @@ def measure(width: int = 1920, height: int = 1080, grid: int = 7, seed: int = 0)
         for v in vs
     ]
     px_per_mm = phone.width / rig.case.screen_width_mm
-    errors, hits, sim_s, step_ms, registered = [], 0, [], [], 0
+    errors, hits, sim_s, step_ms, cpu_ms, registered = [], 0, [], [], [], 0
     for v in vs:
         for u in us:
-            started, sim_started = time.perf_counter(), float(rig.data.time)
+            started, cpu_started, sim_started = time.perf_counter(), time.process_time(), float(rig.data.time)
             rig.capture()  # park, upload the screen if it changed, render, develop
             log = rig.tap(*calibration.to_arm(u, v))
             step_ms.append((time.perf_counter() - started) * 1000)
+            cpu_ms.append((time.process_time() - cpu_started) * 1000)  # all threads (llvmpipe's too)
             sim_s.append(float(rig.data.time) - sim_started)
             if log.down_point is None:
                 continue
@@ -64,6 +65,7 @@ def measure(width: int = 1920, height: int = 1080, grid: int = 7, seed: int = 0)
         "key_hit_rate": round(hits / taps, 3),
         "sim_s_per_tap": round(float(np.median(sim_s)), 2),
         "wall_ms_per_step_p50": round(float(np.median(step_ms)), 1),
+        "cpu_ms_per_step_p50": round(float(np.median(cpu_ms)), 1),
     }
 
 
