@@ -14,7 +14,7 @@ from ..perception.image_checks import checked_image
 from ..rig.phone_case import PhoneCase
 from ..screen import Frame
 from .bright_quads import find_bright_quads
-from .edge_refine import refine_quad
+from .edge_refine import MIN_EDGE_SEEN, refine_quad
 from .frame_quality import check_frame_lit, check_screen_readable, dim_error, largest_saturated_share, luminance
 from .light_correction import check_light_correction, correct_light
 from .output_size import output_size
@@ -23,7 +23,6 @@ from .screen_orientation import check_top_rule, orient
 from .screen_quad import ScreenQuad, check_quad
 
 SIDE_NAMES = ("top", "right", "bottom", "left")
-MIN_EDGE_SEEN = 0.6   # each side's edge must show along this share of its length
 OUTWARD_SHARE = 0.07  # the true edge may lie this share of the long side beyond the rough one (dark content)
 WORK_PX = 960
 FRAME_GLARE_SHARE = 0.002  # of the frame: a glare patch this large can hide a screen's edge

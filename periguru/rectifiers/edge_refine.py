@@ -11,6 +11,7 @@ import numpy as np
 STEP_PX = 0.5
 ACROSS_PX = (-2.0, -1.0, 0.0, 1.0, 2.0)  # each profile is averaged over this run along the side
 MIN_POINTS = 8
+MIN_EDGE_SEEN = 0.6  # a side's edge is trusted where it shows along this share of the side
 WINDOW_PX = 4.0   # each profile's step is looked for this close to the side's mean edge (the rough side's tilt)
 MIN_STEP = 0.5    # grey levels per pixel, after smoothing: weaker steps in one profile are noise, not an edge
 DARK_BAND = 0.35  # grey levels: as dark as the bezel

@@ -11,11 +11,13 @@ from ..errors import RectifyError
 from ..perception.image_checks import checked_image
 from ..rig.phone_case import PhoneCase
 from ..screen import Frame
+from .edge_refine import MIN_EDGE_SEEN, refine_quad
 from .frame_quality import check_frame_lit, check_screen_readable, dim_error, luminance
 from .light_correction import check_light_correction, correct_light
 from .output_size import output_size
 from .screen_quad import CORNER_NAMES, ScreenQuad, check_quad
 
+EDGE_REACH_PX = 3.0  # frame px: how far the screen's edges may lie from where the markers put them
 RANSAC_PX = 8.0  # a marker corner farther than this from the fit (in screenshot px) is an outlier
 
 
@@ -33,17 +35,20 @@ class MarkersRectifier:
     of light_correction (gain, the default; none, flat_field, unsharp, all); `max_glare`: the largest
     saturated patch tolerated, as a share of the screen; `min_screen_px`: the screen's shortest side
     in the frame; `max_error_px`: the largest mean distance of the marker corners from the fit, in
-    screenshot px; `case`: the phone case (a PhoneCase or its fields; default the standard one)."""
+    screenshot px; `refine_edges`: move the corners onto the screen's edges where all four are clearly
+    seen (sub-pixel, within EDGE_REACH_PX of the markers' fit); `case`: the phone case (a PhoneCase or
+    its fields; default the standard one)."""
 
     def __init__(self, width: int = 0, height: int = 0, min_markers: int = 3, light: str = "gain",
                  max_glare: float = 0.01, min_screen_px: float = 120.0, max_error_px: float = 6.0,
-                 case: PhoneCase | dict | None = None):
+                 refine_edges: bool = True, case: PhoneCase | dict | None = None):
         self.case = PhoneCase(**case) if isinstance(case, dict) else case or PhoneCase()
         self.size = output_size(width, height, self.case)
         if not 2 <= min_markers <= len(self.case.markers):
             raise ValueError(f"min_markers must be between 2 and {len(self.case.markers)}, not {min_markers}")
         self.min_markers, self.light = min_markers, check_light_correction(light)
         self.max_glare, self.min_screen_px, self.max_error_px = max_glare, min_screen_px, max_error_px
+        self.refine_edges = refine_edges
         self._detector = _detector(self.case)
         sx = self.size[0] / self.case.screen_width_mm
         sy = self.size[1] / self.case.screen_height_mm
@@ -87,9 +92,19 @@ class MarkersRectifier:
                                f"flatten the case or calibrate the lens", "implausible", retry=True)
         screen_corners = cv2.perspectiveTransform(ScreenQuad(np.zeros((4, 2)), self.size).target[None],
                                                   np.linalg.inv(homography))[0]
+        if self.refine_edges:
+            screen_corners = self._onto_edges(luminance(image), screen_corners)
         quad = ScreenQuad(screen_corners, self.size)
         check_quad(quad, (image.shape[1], image.shape[0]), self.min_screen_px, "markers")
         return quad
+
+    def _onto_edges(self, gray: np.ndarray, corners: np.ndarray) -> np.ndarray:
+        """The markers' corners moved onto the screen's own edges where those are clearly seen (a lit
+        screen in its dark bezel); a side not seen along most of its length keeps the markers' line."""
+        refined, seen = refine_quad(gray.astype(np.float32), corners, EDGE_REACH_PX, EDGE_REACH_PX)
+        if seen.min() < MIN_EDGE_SEEN or np.abs(refined - corners).max() > EDGE_REACH_PX:
+            return corners
+        return refined
 
     def _require_markers(self, found: dict, image: np.ndarray) -> None:
         if len(found) >= self.min_markers:
