@@ -38,3 +38,10 @@ def test_the_camera_and_the_session_share_one_rig(tmp_path):
 def test_the_rig_needs_a_simulated_phone(tmp_path):
     with pytest.raises(PeriguruError, match="simulated"):
         get_registry().create("camera", {"name": "mujoco"}, Session(run_dir=tmp_path))
+
+
+def test_plus_rig_mujoco_contour_swaps_only_the_rectifier():
+    with initialize_config_module("periguru.conf", version_base=None):
+        cfg = compose("periguru", overrides=["+rig=mujoco-contour"])
+    assert (cfg.camera.name, cfg.rectifier.name, cfg.actuator.name) == ("mujoco", "contour", "mujoco")
+    assert cfg.rectifier.top == "image_left" and cfg.rig.calibrator.startswith("periguru_mujoco")
