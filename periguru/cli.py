@@ -12,8 +12,9 @@ import json
 import os
 import sys
 import traceback
+from collections.abc import Callable
 from pathlib import Path
-from typing import TYPE_CHECKING, Callable
+from typing import TYPE_CHECKING
 
 from .errors import PeriguruError
 from .interrupts import exit_code_of, install
@@ -22,6 +23,8 @@ from .stages import STAGES
 
 if TYPE_CHECKING:
     from omegaconf import DictConfig
+
+    from .episode import Episode
 
 
 def plugins_command(argv: list[str]) -> int:
@@ -42,6 +45,7 @@ def plugins_command(argv: list[str]) -> int:
 def register_search_path() -> None:
     """Hydra finds plugins by scanning `hydra_plugins`, which misses editable installs: say it outright."""
     from hydra.core.plugins import Plugins
+
     from hydra_plugins.periguru_searchpath.periguru_searchpath import PeriguruSearchPathPlugin
 
     Plugins.instance().register(PeriguruSearchPathPlugin)
@@ -66,7 +70,7 @@ def fail(message: str, status: int = EXIT_USAGE) -> None:
     sys.exit(status)
 
 
-def episode_status(episode) -> int:
+def episode_status(episode: Episode) -> int:
     """The exit status an episode earns (see the module's docstring)."""
     if episode.success is True:
         return EXIT_SUCCESS
