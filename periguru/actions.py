@@ -12,7 +12,7 @@ from __future__ import annotations
 import json
 import re
 from dataclasses import dataclass
-from typing import Any, Union
+from typing import Any
 
 from .geometry import Point
 
@@ -28,7 +28,7 @@ class Cell:
     area: str = "center"
 
 
-Target = Union[int, Point, Cell]
+Target = int | Point | Cell
 
 
 @dataclass(frozen=True)
@@ -62,7 +62,7 @@ class Finish:
     pass
 
 
-Action = Union[Tap, LongPress, Text, Scroll, Back, Finish]
+Action = Tap | LongPress | Text | Scroll | Back | Finish
 
 FUNCTION_HELP = ('Tap(id), Long_press(id), Text("words to type"), Scroll("up"|"down"|"left"|"right"), '
                  'Back() or Finish()')
@@ -314,7 +314,7 @@ def _unquote(value: str) -> tuple[str, bool]:
 
 def _key_value(arg: str) -> tuple[str | None, str]:
     match = re.match(r"^\s*([A-Za-z_][A-Za-z_0-9]*)\s*[=:]\s*(.*)$", arg, re.DOTALL)
-    if match and not (arg.strip()[0] in _QUOTES):
+    if match and arg.strip()[0] not in _QUOTES:
         return match.group(1).lower(), match.group(2)
     return None, arg
 
