@@ -62,7 +62,7 @@ class MujocoRig:
         self.parked = True
         mujoco.mj_forward(self.model, self.data)
         self.sensor = GlassSensor(
-            self.model, self._geom(TIP_GEOM), self._geom(GLASS_GEOM), self.world_to_screen, arm.touch_force
+            self.model, self._geom(TIP_GEOM), self._geom(GLASS_GEOM), glass_to_screen(self.case), arm.touch_force
         )
         camera = self.settings.camera
         self.renderer = mujoco.Renderer(self.model, camera.height, camera.width)
@@ -79,10 +79,7 @@ class MujocoRig:
     # ------------------------------------------------------------------ geometry of the screen
     def world_to_screen(self, point) -> tuple[float, float]:
         """A world point on the glass in the phone's screen pixels (the ground truth of the scene)."""
-        w_mm, h_mm = self.case.screen_width_mm, self.case.screen_height_mm
-        u = (float(point[0]) * 1000 / w_mm + 0.5) * self.phone.width
-        v = (0.5 - float(point[1]) * 1000 / h_mm) * self.phone.height
-        return u, v
+        return glass_to_screen(self.case)(point)
 
     def screen_to_world(self, u: float, v: float) -> np.ndarray:
         w_mm, h_mm = self.case.screen_width_mm, self.case.screen_height_mm
@@ -203,6 +200,16 @@ class MujocoRig:
 
     def close(self) -> None:
         self._finalizer()
+
+
+def glass_to_screen(case):
+    """World point on the glass -> screen pixels, for this phone case (a function that holds no rig)."""
+    w_mm, h_mm, w_px, h_px = case.screen_width_mm, case.screen_height_mm, case.screen_width_px, case.screen_height_px
+
+    def mapping(point) -> tuple[float, float]:
+        return (float(point[0]) * 1000 / w_mm + 0.5) * w_px, (0.5 - float(point[1]) * 1000 / h_mm) * h_px
+
+    return mapping
 
 
 def rig_of(session) -> MujocoRig:
