@@ -1,0 +1,1 @@
+"""YAML group files of periguru-dofbot (`+rig=dofbot`)."""
