@@ -8,7 +8,7 @@ from typing import Any, TypeVar
 
 from .actions import Action, ActionParseError, Finish, format_action, parse_action
 from .episode import Episode, Outcome, Step
-from .errors import ActionError, PeriguruError
+from .errors import ActionError, HardwareError, PeriguruError
 from .guard.guard import ActionGuard, dry_run_guard
 from .interrupts import deferred
 from .prompt import build_prompt
@@ -167,6 +167,8 @@ class Agent:
             outcome = self.stages.actuator.perform(concrete, screen)
         except ActionError as error:
             outcome = Outcome(False, str(error), reason=error.reason)
+        except HardwareError:
+            raise  # a phone, camera or arm that is gone ends the episode (saved; its message says what to check)
         except PeriguruError as error:
             outcome = Outcome(False, str(error), reason="error")
         timings["actuator"] = (time.perf_counter() - start) * 1000

@@ -6,6 +6,7 @@ Resolution and exposure are asked of the device (it may give something else: the
 it gave); the first `warmup_frames` are thrown away while auto-exposure and focus settle; before
 each capture a live camera's buffered frames are dropped so that the picture is of now.
 """
+
 from __future__ import annotations
 
 import glob
@@ -47,13 +48,19 @@ def open_problem(source: str) -> str:
     if source.isdigit() or source.startswith("/dev/"):
         path = f"/dev/video{source}" if source.isdigit() else source
         if not os.path.exists(path):
-            return (f"there is no camera at {describe(source)} ({path} does not exist; cameras here: {devices}): "
-                    "check the USB cable, then pick one with camera.source=INDEX or /dev/videoN")
+            return (
+                f"there is no camera at {describe(source)} ({path} does not exist; cameras here: {devices}): "
+                "check the USB cable, then pick one with camera.source=INDEX or /dev/videoN"
+            )
         if not os.access(path, os.R_OK | os.W_OK):
-            return (f"{path} exists but this user may not open it: add yourself to the 'video' group "
-                    "(sudo usermod -aG video $USER, then log in again)")
-        return (f"{path} would not open: another program may be using the camera (close it), or it is not a "
-                f"capture device (cameras here: {devices})")
+            return (
+                f"{path} exists but this user may not open it: add yourself to the 'video' group "
+                "(sudo usermod -aG video $USER, then log in again)"
+            )
+        return (
+            f"{path} would not open: another program may be using the camera (close it), or it is not a "
+            f"capture device (cameras here: {devices})"
+        )
     if URL.match(source):
         return f"cannot open the stream {source}: check the address, the camera's power and that it is on this network"
     if not os.path.exists(source):
@@ -62,8 +69,17 @@ def open_problem(source: str) -> str:
 
 
 class WebcamCamera:
-    def __init__(self, source: str = "0", width: int = 0, height: int = 0, exposure: float = 0.0,
-                 warmup_frames: int = 5, drop_frames: int = 2, retries: int = 3, fourcc: str = ""):
+    def __init__(
+        self,
+        source: str = "0",
+        width: int = 0,
+        height: int = 0,
+        exposure: float = 0.0,
+        warmup_frames: int = 5,
+        drop_frames: int = 2,
+        retries: int = 3,
+        fourcc: str = "",
+    ):
         import cv2
 
         if warmup_frames < 0 or drop_frames < 0 or retries < 1:
@@ -71,7 +87,11 @@ class WebcamCamera:
         self.source = str(source).strip()
         self.is_file = not (self.source.isdigit() or self.source.startswith("/dev/") or URL.match(self.source))
         quiet_opencv()
-        if self.source.isdigit() and sys.platform.startswith("linux") and not os.path.exists(f"/dev/video{self.source}"):
+        if (
+            self.source.isdigit()
+            and sys.platform.startswith("linux")
+            and not os.path.exists(f"/dev/video{self.source}")
+        ):
             raise HardwareError(open_problem(self.source))
         capture = cv2.VideoCapture(int(self.source) if self.source.isdigit() else self.source)
         if not capture.isOpened():
@@ -99,13 +119,19 @@ class WebcamCamera:
         for _ in range(self.retries):
             ok, image = device.read()
             if ok and image is not None and image.size:
-                rgb = cv2.cvtColor(image, cv2.COLOR_BGR2RGB) if image.ndim == 3 else cv2.cvtColor(image, cv2.COLOR_GRAY2RGB)
+                rgb = (
+                    cv2.cvtColor(image, cv2.COLOR_BGR2RGB)
+                    if image.ndim == 3
+                    else cv2.cvtColor(image, cv2.COLOR_GRAY2RGB)
+                )
                 return Frame(np.ascontiguousarray(rgb), source=f"webcam:{self.source}", timestamp=time.time())
             if self.is_file:
                 raise HardwareError(f"the video file {self.source} has no more frames")
             time.sleep(0.1)
-        raise HardwareError(f"the {describe(self.source)} stopped sending frames: check its cable (or the stream), "
-                            "and that no other program took it")
+        raise HardwareError(
+            f"the {describe(self.source)} stopped sending frames: check its cable (or the stream), "
+            "and that no other program took it"
+        )
 
     def close(self) -> None:
         self.capture_device.release()

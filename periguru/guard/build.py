@@ -1,5 +1,6 @@
 """The guard of one run, from its config: `guard:` (GuardSettings), the `confirmer` stage, and
 `agent.dry_run` (the same as guard.mode=dry-run)."""
+
 from __future__ import annotations
 
 from typing import Any
@@ -31,4 +32,6 @@ def build_guard(cfg: Any, session: Session, actuator: object) -> ActionGuard:
     gets guard.simulated, every other guard.mode."""
     settings = guard_settings(cfg)
     confirmer = get_registry().create("confirmer", cfg.get("confirmer") or {"name": "terminal"}, session)
-    return ActionGuard(settings, confirmer.confirm, session.run_dir, simulated=bool(getattr(actuator, "simulated", False)))
+    return ActionGuard(
+        settings, confirmer.confirm, session.run_dir, simulated=bool(getattr(actuator, "simulated", False))
+    )

@@ -5,6 +5,7 @@
 - `always-yes` / `always-no`: for benchmarks and tests;
 - `callback`: calls a Python function `module:function(request) -> bool` (a voice front-end, a GUI).
 """
+
 from __future__ import annotations
 
 import importlib
@@ -22,9 +23,12 @@ class TerminalConfirmer:
 
     def confirm(self, request: ConfirmRequest) -> bool:
         if not (sys.stdin and sys.stdin.isatty()):
-            print(f"periguru: {request.action} needs your yes ({request.why}), and there is no terminal to ask: "
-                  "denied. Run periguru at a terminal, or pick another confirmer (+confirmer=callback).",
-                  file=sys.stderr, flush=True)
+            print(
+                f"periguru: {request.action} needs your yes ({request.why}), and there is no terminal to ask: "
+                "denied. Run periguru at a terminal, or pick another confirmer (+confirmer=callback).",
+                file=sys.stderr,
+                flush=True,
+            )
             return False
         hint = "[Y/n]" if self.default_yes else "[y/N]"
         print(f"\n{request.question} {hint} ", end="", file=sys.stderr, flush=True)

@@ -1,6 +1,7 @@
 """`ActionGuard`: the agent asks it before every action; it answers None (go ahead) or the Outcome
 that stands in for the action (denied, or shown and not done in a dry run). Each risky action and
 what became of it is one line of `guard.jsonl` in the run folder."""
+
 from __future__ import annotations
 
 import json
@@ -19,8 +20,13 @@ GUARD_LOG = "guard.jsonl"
 
 
 class ActionGuard:
-    def __init__(self, settings: GuardSettings, confirm: Callable[[ConfirmRequest], bool],
-                 log_dir: Path | None = None, simulated: bool = False):
+    def __init__(
+        self,
+        settings: GuardSettings,
+        confirm: Callable[[ConfirmRequest], bool],
+        log_dir: Path | None = None,
+        simulated: bool = False,
+    ):
         self.mode = settings.simulated if simulated else settings.mode
         if self.mode not in MODES:
             raise ValueError(f"guard mode {self.mode!r} is not one of {', '.join(MODES)}")
@@ -49,8 +55,12 @@ class ActionGuard:
                 return None
         self._log(call, why, target, "denied")
         by = "the user did not allow it" if self.mode == "ask" else "guard.mode=deny refuses it"
-        return Outcome(False, f"{call} was not done: {why}, and {by}. Do not try it again: find another way "
-                              "or Finish()", changed=False, reason="denied")
+        return Outcome(
+            False,
+            f"{call} was not done: {why}, and {by}. Do not try it again: find another way or Finish()",
+            changed=False,
+            reason="denied",
+        )
 
     def _log(self, call: str, why: str, target: str, decision: str) -> None:
         self.counts[decision] = self.counts.get(decision, 0) + 1

@@ -1,4 +1,5 @@
 """What a confirmer is asked: the action, why it may not be undone, and what the user would see."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass

@@ -1,11 +1,14 @@
 """Which actions may not be undone. A touch is risky when
 
-- what it touches says a risky word ("Pay now", "Send", an icon labelled "delete"), or
-- it confirms ("OK", "Yes", "Confirm", ...) on a screen that says a risky word ("Delete 3 photos?"), or
+- what it touches says a risky word ("Pay now", "Send", an icon labelled "delete") in a few words, as
+  a button does (a headline that says "call" is not a button), or
+- it is a short confirmation ("OK", "Yes", "Confirm", ...) on a screen that says a risky word
+  ("Delete 3 photos?"), or
 - the task says a risky word and what it touches has no name to judge by (an unnamed icon, a point).
 
 Scrolling, going back, typing and finishing are never risky.
 """
+
 from __future__ import annotations
 
 import re
@@ -16,9 +19,28 @@ from ..elements import Element
 from ..geometry import Point
 from ..screen import Screen
 
-RISKY_WORDS = ("pay", "buy", "order", "send", "post", "delete", "call", "transfer", "uninstall", "sign out",
-               "purchase", "checkout", "check out", "log out", "remove", "erase", "reset")
+RISKY_WORDS = (
+    "pay",
+    "buy",
+    "order",
+    "send",
+    "post",
+    "delete",
+    "call",
+    "transfer",
+    "uninstall",
+    "sign out",
+    "purchase",
+    "checkout",
+    "check out",
+    "log out",
+    "remove",
+    "erase",
+    "reset",
+)
 CONFIRMING_WORDS = ("ok", "yes", "confirm", "continue", "agree", "allow", "accept", "done", "submit", "proceed")
+BUTTON_WORDS = 5  # what says more is a headline or a message, not a button ("Police call for witnesses")
+CONFIRM_WORDS = 3  # "OK", "Yes, delete", "Confirm order"
 SUFFIXES = r"(?:s|es|ed|d|ing|ment|ments)?"
 
 
@@ -60,9 +82,11 @@ def risk_of(action: Action, screen: Screen, task: str, words: Iterable[str]) -> 
     words = list(words)
     element = touched_element(action, screen)
     target = element_text(element) if element is not None else ""
-    if word := risky_word(target, words):
+    length = len(target.split())
+    if length <= BUTTON_WORDS and (word := risky_word(target, words)):
         return f"it touches {target!r}, which says {word!r}", target
-    if target and risky_word(target, CONFIRMING_WORDS) and (word := risky_word(screen_text(screen), words)):
+    confirms = 0 < length <= CONFIRM_WORDS and risky_word(target.split()[0], CONFIRMING_WORDS)
+    if confirms and (word := risky_word(screen_text(screen), words)):
         return f"it confirms on a screen that says {word!r}", target
     if not target and (word := risky_word(task, words)):
         return f"the task says {word!r} and what it touches has no name to judge by", target

@@ -1,4 +1,5 @@
 """The config's `guard:` block."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field

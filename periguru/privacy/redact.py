@@ -4,6 +4,7 @@ Found: card numbers (13-19 digits that pass the Luhn check), IBANs (country, che
 the ISO 7064 mod-97 check), e-mail addresses, phone numbers (7-15 digits, written as numbers are
 dialled), and one-time codes (4-8 digits next to "code", "OTP", "PIN", "verification", ...).
 """
+
 from __future__ import annotations
 
 import re
@@ -21,11 +22,12 @@ CARD = re.compile(r"(?<![\d-])\d(?:[ -]?\d){12,18}(?![\d-])")
 PHONE = re.compile(r"(?<![\w+])(?:\+|00)?\(?\d[\d ().-]{5,}\d(?![\w])")
 CODE_WORDS = r"(?:code|otp|pin|passcode|password|verification|verify|one[- ]time|security|login|2fa|token)"
 CODE_AFTER = re.compile(rf"(?i)\b{CODE_WORDS}\b[^\d\n]{{0,30}}?\b(\d{{4,8}}|\d{{3}}[ -]\d{{3}})\b")
-CODE_BEFORE = re.compile(rf"(?i)\b(\d{{4,8}}|\d{{3}}[ -]\d{{3}})\b(?=[^\d\n]{{0,20}}\b(?:is your|is the)?\s*{CODE_WORDS}\b)")
+CODE_BEFORE = re.compile(
+    rf"(?i)\b(\d{{4,8}}|\d{{3}}[ -]\d{{3}})\b(?=[^\d\n]{{0,20}}\b(?:is your|is the)?\s*{CODE_WORDS}\b)"
+)
 DATE_OR_TIME = re.compile(r"^\d{4}-\d{2}-\d{2}$|^\d{1,2}[./-]\d{1,2}[./-]\d{2,4}$")
 
-MASKS = {"card": "[card number]", "iban": "[IBAN]", "email": "[e-mail]", "phone": "[phone number]",
-         "code": "[code]"}
+MASKS = {"card": "[card number]", "iban": "[IBAN]", "email": "[e-mail]", "phone": "[phone number]", "code": "[code]"}
 
 
 @dataclass(frozen=True)
@@ -70,8 +72,11 @@ def find_private(text: str) -> list[Finding]:
     for m in PHONE.finditer(text):
         value = m.group(0).strip(" .-")
         digits = re.sub(r"\D", "", value)
-        if 7 <= len(digits) <= 15 and not DATE_OR_TIME.match(value) and (value[0] in "+(0" or re.search(r"[ ().-]", value)
-                                                                          or len(digits) >= 9):
+        if (
+            7 <= len(digits) <= 15
+            and not DATE_OR_TIME.match(value)
+            and (value[0] in "+(0" or re.search(r"[ ().-]", value) or len(digits) >= 9)
+        ):
             add("phone", m.start(), m.start() + len(m.group(0).rstrip(" .-")))
     for pattern in (CODE_AFTER, CODE_BEFORE):
         for m in pattern.finditer(text):
@@ -83,7 +88,7 @@ def redact_text(text: str) -> tuple[str, list[Finding]]:
     findings = find_private(text)
     out, last = [], 0
     for f in findings:
-        out += [text[last:f.start], MASKS[f.kind]]
+        out += [text[last : f.start], MASKS[f.kind]]
         last = f.end
     out.append(text[last:])
     return "".join(out), findings
@@ -107,6 +112,7 @@ def blur_boxes(image: np.ndarray, boxes: Iterable[Box], scale: tuple[float, floa
             continue
         patch = out[y0:y1, x0:x1]
         small = cv2.resize(patch, (max(1, (x1 - x0) // 16), max(1, (y1 - y0) // 16)), interpolation=cv2.INTER_AREA)
-        out[y0:y1, x0:x1] = cv2.GaussianBlur(cv2.resize(small, (x1 - x0, y1 - y0), interpolation=cv2.INTER_LINEAR),
-                                             (0, 0), 3)
+        out[y0:y1, x0:x1] = cv2.GaussianBlur(
+            cv2.resize(small, (x1 - x0, y1 - y0), interpolation=cv2.INTER_LINEAR), (0, 0), 3
+        )
     return out

@@ -1,5 +1,6 @@
 """`privacy.redact=true`: the LLM backend gets the prompt with private text masked and the same
 blurred on its picture, so nothing private leaves with a remote model (or lands in the reply cache)."""
+
 from __future__ import annotations
 
 from dataclasses import replace
@@ -26,8 +27,13 @@ def redact_prompt(prompt: Prompt) -> Prompt:
             sx = image.shape[1] / (prompt.screen.width or image.shape[1])
             sy = image.shape[0] / (prompt.screen.height or image.shape[0])
             image = blur_boxes(image, boxes, (sx, sy))
-    return replace(prompt, text=redact_text(prompt.text)[0], system=redact_text(prompt.system)[0], image=image,
-                   screen=redact_screen(prompt.screen))
+    return replace(
+        prompt,
+        text=redact_text(prompt.text)[0],
+        system=redact_text(prompt.system)[0],
+        image=image,
+        screen=redact_screen(prompt.screen),
+    )
 
 
 class RedactingLlm:

@@ -6,6 +6,7 @@ named like keys: *_API_KEY, *_TOKEN, *_SECRET, *PASSWORD*, ...) and anything sha
 value and also hides the values under key-like names. `install_log_scrubber()` scrubs every log
 record this process makes.
 """
+
 from __future__ import annotations
 
 import logging
@@ -14,7 +15,9 @@ import re
 from typing import Any
 
 HIDDEN = "***"
-SECRET_NAME = re.compile(r"(?i)(api[_-]?key|secret|(?:^|[_-])token$|password|passwd|authorization|credential|private[_-]?key)")
+SECRET_NAME = re.compile(
+    r"(?i)(api[_-]?key|secret|(?:^|[_-])token$|password|passwd|authorization|credential|private[_-]?key)"
+)
 KEY_SHAPES = re.compile(
     r"\b(?:sk|pk|rk)-[A-Za-z0-9_\-]{12,}"  # OpenAI, Anthropic (sk-ant-...), and the like
     r"|\bAIza[0-9A-Za-z_\-]{30,}"  # Google

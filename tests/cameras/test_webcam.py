@@ -1,5 +1,6 @@
 """Camera `webcam` on video files recorded here (from the simulated phone, and from the MuJoCo rig's
 camera when periguru-mujoco is installed), and what a user sees when the camera is not there."""
+
 import json
 import shutil
 import subprocess
@@ -66,33 +67,50 @@ def test_a_missing_video_file_and_a_dead_stream_say_what_to_check(tmp_path):
         WebcamCamera(source=str(not_video))
 
 
+@pytest.mark.slow
 def test_the_command_with_a_missing_camera_is_one_line_and_rc_2(tmp_path):
-    done = subprocess.run([PERIGURU, "camera.name=webcam", "+camera.source=7", f"hydra.run.dir={tmp_path}"],
-                          capture_output=True, text=True, timeout=300)
+    done = subprocess.run(
+        [PERIGURU, "camera.name=webcam", "+camera.source=7", f"hydra.run.dir={tmp_path}"],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     lines = done.stderr.strip().splitlines()
     assert done.returncode == 2 and len(lines) == 1, done.stderr
     assert lines[0].startswith("periguru: error: there is no camera at camera index 7")
 
 
+@pytest.mark.slow
 def test_a_camera_that_stops_mid_episode_ends_it_and_keeps_the_steps(tmp_path):
     video = record(tmp_path / "two.avi", phone_frames(1) * 2)
     run = tmp_path / "run"
-    done = subprocess.run([PERIGURU, "camera.name=webcam", f"+camera.source={video}", "+camera.warmup_frames=0",
-                           "task.id=news.open_top_story", "llm.name=scripted",
-                           "+llm.replies=['Function: Scroll(\"down\")','Function: Scroll(\"down\")','Function: Scroll(\"down\")']",
-                           f"hydra.run.dir={run}"], capture_output=True, text=True, timeout=300)
+    done = subprocess.run(
+        [
+            PERIGURU,
+            "camera.name=webcam",
+            f"+camera.source={video}",
+            "+camera.warmup_frames=0",
+            "task.id=news.open_top_story",
+            "llm.name=scripted",
+            "+llm.replies=['Function: Scroll(\"down\")','Function: Scroll(\"down\")','Function: Scroll(\"down\")']",
+            f"hydra.run.dir={run}",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     episode = json.loads((run / "episode.json").read_text())
     assert episode["result"] == "error" and "has no more frames" in episode["reason"], done.stdout + done.stderr
     assert len(episode["steps"]) == 2 and len((run / "steps.jsonl").read_text().splitlines()) == 2
 
 
+@pytest.mark.slow
 def test_frames_recorded_from_the_mujoco_rig_feed_the_markers_rectifier(tmp_path):
     pytest.importorskip("periguru_mujoco", reason="the MuJoCo rig: bash scripts/setup.sh --mujoco")
-    from periguru_mujoco.rig import MujocoRig
-    from periguru_mujoco.settings import RigSettings
-
     from periguru.plugins import get_registry
     from periguru.rig.rectify_scoring import ssim
+    from periguru_mujoco.rig import MujocoRig
+    from periguru_mujoco.settings import RigSettings
 
     phone = get_task("news.open_top_story").new_phone()
     rig = MujocoRig(phone, RigSettings())

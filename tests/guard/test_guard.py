@@ -1,5 +1,6 @@
 """The guard before actions that may not be undone: what it finds risky, what each mode does, and
 the agent loop with it (fake stages in the process; the whole command in test_guard_command.py)."""
+
 import json
 import sys
 
@@ -21,10 +22,17 @@ from periguru.stages import PromptParts, Reply
 
 
 def screen_of(*texts: str, icon_label: str = "") -> Screen:
-    elements = [Element(i + 1, "Text", Box(40, 150 + 120 * i, 1040, 230 + 120 * i), text=t) for i, t in enumerate(texts)]
+    elements = [
+        Element(i + 1, "Text", Box(40, 150 + 120 * i, 1040, 230 + 120 * i), text=t) for i, t in enumerate(texts)
+    ]
     elements.append(Element(len(texts) + 1, "Icon", Box(900, 2000, 1000, 2100), label=icon_label))
-    return Screen(image=np.zeros((2340, 1080, 3), np.uint8), width=1080, height=2340, elements=elements,
-                  order=[e.id for e in elements])
+    return Screen(
+        image=np.zeros((2340, 1080, 3), np.uint8),
+        width=1080,
+        height=2340,
+        elements=elements,
+        order=[e.id for e in elements],
+    )
 
 
 def test_a_button_that_says_a_risky_word_is_risky_and_others_are_not():
@@ -33,7 +41,16 @@ def test_a_button_that_says_a_risky_word_is_risky_and_others_are_not():
     assert risk_of(Tap(2), screen, "look around", RISKY_WORDS)[0] == ""
     assert risk_of(LongPress(3), screen, "look around", RISKY_WORDS)[0]  # payment: an inflection
     assert risk_of(Tap(4), screen, "look around", RISKY_WORDS)[0]  # two words
-    assert risk_of(Tap(Point(500, 190)), screen, "look around", RISKY_WORDS)[1] == "Pay now"  # a point: what is under it
+    assert (
+        risk_of(Tap(Point(500, 190)), screen, "look around", RISKY_WORDS)[1] == "Pay now"
+    )  # a point: what is under it
+
+
+def test_headlines_and_messages_are_not_buttons():
+    screen = screen_of("Police call for witnesses after the storm", "Council agrees to post new rules", "Post")
+    assert risk_of(Tap(1), screen, "read the news", RISKY_WORDS)[0] == ""
+    assert risk_of(Tap(2), screen, "read the news", RISKY_WORDS)[0] == ""
+    assert risk_of(Tap(3), screen, "read the news", RISKY_WORDS)[0]
 
 
 def test_ok_on_a_screen_that_says_delete_is_risky():
@@ -104,13 +121,15 @@ def test_a_simulated_actuator_gets_guard_simulated():
 
 
 def test_the_terminal_confirmer_denies_with_a_clear_message_when_there_is_no_terminal(monkeypatch, capsys):
-    monkeypatch.setattr(sys, "stdin", open("/dev/null"))
     request = ConfirmRequest("Tap(1)", "it touches 'Pay now', which says 'Pay'", "buy the mug", "Pay now")
-    assert TerminalConfirmer().confirm(request) is False
+    with open("/dev/null") as not_a_terminal:
+        monkeypatch.setattr(sys, "stdin", not_a_terminal)
+        assert TerminalConfirmer().confirm(request) is False
     assert "there is no terminal to ask: denied" in capsys.readouterr().err
 
 
 # ---------------------------------------------------------------- in the loop, with fake stages
+
 
 class OneScreen:
     def __init__(self, screen):

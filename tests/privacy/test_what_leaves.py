@@ -1,5 +1,6 @@
 """What a backend gets with privacy.redact=true; no network with the default stages; no API key in
 any file or log a run writes (a FAKE key)."""
+
 import json
 import logging
 import socket
@@ -41,8 +42,9 @@ def test_the_backend_gets_masked_text_and_a_blurred_picture():
     name = Element(2, "Text", Box(40, 500, 1040, 580), text="Anna Smith")
     screen = Screen(image=image, width=1080, height=2340, elements=[card, name], order=[1, 2])
     small = image[::2, ::2].copy()  # the picture a formatter sends may be smaller than the screen
-    prompt = Prompt(system="", text="[1] Visa 4111 1111 1111 1111\n[2] Anna Smith", task="pay", screen=screen,
-                    image=small)
+    prompt = Prompt(
+        system="", text="[1] Visa 4111 1111 1111 1111\n[2] Anna Smith", task="pay", screen=screen, image=small
+    )
     inner = Recording()
     llm = RedactingLlm(inner)
     assert isinstance(llm, StatefulLlm)  # start() is the backend's own
@@ -80,12 +82,14 @@ def no_network(monkeypatch):
     return tried
 
 
+@pytest.mark.slow
 def test_a_default_episode_opens_no_network_connection(no_network, tmp_path):
     episode = run_task(config(), tmp_path, quiet=True)
     assert no_network == []
     assert episode.result == "finished" and episode.success, episode.reason
 
 
+@pytest.mark.slow
 def test_no_api_key_reaches_a_log_an_episode_file_or_a_report(monkeypatch, tmp_path):
     from periguru.bench.html_report import write_episode_report
     from periguru.bench.results import TaskResult, append_result
@@ -96,22 +100,33 @@ def test_no_api_key_reaches_a_log_an_episode_file_or_a_report(monkeypatch, tmp_p
     logging.getLogger().addHandler(handler)
     logging.getLogger().setLevel(logging.INFO)
     try:
-        cfg = config("llm.name=scripted", f"+llm.replies=['Function: Text(\"{FAKE_KEY}\")']",
-                     f"+notes.api_key={FAKE_KEY}", f"+notes.header='Authorization: Bearer {FAKE_KEY}'",
-                     "agent.max_steps=2")
+        cfg = config(
+            "llm.name=scripted",
+            f"+llm.replies=['Function: Text(\"{FAKE_KEY}\")']",
+            f"+notes.api_key={FAKE_KEY}",
+            f"+notes.header='Authorization: Bearer {FAKE_KEY}'",
+            "agent.max_steps=2",
+        )
         run = tmp_path / "run"
         episode = run_task(cfg, run, quiet=True)
         logging.getLogger("litellm").warning("401 Incorrect API key provided: %s", FAKE_KEY)
         logging.getLogger("httpx").info("POST https://api.example.com headers={'Authorization': 'Bearer %s'}", FAKE_KEY)
         write_episode_report(run)
         fields = TaskResult.__dataclass_fields__
-        append_result(tmp_path, TaskResult(**{k: ("" if f.type in ("str",) else None) for k, f in fields.items()}
-                                           | {"task_id": "t", "reason": f"AuthenticationError: key {FAKE_KEY} rejected"}))
+        append_result(
+            tmp_path,
+            TaskResult(
+                **{k: ("" if f.type in ("str",) else None) for k, f in fields.items()}
+                | {"task_id": "t", "reason": f"AuthenticationError: key {FAKE_KEY} rejected"}
+            ),
+        )
     finally:
         logging.getLogger().removeHandler(handler)
         handler.close()
     assert FAKE_KEY in episode.steps[0].reply  # the key did go through the run ...
-    written = [p for p in tmp_path.rglob("*") if p.is_file() and p.suffix in (".json", ".jsonl", ".html", ".log", ".txt")]
+    written = [
+        p for p in tmp_path.rglob("*") if p.is_file() and p.suffix in (".json", ".jsonl", ".html", ".log", ".txt")
+    ]
     assert {p.name for p in written} >= {"episode.json", "steps.jsonl", "run.log", "results.jsonl"}
     assert any(p.suffix == ".html" for p in written)
     for path in written:  # ... and none of it was written down

@@ -1,6 +1,7 @@
 """PeriGuru plugin: a real Android phone over adb, the software route for users without an arm.
 Camera `adb` (the phone's screenshot), actuator `adb` (`input tap / swipe / text / keyevent`);
 `+rig=adb` picks both, with the identity rectifier. Needs Android's `adb` on PATH."""
+
 from periguru import hookimpl
 
 

@@ -5,6 +5,7 @@ Scroll -> `input swipe` across the element (or the screen) with the finger movin
 direction; Back -> `input keyevent KEYCODE_BACK`; Text -> `input text` and friends
 (periguru_adb.text_input). Points are in the screenshot's pixels, scaled to the phone's.
 """
+
 from __future__ import annotations
 
 import time
@@ -15,14 +16,22 @@ from periguru.errors import ActionError, BadTargetError, PluginError
 from periguru.geometry import Box, Point
 from periguru.screen import Screen
 
-from .device import AdbError, shared_device
+from .device import shared_device
 from .text_input import ADB_KEYBOARD, shell_commands
 
 
 class AdbActuator:
-    def __init__(self, session=None, serial: str = "", adb: str = "", timeout_s: float = 0.0,
-                 long_press_ms: int = 800, swipe_ms: int = 400, scroll_fraction: float = 0.5,
-                 settle_s: float = 0.6):
+    def __init__(
+        self,
+        session=None,
+        serial: str = "",
+        adb: str = "",
+        timeout_s: float = 0.0,
+        long_press_ms: int = 800,
+        swipe_ms: int = 400,
+        scroll_fraction: float = 0.5,
+        settle_s: float = 0.6,
+    ):
         if not 0.1 <= scroll_fraction <= 0.9:
             raise PluginError(f"scroll_fraction must be between 0.1 and 0.9, not {scroll_fraction}")
         self.device = shared_device(session, adb, serial, timeout_s)
@@ -31,12 +40,11 @@ class AdbActuator:
         self._adb_keyboard: bool | None = None
 
     def perform(self, action, screen: Screen) -> Outcome:
+        """A phone lost over adb raises its one-line AdbError: the agent ends the episode there."""
         try:
             outcome = self._perform(action, screen)
         except ActionError as problem:
             return Outcome(False, str(problem), changed=False, reason=problem.reason)
-        except AdbError as problem:
-            return Outcome(False, str(problem), reason="hardware")
         if self.settle_s > 0:
             time.sleep(self.settle_s)  # let the phone's animation end before the next screenshot
         return outcome
@@ -117,9 +125,14 @@ class AdbActuator:
         if isinstance(commands, str):
             commands = shell_commands(text, unicode_ok=self._unicode_ok())
         if isinstance(commands, str):
-            return Outcome(False, f"cannot type {commands!r} over adb: `input text` sends plain ASCII only; "
-                                  f"install ADBKeyBoard and make it the phone's keyboard ({ADB_KEYBOARD}) "
-                                  "for other characters", changed=False, reason="cannot_type")
+            return Outcome(
+                False,
+                f"cannot type {commands!r} over adb: `input text` sends plain ASCII only; "
+                f"install ADBKeyBoard and make it the phone's keyboard ({ADB_KEYBOARD}) "
+                "for other characters",
+                changed=False,
+                reason="cannot_type",
+            )
         for command in commands:
             self.device.shell(command)
         return Outcome(True)

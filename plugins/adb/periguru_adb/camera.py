@@ -1,4 +1,5 @@
 """Camera `adb`: the phone's own screenshot (`adb exec-out screencap -p`), as RGB pixels."""
+
 from __future__ import annotations
 
 import io
@@ -21,6 +22,7 @@ class AdbCamera:
         try:
             image = np.asarray(Image.open(io.BytesIO(data)).convert("RGB"))
         except OSError as error:
-            raise DeviceLostError(f"the phone {self.device.serial} sent a broken screenshot ({error}): "
-                                  "unlock it and check `adb devices`") from None
+            raise DeviceLostError(
+                f"the phone {self.device.serial} sent a broken screenshot ({error}): unlock it and check `adb devices`"
+            ) from None
         return Frame(image, source=f"adb:{self.device.serial}", timestamp=time.time())

@@ -4,6 +4,7 @@ Errors are `periguru.errors.PeriguruError`s written as one line that says what t
 installed, no phone, a phone that has not allowed this computer, an offline phone, several phones
 and no serial, and a phone lost in the middle of an episode.
 """
+
 from __future__ import annotations
 
 import os
@@ -29,8 +30,10 @@ class DeviceLostError(AdbError):
 def find_adb(adb: str = "adb") -> str:
     path = shutil.which(adb) or (adb if os.path.isfile(adb) and os.access(adb, os.X_OK) else None)
     if path is None:
-        raise AdbError(f"adb is not installed or not on PATH (looked for {adb!r}): install Android's "
-                       "platform-tools (Debian/Ubuntu: apt install adb), or name it with rig.adb=/path/to/adb")
+        raise AdbError(
+            f"adb is not installed or not on PATH (looked for {adb!r}): install Android's "
+            "platform-tools (Debian/Ubuntu: apt install adb), or name it with rig.adb=/path/to/adb"
+        )
     return path
 
 
@@ -46,11 +49,15 @@ def parse_devices(listing: str) -> dict[str, str]:
 
 def state_problem(serial: str, state: str) -> str:
     if state == "unauthorized":
-        return (f"the phone {serial} has not allowed this computer: unlock it, tap Allow on the "
-                f"'Allow USB debugging?' prompt (replug the cable if there is none), then {CHECK}")
+        return (
+            f"the phone {serial} has not allowed this computer: unlock it, tap Allow on the "
+            f"'Allow USB debugging?' prompt (replug the cable if there is none), then {CHECK}"
+        )
     if state == "offline":
-        return (f"the phone {serial} is offline: replug the cable (a data cable, not a charging-only one) "
-                f"or run `adb kill-server`, then {CHECK}")
+        return (
+            f"the phone {serial} is offline: replug the cable (a data cable, not a charging-only one) "
+            f"or run `adb kill-server`, then {CHECK}"
+        )
     return f"the phone {serial} is in state {state!r}, not ready: {CHECK}"
 
 
@@ -58,12 +65,16 @@ def choose_serial(devices: dict[str, str], serial: str = "") -> str:
     """The phone to use: the one named (or $ANDROID_SERIAL), else the only one connected."""
     serial = serial or os.environ.get(SERIAL_VARIABLE, "")
     if not devices:
-        raise AdbError("no Android phone is connected over adb: plug it in with a data USB cable, turn on "
-                       f"USB debugging (Settings > Developer options), then {CHECK}")
+        raise AdbError(
+            "no Android phone is connected over adb: plug it in with a data USB cable, turn on "
+            f"USB debugging (Settings > Developer options), then {CHECK}"
+        )
     if serial:
         if serial not in devices:
-            raise AdbError(f"no phone with serial {serial!r} is connected (connected: {', '.join(devices)}): "
-                           f"{CHECK} and set rig.serial")
+            raise AdbError(
+                f"no phone with serial {serial!r} is connected (connected: {', '.join(devices)}): "
+                f"{CHECK} and set rig.serial"
+            )
     elif len(devices) > 1:
         raise AdbError(f"several phones are connected ({', '.join(devices)}): pick one with rig.serial=SERIAL")
     else:
@@ -73,8 +84,17 @@ def choose_serial(devices: dict[str, str], serial: str = "") -> str:
     return serial
 
 
-LOST_SIGNS = ("no devices", "not found", "offline", "unauthorized", "device still authorizing",
-              "closed", "connection reset", "broken pipe", "protocol fault")
+LOST_SIGNS = (
+    "no devices",
+    "not found",
+    "offline",
+    "unauthorized",
+    "device still authorizing",
+    "closed",
+    "connection reset",
+    "broken pipe",
+    "protocol fault",
+)
 
 
 @dataclass
@@ -121,17 +141,21 @@ class AdbDevice:
         try:
             done = subprocess.run(command, capture_output=True, timeout=self.timeout_s)
         except subprocess.TimeoutExpired:
-            raise DeviceLostError(f"the phone {getattr(self, 'serial', '')} did not answer `adb {' '.join(args)}` "
-                                  f"within {self.timeout_s:g} s: wake and unlock it, check the cable and "
-                                  f"{CHECK}") from None
+            raise DeviceLostError(
+                f"the phone {getattr(self, 'serial', '')} did not answer `adb {' '.join(args)}` "
+                f"within {self.timeout_s:g} s: wake and unlock it, check the cable and "
+                f"{CHECK}"
+            ) from None
         except OSError as error:
             raise AdbError(f"cannot run {self.adb}: {error}; check the adb install") from None
         if done.returncode != 0:
             message = (done.stderr or done.stdout).decode(errors="replace").strip().splitlines()
             first = message[0] if message else f"exit status {done.returncode}"
             if lost_means_gone and any(sign in first.lower() for sign in LOST_SIGNS):
-                raise DeviceLostError(f"lost the phone {self.serial} over adb ({first}): check the cable, "
-                                      f"unlock the phone and {CHECK}; the steps so far are saved")
+                raise DeviceLostError(
+                    f"lost the phone {self.serial} over adb ({first}): check the cable, "
+                    f"unlock the phone and {CHECK}; the steps so far are saved"
+                )
             raise AdbError(f"`adb {' '.join(args)}` failed: {first}")
         return done.stdout
 
@@ -142,8 +166,9 @@ class AdbDevice:
     def screencap_png(self) -> bytes:
         data = self._call(["exec-out", "screencap", "-p"])
         if not data.startswith(b"\x89PNG"):
-            raise DeviceLostError(f"the phone {self.serial} sent no picture for `screencap -p` "
-                                  f"({len(data)} bytes): unlock it and {CHECK}")
+            raise DeviceLostError(
+                f"the phone {self.serial} sent no picture for `screencap -p` ({len(data)} bytes): unlock it and {CHECK}"
+            )
         return data
 
     def close(self) -> None:

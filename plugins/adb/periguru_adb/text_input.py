@@ -8,6 +8,7 @@ phone's shell, so the text is cut into pieces, each sent the way it can be:
   (`am broadcast -a ADB_INPUT_B64 --es msg <base64>`) when that keyboard is the phone's current
   input method, else the piece cannot be sent and the actuator says so.
 """
+
 from __future__ import annotations
 
 import base64
@@ -32,8 +33,11 @@ def split_text(text: str) -> list[Piece]:
     pieces: list[Piece] = []
     for char in text:
         kind = "key" if char in KEYS else "text" if is_plain(char) else "unicode"
-        if pieces and pieces[-1].kind == kind != "key" and not (kind == "text" and pieces[-1].value.endswith("%")
-                                                                 and char == "s"):
+        if (
+            pieces
+            and pieces[-1].kind == kind != "key"
+            and not (kind == "text" and pieces[-1].value.endswith("%") and char == "s")
+        ):
             pieces[-1] = Piece(kind, pieces[-1].value + char)
         else:
             pieces.append(Piece(kind, char))

@@ -1,4 +1,5 @@
 """Fixtures: a FAKE adb on PATH, backed by a simulated phone in a server process (see fake_adb.py)."""
+
 import json
 import os
 import subprocess
@@ -19,9 +20,11 @@ class FakeAdb:
         self.bin.mkdir()
         self.socket = str(Path(tempfile.mkdtemp(prefix="fadb")) / "s")  # short: a socket path has ~100 chars
         adb = self.bin / "adb"
-        adb.write_text(f"#!{sys.executable}\n# FAKE adb (periguru tests): see fake_adb.py\n"
-                       f"import runpy, sys\nsys.argv[0] = 'adb'\nrunpy.run_path({str(HERE / 'fake_adb.py')!r}, "
-                       "run_name='__main__')\n")
+        adb.write_text(
+            f"#!{sys.executable}\n# FAKE adb (periguru tests): see fake_adb.py\n"
+            f"import runpy, sys\nsys.argv[0] = 'adb'\nrunpy.run_path({str(HERE / 'fake_adb.py')!r}, "
+            "run_name='__main__')\n"
+        )
         adb.chmod(0o755)
         command = [sys.executable, str(HERE / "fake_adb_server.py"), self.socket, "--task", task, "--devices", devices]
         if input_method:

@@ -9,6 +9,7 @@ Test controls (`adb fake-control ...`): `state SERIAL STATE` (device, unauthoriz
 
     python fake_adb_server.py SOCKET --task news.open_top_story [--devices FAKE0001:device,...]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -25,8 +26,10 @@ from periguru.sim.runtime.gestures import long_press_events, swipe_events, tap_e
 from periguru.sim.tasks import get_task
 
 NO_DEVICE = "adb: no devices/emulators found"
-UNAUTHORIZED = ("adb: device unauthorized.\nThis adb server's $ADB_VENDOR_KEYS is not set\n"
-                "Try 'adb kill-server' if that seems wrong.\nOtherwise check for a confirmation dialog on your device.")
+UNAUTHORIZED = (
+    "adb: device unauthorized.\nThis adb server's $ADB_VENDOR_KEYS is not set\n"
+    "Try 'adb kill-server' if that seems wrong.\nOtherwise check for a confirmation dialog on your device."
+)
 KEYCODES = {"4": "KEYCODE_BACK", "3": "KEYCODE_HOME", "66": "KEYCODE_ENTER", "67": "KEYCODE_DEL", "61": "KEYCODE_TAB"}
 
 
@@ -79,7 +82,8 @@ class FakePhoneOverAdb:
             return "adb: more than one device/emulator"
         state = self.devices[serial or next(iter(self.devices))]
         return {"device": "", "unauthorized": UNAUTHORIZED, "offline": "adb: device offline"}.get(
-            state, f"adb: device state {state}")
+            state, f"adb: device state {state}"
+        )
 
     # ------------------------------------------------------------------ the phone's shell
     def shell(self, words: list[str]) -> tuple[int, bytes, str]:
@@ -111,7 +115,9 @@ class FakePhoneOverAdb:
             elif key in ("KEYCODE_ENTER", "KEYCODE_DEL"):
                 phone.press_key("enter" if key == "KEYCODE_ENTER" else "backspace")
             return 0, b"", ""
-        if words[:4] == ["am", "broadcast", "-a", "ADB_INPUT_B64"] and self.input_method.startswith("com.android.adbkeyboard"):
+        if words[:4] == ["am", "broadcast", "-a", "ADB_INPUT_B64"] and self.input_method.startswith(
+            "com.android.adbkeyboard"
+        ):
             self.type_keys(base64.b64decode(words[-1]).decode())
             return 0, b"Broadcasting: Intent { act=ADB_INPUT_B64 }\nBroadcast completed: result=0\n", ""
         return 127, b"", f"/system/bin/sh: {' '.join(words)}: inaccessible or not found"
@@ -136,9 +142,12 @@ class FakePhoneOverAdb:
         elif words[:1] == ["lose-after"]:
             self.lose_after = int(words[1])
         elif words[:1] == ["status"]:
-            status = {"solved": self.task.is_solved(self.phone), "screen": self.phone.screen_name,
-                      "state": {k: v for k, v in self.phone.state.items() if isinstance(v, (str, int, float, bool))},
-                      "commands": self.commands}
+            status = {
+                "solved": self.task.is_solved(self.phone),
+                "screen": self.phone.screen_name,
+                "state": {k: v for k, v in self.phone.state.items() if isinstance(v, (str, int, float, bool))},
+                "commands": self.commands,
+            }
             return 0, json.dumps(status).encode(), ""
         else:
             return 1, b"", f"fake-control: unknown {words}"

@@ -1,12 +1,13 @@
 """The adb actuator's gestures, read back from the FAKE adb's phone (fake_adb_server.py)."""
-import pytest
+
 import numpy as np
+import pytest
+from periguru_adb.actuator import AdbActuator
+from periguru_adb.camera import AdbCamera
 
 from periguru.actions import Back, LongPress, Scroll, Tap, Text
 from periguru.geometry import Point
 from periguru.screen import Screen
-from periguru_adb.actuator import AdbActuator
-from periguru_adb.camera import AdbCamera
 
 
 def shell_lines(fake):

@@ -1,20 +1,25 @@
 """What a user sees when the phone cannot be used: one line that says what to check (here against
 a FAKE adb backed by the simulated phone, see fake_adb.py)."""
+
 import os
 import shutil
 import subprocess
 import sys
 
 import pytest
-
 from periguru_adb.device import AdbDevice, AdbError, DeviceLostError
 
 PERIGURU = shutil.which("periguru")
 
 
 def periguru_error(env, tmp_path):
-    done = subprocess.run([PERIGURU, "+rig=adb", f"hydra.run.dir={tmp_path / 'run'}", "task.instruction=Open the news"],
-                          env=env, capture_output=True, text=True, timeout=300)
+    done = subprocess.run(
+        [PERIGURU, "+rig=adb", f"hydra.run.dir={tmp_path / 'run'}", "task.instruction=Open the news"],
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert done.returncode == 2, done.stdout + done.stderr
     lines = done.stderr.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("periguru: error: "), done.stderr
@@ -43,11 +48,14 @@ def test_adb_not_installed_is_one_line_that_says_what_to_install(tmp_path):
     assert "adb is not installed or not on PATH" in line and "platform-tools" in line
 
 
-@pytest.mark.parametrize("devices, serial, says", [
-    ("R58M123:offline", "", "is offline: replug the cable"),
-    ("A1:device,B2:device", "", "several phones are connected (A1, B2): pick one with rig.serial"),
-    ("A1:device", "ZZ9", "no phone with serial 'ZZ9' is connected (connected: A1)"),
-])
+@pytest.mark.parametrize(
+    "devices, serial, says",
+    [
+        ("R58M123:offline", "", "is offline: replug the cable"),
+        ("A1:device,B2:device", "", "several phones are connected (A1, B2): pick one with rig.serial"),
+        ("A1:device", "ZZ9", "no phone with serial 'ZZ9' is connected (connected: A1)"),
+    ],
+)
 @pytest.mark.slow
 def test_other_device_problems_say_what_to_check(fake_adb, devices, serial, says):
     fake_adb(devices=devices)

@@ -1,10 +1,12 @@
 """A whole episode on a phone over adb — here a FAKE adb backed by the simulated phone
 (fake_adb.py, fake_adb_server.py): the real `periguru` command, the real adb plugin, and every
 screenshot and touch through `adb` subprocesses, as with a phone on a cable."""
-import pytest
+
 import json
 import shutil
 import subprocess
+
+import pytest
 
 PERIGURU = shutil.which("periguru")
 

@@ -1,4 +1,5 @@
 """How text is cut and escaped for `adb shell input text`, checked against a POSIX shell's reading."""
+
 import shlex
 
 from periguru_adb.text_input import shell_commands, split_text
@@ -17,7 +18,7 @@ def typed_by(commands: list[str]) -> str:
 
 
 def test_spaces_and_shell_characters_survive_the_phone_shell():
-    text = "Meet at 5 o'clock; bring $HOME & \"snacks\" (2 > 1) `now` \\ | *"
+    text = 'Meet at 5 o\'clock; bring $HOME & "snacks" (2 > 1) `now` \\ | *'
     commands = shell_commands(text, unicode_ok=False)
     assert len(commands) == 1 and typed_by(commands) == text
 
