@@ -43,7 +43,7 @@ def test_a_yaml_bomb_is_a_spec_error_in_time(name):
     text, says = YAML_BOMBS[name]
     with time_limit(), pytest.raises(SpecError, match=says) as caught:
         parse_yaml(text, "bomb.yaml")
-    assert str(caught.value).startswith("bomb.yaml")
+    assert WHERE.match(str(caught.value)) and str(caught.value).startswith("bomb.yaml:")
 
 
 def test_a_few_aliases_still_work():

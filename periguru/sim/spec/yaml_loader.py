@@ -125,7 +125,8 @@ def parse_yaml(text: str, file: str = "<string>"):
     except yaml.YAMLError as exc:
         raise SpecError(f"not valid YAML: {exc}", file) from None
     except RecursionError:
-        raise SpecError("nested too deeply to read", file) from None
+        line = loader.get_mark().line + 1  # where the reader stopped
+        raise SpecError(f"nested too deeply to read (at most {MAX_DEPTH} levels)", file, line) from None
     finally:
         loader.dispose()
 
