@@ -12,6 +12,7 @@ from .assembly import agent_settings, build_stages, check_run_values
 from .episode import Episode, Step
 from .errors import PeriguruError
 from .guard.build import build_guard
+from .interrupts import deferred
 from .logging_policy import quiet_third_party_loggers
 from .privacy.secrets import install_log_scrubber
 from .recorder import EpisodeRecorder
@@ -72,7 +73,8 @@ def run_task(cfg: DictConfig, run_dir: Path, quiet: bool = False) -> Episode:
                         config=OmegaConf.to_container(cfg, resolve=True))
     if task is not None and getattr(stages.actuator, "simulated", False):  # a real phone's state is not the sim's
         episode.success = bool(task.is_solved(phone))
-        agent.recorder.save(episode)
+        with deferred():  # the verdict is written whole, or not at all
+            agent.recorder.save(episode)
     if getattr(agent.settings, "video", False):
         write_video(run_dir, quiet)
     if not quiet:
