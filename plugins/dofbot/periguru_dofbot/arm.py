@@ -146,7 +146,7 @@ class DofbotArm:
     def home(self) -> None:
         """To the park pose, slowly: where the arm was is not known."""
         if self.stop_requested():
-            raise EmergencyStop(f"the stop file {self.safety.stop_file} is there: remove it to move the arm")
+            raise HardwareError(f"the stop file {self.safety.stop_file} is there: remove it to let the arm move")
         self.bus.write(*torque(True))
         self.q = None
         self.command(self.park, self.park_time_s)

@@ -110,3 +110,11 @@ def test_without_a_calibration_it_says_how_to_make_one(fake_rig, tmp_path):
 
     with pytest.raises(CalibrationError, match=r"periguru calibrate \+rig=dofbot"):
         fake_rig(calibration_dir=str(tmp_path / "elsewhere"))
+
+
+def test_with_the_stop_file_there_the_arm_does_not_start(fake_rig, tmp_path):
+    from periguru.errors import HardwareError
+
+    (tmp_path / "STOP").touch()
+    with pytest.raises(HardwareError, match="remove it to let the arm move"):
+        fake_rig()
