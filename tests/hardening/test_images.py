@@ -7,7 +7,7 @@ import zlib
 
 import numpy as np
 import pytest
-from conftest import time_limit
+from hardening_helpers import time_limit
 from PIL import Image
 
 from periguru.errors import ImageError

@@ -2,20 +2,14 @@
 linear time (or refused at a named bound) and never becomes a touch somewhere else."""
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-
-import numpy as np
 import pytest
-from conftest import time_limit
+from hardening_helpers import RecordingActuatorFake, ScriptedLlmFake, Still, screen, time_limit
 
 from periguru.actions import MAX_ID_DIGITS, MAX_REPLY_CHARS, ActionParseError, Finish, Tap, Text, parse_action
 from periguru.agent import Agent, AgentSettings, Stages
-from periguru.elements import Element
-from periguru.episode import REASONS, Outcome
+from periguru.episode import REASONS
 from periguru.errors import BadTargetError
-from periguru.geometry import Box
-from periguru.screen import Frame, Screen
-from periguru.stages import PromptParts, Reply
+from periguru.screen import Screen
 from periguru.targets import ElementTargets
 
 # (reply, what it must give: an Action, or the ActionParseError's reason)
@@ -86,52 +80,11 @@ OFF_SCREEN = ["Tap(x=1e99, y=1e99)", "Tap(x=-5, y=100)", "Tap(x=100, y=-0.5)", "
               "Tap(-1, 1e999)"]
 
 
-def screen() -> Screen:
-    return Screen(image=np.zeros((2340, 1080, 3), np.uint8), width=1080, height=2340,
-                  elements=[Element(1, "Button", Box(0, 0, 1080, 200), text="Menu")], order=[1])
-
-
 @pytest.mark.parametrize("reply", OFF_SCREEN)
 def test_a_point_off_the_screen_is_refused_not_clamped(reply):
     action = parse_action(reply)
     with pytest.raises(BadTargetError, match="not on the screen"):
         ElementTargets().resolve(action, screen())
-
-
-@dataclass
-class ScriptedLlmFake:
-    replies: list[str]
-    turn: int = 0
-
-    def decide(self, prompt) -> Reply:
-        self.turn += 1
-        return Reply(self.replies[min(self.turn, len(self.replies)) - 1], backend="fake")
-
-
-@dataclass
-class RecordingActuatorFake:
-    performed: list = field(default_factory=list)
-
-    def perform(self, action, screen) -> Outcome:
-        self.performed.append(action)
-        return Outcome(True, "", changed=True)
-
-
-class Still:
-    def capture(self):
-        return Frame(np.zeros((2340, 1080, 3), np.uint8), source="fake")
-
-    def rectify(self, frame):
-        return frame.image
-
-    def perceive(self, image):
-        return screen()
-
-    def render(self, screen, history):
-        return PromptParts(screen_text="1 Menu", targets=ElementTargets())
-
-    def nearest(self, task, app=""):
-        return []
 
 
 def test_the_agent_gives_bad_target_feedback_and_touches_nothing():

@@ -6,7 +6,7 @@ from __future__ import annotations
 import re
 
 import pytest
-from conftest import time_limit
+from hardening_helpers import time_limit
 
 from periguru.sim.errors import SpecError
 from periguru.sim.spec import expressions
