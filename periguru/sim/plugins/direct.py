@@ -11,12 +11,12 @@ from ...actions import Back, Cell, Finish, LongPress, Scroll, Tap, Text
 from ...episode import Outcome
 from ...errors import ActionError, BadTargetError, PluginError
 from ...geometry import Box, Point
-from ...targets import point_on_screen
-
-MAX_TEXT_CHARS = 500  # one Text() types at most this many keys
 from ...screen import Screen
+from ...targets import point_on_screen
 from ..runtime.gestures import long_press_events, swipe_events, tap_events
 from ..runtime.keyboard import find_key, plan_typing
+
+MAX_TEXT_CHARS = 500  # one Text() types at most this many keys
 
 
 class DirectActuator:

@@ -119,7 +119,7 @@ def wrap(family: str, weight: str, size_px: int, text: str, width: float, max_li
                 current = word
             while len(current) > 1 and (len(current) > MAX_LINE_CHARS or not fits(current)):
                 window = current[:MAX_LINE_CHARS]
-                cut = largest_fitting(len(window), lambda k: fits(window[:k]))
+                cut = largest_fitting(len(window), lambda k, window=window: fits(window[:k]))
                 lines.append(current[:cut])
                 current = current[cut:]
                 if max_lines and len(lines) > max_lines:
