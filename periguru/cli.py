@@ -8,6 +8,7 @@ episode, or a bug (its traceback is shown, episode.json says "error"); 130 Ctrl-
 """
 from __future__ import annotations
 
+import functools
 import json
 import os
 import sys
@@ -131,16 +132,24 @@ def run_hydra_app(config_name: str, task_function: Callable[[DictConfig], None])
         store_schemas()
     except PeriguruError as error:
         fail(str(error))
+    @functools.wraps(task_function)
+    def started(cfg: DictConfig) -> None:
+        _Run.started = True  # from here on an error is the run's, not the config's
+        task_function(cfg)
+
     full_errors = bool(os.environ.get("HYDRA_FULL_ERROR"))
     os.environ["HYDRA_FULL_ERROR"] = "1"  # Hydra raises, and the error is said here in one message
     try:
-        hydra.main(config_path="pkg://periguru.conf", config_name=config_name, version_base="1.3")(task_function)()
+        hydra.main(config_path="pkg://periguru.conf", config_name=config_name, version_base="1.3")(started)()
     except Exception as error:
         if full_errors:
             raise
-        if _Run.started:  # the task function handles its own errors; this one is Hydra's, after it
-            fail(f"{type(error).__name__}: {error}", EXIT_RUNTIME)
-        fail(f"the config is not valid: {config_error_message(error)}", EXIT_USAGE)
+        if not _Run.started:
+            fail(f"the config is not valid: {config_error_message(error)}", EXIT_USAGE)
+        if not isinstance(error, PeriguruError):  # a bug in a task function: show where
+            traceback.print_exc()
+        fail(f"{type(error).__name__}: {error}" if not isinstance(error, PeriguruError) else str(error),
+             EXIT_RUNTIME)
     finally:
         if not full_errors:
             os.environ.pop("HYDRA_FULL_ERROR", None)
