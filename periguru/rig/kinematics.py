@@ -33,7 +33,7 @@ def _deg(*values: float) -> tuple[float, ...]:
 
 @dataclass(frozen=True)
 class ArmGeometry:
-    """Link lengths (PAPER.md: 8.2 / 8.2 / 18 cm, the last including the stylus), the shoulder's height
+    """Link lengths (the paper: 8.2 / 8.2 / 18 cm, the last including the stylus), the shoulder's height
     above the table, joint limits (a DOFBOT's servos turn 0..180 degrees, about +-90 from upright;
     the elbow and the wrist here bend a little further forward) and servo speed limits."""
 

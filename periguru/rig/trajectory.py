@@ -48,7 +48,7 @@ class Trajectory:
 
 @dataclass(frozen=True)
 class Motion:
-    """How the stylus moves: heights above the glass (PAPER.md: hover 14.5 cm and touch 12.5 cm above
+    """How the stylus moves: heights above the glass (the paper: hover 14.5 cm and touch 12.5 cm above
     the arm's base, i.e. 2 cm of descent), how deep it presses past the surface, hold times (tap 0.15 s,
     long press 0.6 s), the descent speed (a slow approach so the press is gentle) and swipe speed."""
 
