@@ -14,7 +14,7 @@ from .errors import PeriguruError
 from .guard.build import build_guard
 from .interrupts import deferred
 from .logging_policy import quiet_third_party_loggers
-from .privacy.secrets import install_log_scrubber
+from .privacy.secrets import install_log_scrubber, scrub_folder
 from .recorder import EpisodeRecorder
 from .session import Session
 
@@ -57,6 +57,7 @@ def write_video(run_dir: Path, quiet: bool) -> None:
 def run_task(cfg: DictConfig, run_dir: Path, quiet: bool = False) -> Episode:
     quiet_third_party_loggers()
     install_log_scrubber()  # no API key in any log line from here on
+    scrub_folder(run_dir / ".hydra")  # nor in Hydra's copy of the config
     check_run_values(cfg)  # a wrong value is said before anything is built or written
     task, phone = open_task(cfg)
     instruction = cfg.get("task", {}).get("instruction") or (task.instruction if task else None)

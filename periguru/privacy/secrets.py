@@ -12,6 +12,7 @@ from __future__ import annotations
 import logging
 import os
 import re
+from pathlib import Path
 from typing import Any
 
 HIDDEN = "***"
@@ -53,6 +54,15 @@ def scrub_data(value: Any, name: str = "") -> Any:
     if isinstance(value, str):
         return HIDDEN if name and SECRET_NAME.search(name) and value else scrub(value)
     return value
+
+
+def scrub_folder(folder: Path) -> None:
+    """Rewrite the text files of `folder` without secrets (Hydra's copy of the config and overrides)."""
+    for path in sorted(Path(folder).glob("*.yaml")) if Path(folder).is_dir() else []:
+        text = path.read_text()
+        cleaned = scrub(text)
+        if cleaned != text:
+            path.write_text(cleaned)
 
 
 def install_log_scrubber() -> None:

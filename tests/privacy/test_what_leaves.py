@@ -133,3 +133,31 @@ def test_no_api_key_reaches_a_log_an_episode_file_or_a_report(monkeypatch, tmp_p
         assert FAKE_KEY not in path.read_text(errors="replace"), path
     assert "Incorrect API key provided: ***" in log_file.read_text()
     assert json.loads((run / "episode.json").read_text())["config"]["notes"]["api_key"] == "***"
+
+
+@pytest.mark.slow
+def test_no_api_key_in_any_file_of_a_run_of_the_command(tmp_path):
+    import os
+    import shutil
+    import subprocess
+
+    env = {**os.environ, "OPENAI_API_KEY": FAKE_KEY}
+    done = subprocess.run(
+        [
+            shutil.which("periguru"),
+            f"hydra.run.dir={tmp_path}",
+            "llm.name=scripted",
+            f"+notes.api_key={FAKE_KEY}",
+            "agent.max_steps=1",
+        ],
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert done.returncode in (0, 1), done.stderr
+    files = [p for p in tmp_path.rglob("*") if p.is_file()]
+    assert any(p.parent.name == ".hydra" for p in files)
+    for path in files:
+        assert FAKE_KEY not in path.read_text(errors="replace"), path
+    assert FAKE_KEY not in done.stdout + done.stderr
