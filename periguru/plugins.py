@@ -61,10 +61,11 @@ PROVIDED_ELSEWHERE = {
     ("camera", "adb"): "periguru-adb (pip install -e plugins/adb)",
     ("actuator", "adb"): "periguru-adb (pip install -e plugins/adb)",
     ("actuator", "dofbot"): "periguru-dofbot (pip install -e plugins/dofbot)",
+    ("camera", "mujoco"): "periguru-mujoco (bash scripts/setup.sh --mujoco, or pip install -e plugins/mujoco)",
+    ("actuator", "mujoco"): "periguru-mujoco (bash scripts/setup.sh --mujoco, or pip install -e plugins/mujoco)",
 }
 # Names the architecture plans (docs/architecture.md) that no distribution provides yet.
-PLANNED = {("icon_labeller", "vlm"),
-           ("camera", "mujoco"), ("actuator", "mujoco")}
+PLANNED = {("icon_labeller", "vlm")}
 
 
 @dataclass(frozen=True)
