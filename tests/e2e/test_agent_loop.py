@@ -25,7 +25,7 @@ def test_the_default_run_solves_its_task_and_writes_every_step(periguru):
 def test_unusable_replies_become_feedback_and_the_loop_goes_on(periguru):
     replies = '["I am not sure what to do here.", "Function: Tap(9999)", "Function: Scroll(\\"down\\")"]'
     result = periguru("llm.name=scripted", f"+llm.replies={replies}")
-    assert result.returncode == 0, result.stderr[-3000:]
+    assert result.returncode == 1, result.stderr[-3000:]  # 1: Finish() before the task was done
     steps = read_steps(periguru.run_dir)
     assert steps[0]["action"] is None and "no function call" in steps[0]["outcome"]["feedback"]
     assert not steps[1]["outcome"]["ok"] and "no element 9999" in steps[1]["outcome"]["feedback"]
@@ -38,7 +38,7 @@ def test_unusable_replies_become_feedback_and_the_loop_goes_on(periguru):
 @pytest.mark.slow
 def test_the_same_bad_reply_three_times_ends_the_episode(periguru):
     result = periguru("llm.name=scripted", '+llm.replies=["Tap(the big one)","Tap(the big one)","Tap(the big one)"]')
-    assert result.returncode == 0, result.stderr[-3000:]
+    assert result.returncode == 1, result.stderr[-3000:]  # 1: the episode failed
     episode = json.loads((periguru.run_dir / "episode.json").read_text())
     assert episode["result"] == "failed" and "same unusable reply 3 times" in episode["reason"]
     assert len(episode["steps"]) == 3
@@ -59,7 +59,8 @@ def test_ctrl_c_loses_no_finished_step(tmp_path):
         time.sleep(0.2)
     assert process.poll() is None, process.communicate()[1][-3000:]
     process.send_signal(signal.SIGINT)
-    process.communicate(timeout=120)
+    _, err = process.communicate(timeout=120)
+    assert process.returncode == 130 and "Traceback" not in err, err[-3000:]
     steps = read_steps(run_dir)
     assert len(steps) >= 2
     episode = json.loads((run_dir / "episode.json").read_text())
@@ -73,7 +74,7 @@ def test_a_sweep_runs_one_job_per_value(tmp_path):
 
     result = run_periguru("-m", f"hydra.sweep.dir={tmp_path / 'sweep'}", "+formatter=document,labels",
                           "llm.name=scripted", cwd=tmp_path)
-    assert result.returncode == 0, result.stderr[-3000:]
+    assert result.returncode == 1, result.stderr[-3000:]  # 1: both jobs Finish() before the task is done
     prompts = [read_steps(tmp_path / "sweep" / str(job))[0]["prompt"] for job in (0, 1)]
     assert '<div id=' in prompts[0] or '<p id=' in prompts[0]
     assert "Numbered elements" in prompts[1]

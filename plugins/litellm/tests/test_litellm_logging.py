@@ -21,7 +21,7 @@ def run_against(stub, tmp_path, *overrides):
         *overrides,
     ]
     result = subprocess.run(command, capture_output=True, text=True, timeout=600)
-    assert result.returncode == 0, result.stderr[-3000:]
+    assert result.returncode in (0, 1), result.stderr[-3000:]  # 1: the stub's Finish() leaves the task undone
     return result.stdout + result.stderr
 
 
