@@ -169,6 +169,12 @@ def main() -> None:
 def _main() -> None:
     if sys.argv[1:2] == ["plugins"]:
         sys.exit(plugins_command(sys.argv[2:]))
+    if sys.argv[1:2] == ["calibrate"]:  # `periguru calibrate +rig=mujoco`: the rig's own calibrator
+        from .rig.calibration import calibrate_command
+
+        del sys.argv[1]
+        run_hydra_app("periguru", calibrate_command)
+        return
     run_hydra_app("periguru", run)
 
 
