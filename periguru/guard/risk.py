@@ -40,6 +40,7 @@ RISKY_WORDS = (
 )
 CONFIRMING_WORDS = ("ok", "yes", "confirm", "continue", "agree", "allow", "accept", "done", "submit", "proceed")
 BUTTON_WORDS = 5  # what says more is a headline or a message, not a button ("Police call for witnesses")
+COUNT = re.compile(r"^\s*[\d.,]+[kKmM]?\s+\w+\s*$")  # "0 posts", "1.2k orders": a number shown, not a button
 CONFIRM_WORDS = 3  # "OK", "Yes, delete", "Confirm order"
 SUFFIXES = r"(?:s|es|ed|d|ing|ment|ments)?"
 
@@ -83,7 +84,7 @@ def risk_of(action: Action, screen: Screen, task: str, words: Iterable[str]) -> 
     element = touched_element(action, screen)
     target = element_text(element) if element is not None else ""
     length = len(target.split())
-    if length <= BUTTON_WORDS and (word := risky_word(target, words)):
+    if length <= BUTTON_WORDS and not COUNT.match(target) and (word := risky_word(target, words)):
         return f"it touches {target!r}, which says {word!r}", target
     confirms = 0 < length <= CONFIRM_WORDS and risky_word(target.split()[0], CONFIRMING_WORDS)
     if confirms and (word := risky_word(screen_text(screen), words)):

@@ -51,6 +51,8 @@ def test_headlines_and_messages_are_not_buttons():
     assert risk_of(Tap(1), screen, "read the news", RISKY_WORDS)[0] == ""
     assert risk_of(Tap(2), screen, "read the news", RISKY_WORDS)[0] == ""
     assert risk_of(Tap(3), screen, "read the news", RISKY_WORDS)[0]
+    counts = screen_of("0 posts", "1.2k orders")
+    assert risk_of(Tap(1), counts, "", RISKY_WORDS)[0] == "" and risk_of(Tap(2), counts, "", RISKY_WORDS)[0] == ""
 
 
 def test_ok_on_a_screen_that_says_delete_is_risky():
