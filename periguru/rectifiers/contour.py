@@ -14,6 +14,7 @@ from ..perception.image_checks import checked_image
 from ..rig.phone_case import PhoneCase
 from ..screen import Frame
 from .bright_quads import find_bright_quads
+from .denoise import check_denoise, warp_denoised
 from .edge_refine import MIN_EDGE_SEEN, refine_quad
 from .frame_quality import check_frame_lit, check_screen_readable, dim_error, largest_saturated_share, luminance
 from .light_correction import check_light_correction, correct_light
@@ -40,11 +41,14 @@ class ContourRectifier:
     known (0: estimated from the perspective); `light`: the clean-up of light_correction
     (gain, the default; none, flat_field, unsharp, all);
     `max_glare`: the largest saturated patch tolerated, as a share of the screen; `min_screen_px`:
-    the screen's shortest side in the frame."""
+    the screen's shortest side in the frame; `denoise`: the camera's noise removed before the warp
+    (periguru.rectifiers.denoise: bilateral, the default; nl_means; none)."""
 
     def __init__(self, width: int = 0, height: int = 0, top: str = "image_top", aspect_tolerance: float = 0.2,
-                 focal_px: float = 0.0, light: str = "gain", max_glare: float = 0.01, min_screen_px: float = 120.0):
+                 focal_px: float = 0.0, light: str = "gain", max_glare: float = 0.01, min_screen_px: float = 120.0,
+                 denoise: str = "bilateral"):
         self.size = output_size(width, height, PhoneCase())
+        self.denoise = check_denoise(denoise)
         self.top, self.light = check_top_rule(top), check_light_correction(light)
         if not 0 < aspect_tolerance < 1:
             raise ValueError(f"aspect_tolerance is a share between 0 and 1, not {aspect_tolerance}")
@@ -54,7 +58,7 @@ class ContourRectifier:
 
     def rectify(self, frame: Frame) -> np.ndarray:
         image = checked_image(frame.image)
-        screen = self.locate(image).warp(image)
+        screen = warp_denoised(image, self.locate(image), self.denoise)
         check_screen_readable(screen, self.max_glare)
         return correct_light(screen, self.light)
 

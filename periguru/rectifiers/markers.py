@@ -11,6 +11,7 @@ from ..errors import RectifyError
 from ..perception.image_checks import checked_image
 from ..rig.phone_case import PhoneCase
 from ..screen import Frame
+from .denoise import check_denoise, warp_denoised
 from .edge_refine import MIN_EDGE_SEEN, refine_quad
 from .frame_quality import check_frame_lit, check_screen_readable, dim_error, luminance
 from .light_correction import check_light_correction, correct_light
@@ -36,19 +37,20 @@ class MarkersRectifier:
     saturated patch tolerated, as a share of the screen; `min_screen_px`: the screen's shortest side
     in the frame; `max_error_px`: the largest mean distance of the marker corners from the fit, in
     screenshot px; `refine_edges`: move the corners onto the screen's edges where all four are clearly
-    seen (sub-pixel, within EDGE_REACH_PX of the markers' fit); `case`: the phone case (a PhoneCase or
+    seen (sub-pixel, within EDGE_REACH_PX of the markers' fit); `denoise`: the camera's noise removed
+    before the warp (periguru.rectifiers.denoise: bilateral, the default; nl_means; none); `case`: the phone case (a PhoneCase or
     its fields; default the standard one)."""
 
     def __init__(self, width: int = 0, height: int = 0, min_markers: int = 3, light: str = "gain",
                  max_glare: float = 0.01, min_screen_px: float = 120.0, max_error_px: float = 6.0,
-                 refine_edges: bool = True, case: PhoneCase | dict | None = None):
+                 refine_edges: bool = True, denoise: str = "bilateral", case: PhoneCase | dict | None = None):
         self.case = PhoneCase(**case) if isinstance(case, dict) else case or PhoneCase()
         self.size = output_size(width, height, self.case)
         if not 2 <= min_markers <= len(self.case.markers):
             raise ValueError(f"min_markers must be between 2 and {len(self.case.markers)}, not {min_markers}")
         self.min_markers, self.light = min_markers, check_light_correction(light)
         self.max_glare, self.min_screen_px, self.max_error_px = max_glare, min_screen_px, max_error_px
-        self.refine_edges = refine_edges
+        self.refine_edges, self.denoise = refine_edges, check_denoise(denoise)
         self._detector = _detector(self.case)
         sx = self.size[0] / self.case.screen_width_mm
         sy = self.size[1] / self.case.screen_height_mm
@@ -57,7 +59,7 @@ class MarkersRectifier:
 
     def rectify(self, frame: Frame) -> np.ndarray:
         image = checked_image(frame.image)
-        screen = self.locate(image).warp(image)
+        screen = warp_denoised(image, self.locate(image), self.denoise)
         check_screen_readable(screen, self.max_glare)
         return correct_light(screen, self.light)
 

@@ -1,0 +1,46 @@
+"""Sensor noise removed from the camera frame before the warp, chosen by a rectifier's `denoise`:
+- bilateral (the default): an edge-preserving bilateral filter on the screen's part of the frame,
+  at the camera's own resolution (the warp then upsamples the screen about twofold, and noise that
+  survives it becomes grains a detector boxes as icons); cheap (tens of ms);
+- nl_means: OpenCV's non-local means, stronger on fine texture but about 5x slower;
+- none: the frame's pixels as they are (a noiseless camera, or a detector trained on noise)."""
+from __future__ import annotations
+
+import cv2
+import numpy as np
+
+from .screen_quad import ScreenQuad
+
+DENOISERS = ("none", "bilateral", "nl_means")
+BILATERAL_DIAMETER = 13   # camera px
+BILATERAL_SIGMA_COLOR = 60.0
+BILATERAL_SIGMA_SPACE = 7.0
+NL_MEANS_STRENGTH = 10.0
+MARGIN_PX = 8  # camera px around the screen kept in the crop, so the filter sees past its edges
+
+
+def check_denoise(how: str) -> str:
+    if how not in DENOISERS:
+        raise ValueError(f"denoise must be one of {', '.join(DENOISERS)}, not {how!r}")
+    return how
+
+
+def denoised(image: np.ndarray, how: str) -> np.ndarray:
+    if how == "bilateral":
+        return cv2.bilateralFilter(image, BILATERAL_DIAMETER, BILATERAL_SIGMA_COLOR, BILATERAL_SIGMA_SPACE)
+    if how == "nl_means":
+        return cv2.fastNlMeansDenoisingColored(image, None, NL_MEANS_STRENGTH, NL_MEANS_STRENGTH, 3, 7)
+    return image
+
+
+def warp_denoised(image: np.ndarray, quad: ScreenQuad, how: str) -> np.ndarray:
+    """The quad warped to its screenshot, the screen's part of the frame denoised first (only that
+    crop: the rest of the frame is never filtered)."""
+    if how == "none":
+        return quad.warp(image)
+    height, width = image.shape[:2]
+    x0, y0 = np.maximum(np.floor(quad.corners.min(axis=0)).astype(int) - MARGIN_PX, 0)
+    x1, y1 = np.ceil(quad.corners.max(axis=0)).astype(int) + MARGIN_PX + 1
+    x1, y1 = min(int(x1), width), min(int(y1), height)
+    crop = denoised(np.ascontiguousarray(image[y0:y1, x0:x1]), how)
+    return ScreenQuad(quad.corners - (x0, y0), quad.size).warp(crop)
