@@ -60,5 +60,5 @@ def quiet_third_party_loggers(verbose: bool | str | Iterable[str] | None = None)
                 logger.setLevel(logging.WARNING)
             if root_prints and logger.propagate:
                 for handler in list(logger.handlers):
-                    if type(handler) is logging.StreamHandler:
+                    if isinstance(handler, logging.StreamHandler) and not isinstance(handler, logging.FileHandler):
                         logger.removeHandler(handler)

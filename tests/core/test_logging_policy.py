@@ -21,12 +21,18 @@ def root_prints():
         logger.setLevel(level)
 
 
-def test_a_library_speaks_from_warning_up_through_the_root_only(root_prints):
+class LevelRoutingStreamHandler(logging.StreamHandler):
+    """Like the console handler litellm's import adds to its loggers."""
+
+
+def test_a_library_speaks_from_warning_up_through_the_root_only(root_prints, tmp_path):
     library = logging.getLogger("LiteLLM")
-    library.addHandler(logging.StreamHandler())  # what litellm's import does
+    library.addHandler(LevelRoutingStreamHandler())
+    library.addHandler(kept := logging.FileHandler(tmp_path / "library.log"))
     quiet_third_party_loggers(verbose=False)
     assert not library.isEnabledFor(logging.INFO) and library.isEnabledFor(logging.WARNING)
-    assert library.handlers == [] and library.propagate
+    assert library.handlers == [kept] and library.propagate
+    kept.close()
 
 
 def test_asking_for_a_family_opens_all_its_loggers_and_only_them(root_prints):
