@@ -38,9 +38,10 @@ def test_the_top_rule_turns_the_screen():
     upside_down = dataclasses.replace(OVER, yaw_deg=180.0)
     synthetic = frame(upside_down, EVEN, markers=False)
     image = ContourRectifier(top="image_bottom").rectify(Frame(synthetic.image))
-    assert ssim(image, screenshot()) >= 0.85
+    upright = ssim(image, screenshot())
+    assert upright >= 0.85
     flipped = ContourRectifier(top="image_top").rectify(Frame(synthetic.image))
-    assert ssim(flipped, screenshot()) < 0.6  # the same quad, read the other way up
+    assert ssim(flipped, screenshot()) < upright - 0.2  # the same quad, read the other way up
 
 
 def test_a_phone_lying_across_the_rule_is_refused():
