@@ -10,6 +10,7 @@ from PIL import Image
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(CHROMIUM is None, reason="Debian's chromium is not installed (apt-get install chromium)")
 def test_the_episode_report_renders_with_its_screenshots(tmp_path):
     run_dir = tmp_path / "run"

@@ -66,6 +66,7 @@ def test_a_screenshot_frame_is_not_kept_twice(tmp_path):
     assert "class='camera'" not in write_episode_report(tmp_path).read_text()
 
 
+@pytest.mark.slow
 def test_the_camera_frame_is_kept_and_shown_beside_the_rectified_screen(tmp_path):
     recorded_episode(tmp_path, camera=True)
     kept = cv2.imread(str(tmp_path / camera_file(1)))
@@ -83,6 +84,7 @@ def red_centroid(image_bgr: np.ndarray) -> np.ndarray:
     return np.array([xs.mean(), ys.mean()])
 
 
+@pytest.mark.slow
 def test_the_video_draws_the_touch_where_it_lands_in_the_camera_view(tmp_path):
     touch, screen_to_frame = recorded_episode(tmp_path, camera=True)
     path = write_episode_video(tmp_path, seconds_per_step=1.0, fps=5, height=480)

@@ -8,6 +8,7 @@ from periguru.retrievers.case_steps import CaseStep, parse_case_step
 from periguru.retrievers.knn import KnnRetriever
 
 
+@pytest.mark.slow
 def test_the_nearest_solved_task_comes_back_with_its_steps():
     examples = get_registry().create("retriever", {"name": "knn"}).nearest("Turn on Wi-Fi", "settings")
     assert [e.instruction for e in examples] == ["Turn on Bluetooth"]

@@ -2,6 +2,7 @@
 string survives Text(...) printed then parsed."""
 from __future__ import annotations
 
+import pytest
 import contextlib
 import json
 import time
@@ -33,6 +34,7 @@ def grows_linearly(short: str, long: str, ratio: float, tries: int = 3) -> bool:
     return any(best_time(long) < ratio * max(best_time(short), 1e-3) for _ in range(tries))
 
 
+@pytest.mark.slow
 @settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.lists(st.sampled_from(PIECES), min_size=1, max_size=12))
 def test_parse_time_is_linear_in_the_reply_length(pieces):

@@ -9,6 +9,7 @@ from periguru.errors import ImageError
 from periguru.perception.image_checks import checked_image, read_image_file
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("value", [0, 255, 128])
 def test_a_uniform_screen_is_an_empty_screen(perception, value):
     screen = perception.perceive(np.full((2340, 1080, 3), value, np.uint8))

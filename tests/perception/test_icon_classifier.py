@@ -165,6 +165,7 @@ def test_a_model_and_class_list_that_disagree_are_refused(tiny_run, tmp_path):
         IconClassifier(model=str(tiny_run / "icon-classifier.onnx"), confidence=1.5)
 
 
+@pytest.mark.slow
 def test_an_older_label_file_gets_its_spoken_names_from_the_conversion_step(tiny_run, tmp_path):
     from periguru.training.icons import labels
 

@@ -27,6 +27,7 @@ def test_no_keyboard_when_none_is_shown(perceived):
     assert perceived.keyboard is None
 
 
+@pytest.mark.slow
 def test_the_status_bar_is_dropped(perceived, painted):
     texts = [e.text for e in perceived.walk()]
     assert "12:30" not in texts
