@@ -10,7 +10,7 @@ import numpy as np
 from ...geometry import Box
 from ..hints import BLOCK
 from .components import Component
-from .shape import fill_ratio, glyph_like, shading_share
+from .shape import fill_ratio, glyph_like, peak_step, shading_share
 
 
 @dataclass(frozen=True)
@@ -21,6 +21,8 @@ class Rules:
     screen_share_max: float = 0.4  # a component covering more of the screen is a background
     shading: float = 0.1          # pictures change softly over this share of their flat parts
     min_step: int = 10            # the edge threshold the edge map was made with
+    speck_max: float = 0.03       # a lone component this small (a share of the width) ...
+    speck_step: int = 80          # ... whose ink steps less than this is a speck, not an icon
 
 
 def _side_by_side(pieces: list[Box], height: float) -> bool:
@@ -83,6 +85,11 @@ def classify(comp: Component, image: np.ndarray, edges: np.ndarray, screen_area:
     box, width = comp.box, float(image.shape[1])
     if box.area > rules.screen_share_max * screen_area:
         return None, False
+    if not comp.inside and max(box.width, box.height) <= rules.speck_max * width \
+            and peak_step(image, box) < rules.speck_step:
+        # a grain of a camera's noise, a photo's texture or a blurred divider's fragment: what a
+        # phone renders this small (a glyph, a dot) steps far more from its background
+        return None, True
     if text_like(comp, width, rules):
         return "Text", True
     if _switch(comp, edges, width):

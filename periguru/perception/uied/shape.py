@@ -53,3 +53,15 @@ def shading_share(image: np.ndarray, edges: np.ndarray, box: Box, min_step: int)
     if not flat.any():
         return 0.0
     return float(np.mean((step[flat] >= 1) & (step[flat] < min_step)))
+
+
+def peak_step(image: np.ndarray, box: Box) -> int:
+    """The largest jump in grey levels between a pixel's neighbours inside the box (the edge map's
+    measure): a rendered glyph's ink against its background, or a grain of noise's faint one."""
+    x0, y0, x1, y1 = (int(v) for v in box.rounded())
+    crop = image[max(0, y0 - 1):y1 + 1, max(0, x0 - 1):x1 + 1].astype(np.int16)
+    if crop.shape[0] < 3 or crop.shape[1] < 3:
+        return 0
+    dx = np.abs(crop[1:-1, 2:] - crop[1:-1, :-2]).max()
+    dy = np.abs(crop[2:, 1:-1] - crop[:-2, 1:-1]).max()
+    return int(max(dx, dy))
