@@ -5,6 +5,7 @@ F1 at IoU 0.5, 0.75 and 0.95, as the paper's detection table, which is printed b
     python benchmarks/detector.py --json                  # uied and yolov5
     python benchmarks/detector.py --detectors yolov5 --limit 40
 """
+
 from __future__ import annotations
 
 import argparse
@@ -15,13 +16,13 @@ import time
 
 from perception import samples  # the perception benchmark's screens, next to this file
 
-from periguru.geometry import Box
-from periguru.perception.hints import HINTS
 from periguru.evaluation.held_out import HELD_OUT_THEMES
 from periguru.evaluation.scoring import match
+from periguru.geometry import Box
+from periguru.perception.hints import HINTS
 from periguru.perception.yolo.classes import CLASSES
-from periguru.training.yolo.data import labels_of
 from periguru.plugins import get_registry
+from periguru.training.yolo.data import labels_of
 
 THRESHOLDS = (0.5, 0.75, 0.95)
 # The paper's YOLOv5 on camera screenshots (best row, shape + colour augmentation): P / R / F1.
@@ -65,8 +66,11 @@ def main(argv=None) -> int:
         result[name] = {str(t): _prf(*counts[name][t]) for t in THRESHOLDS}
         result[name]["latency_ms_p50"] = round(statistics.median(times[name][1:] or times[name]), 1)
     for name in detectors:
-        row = "  ".join(f"IoU {t}: {v['precision']:.3f} / {v['recall']:.3f} / {v['f1']:.3f}"
-                        for t, v in result[name].items() if t != "latency_ms_p50")
+        row = "  ".join(
+            f"IoU {t}: {v['precision']:.3f} / {v['recall']:.3f} / {v['f1']:.3f}"
+            for t, v in result[name].items()
+            if t != "latency_ms_p50"
+        )
         print(f"{name:8s} {row}  ({result[name]['latency_ms_p50']} ms)", file=sys.stderr)
     print(json.dumps(result))
     return 0

@@ -6,6 +6,7 @@ Every screen of every app (and, where a screen has a text field, that screen wit
 keyboard open) is rendered in held-out themes; perception's elements are matched to the phone's
 hierarchy by IoU. The last line of stdout is one JSON object.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -17,14 +18,19 @@ import time
 
 import yaml
 
-from periguru.perception.pipeline import Perception
 from periguru.evaluation.held_out import HELD_OUT_THEMES
 from periguru.evaluation.scoring import score_screen, summary, truths_from_nodes
+from periguru.perception.pipeline import Perception
 from periguru.plugins import get_registry
 
 STAGES = ("detector", "ocr", "icon_labeller", "clusterer", "sorter")
-DEFAULTS = {"detector": "uied", "ocr": "rapidocr", "icon_labeller": "classifier", "clusterer": "dbscan",
-            "sorter": "xycut"}
+DEFAULTS = {
+    "detector": "uied",
+    "ocr": "rapidocr",
+    "icon_labeller": "classifier",
+    "clusterer": "dbscan",
+    "sorter": "xycut",
+}
 
 
 def _rendered(phone) -> bool:
@@ -60,8 +66,11 @@ def samples(apps, themes, per_screen, size, seed, keyboards):
                     if item is not None:
                         opened = Phone(app, theme=theme, size=size, seed=seed, start=screen)
                         _tap(opened, item)
-                        if opened.screen_name != screen and (app, opened.screen_name, theme) not in seen \
-                                and _rendered(opened):
+                        if (
+                            opened.screen_name != screen
+                            and (app, opened.screen_name, theme) not in seen
+                            and _rendered(opened)
+                        ):
                             variants.append((f"{app}/{screen}>{opened.screen_name}/{theme}", opened))
                 for name, shown in variants:
                     seen.add((app, shown.screen_name, theme))
@@ -86,8 +95,13 @@ def main(argv=None) -> int:
     parser.add_argument("--verbose", action="store_true", help="print misses and false alarms")
     for stage in STAGES:
         parser.add_argument(f"--{stage}", default=DEFAULTS[stage])
-    parser.add_argument("--set", nargs="*", default=[], metavar="STAGE.PARAM=VALUE",
-                        help="a stage parameter, e.g. ocr.det_side=640 (YAML values)")
+    parser.add_argument(
+        "--set",
+        nargs="*",
+        default=[],
+        metavar="STAGE.PARAM=VALUE",
+        help="a stage parameter, e.g. ocr.det_side=640 (YAML values)",
+    )
     args = parser.parse_args(argv)
 
     configs = {s: {"name": getattr(args, s)} for s in STAGES}
@@ -101,8 +115,9 @@ def main(argv=None) -> int:
     perception = Perception(*(registry.create(s, configs[s]) for s in STAGES))
     scores, latencies, cpu_times, stage_times = [], [], [], {}
     warm = False
-    for name, phone in samples(args.apps, args.themes, args.per_screen, tuple(args.size), args.seed,
-                               not args.no_keyboard):
+    for name, phone in samples(
+        args.apps, args.themes, args.per_screen, tuple(args.size), args.seed, not args.no_keyboard
+    ):
         image = phone.screenshot()
         if not warm:  # models load on the first call: not part of any screen's latency
             perception.perceive(image)
@@ -117,8 +132,11 @@ def main(argv=None) -> int:
         score = score_screen(screen, truths, items)
         scores.append(score)
         if args.verbose:
-            print(f"{name}: {score.matched[0.5]}/{score.truths} matched, {len(score.spurious)} spurious, "
-                  f"{latencies[-1]:.0f} ms", file=sys.stderr)
+            print(
+                f"{name}: {score.matched[0.5]}/{score.truths} matched, {len(score.spurious)} spurious, "
+                f"{latencies[-1]:.0f} ms",
+                file=sys.stderr,
+            )
             for t in score.missed:
                 print(f"   miss {t.cls} {t.text[:40]!r} {t.box.rounded()}", file=sys.stderr)
             for e in score.spurious:
@@ -130,17 +148,20 @@ def main(argv=None) -> int:
         return 1
     result = summary(scores)
     ordered = sorted(latencies)
-    result.update({
-        "latency_ms_p50": round(statistics.median(latencies), 1),
-        "latency_ms_p95": round(ordered[min(len(ordered) - 1, int(0.95 * len(ordered)))], 1),
-        "stage_ms_p50": {s: round(statistics.median(v), 1) for s, v in stage_times.items()},
-        # CPU time of the whole process (all threads): a shared machine's load does not inflate it
-        "cpu_ms_p50": round(statistics.median(cpu_times), 1),
-        "load_average": round(os.getloadavg()[0], 2),
-        "screens": len(scores), "themes": list(args.themes),
-        "elements": sum(s.truths for s in scores),
-        "stages": configs,
-    })
+    result.update(
+        {
+            "latency_ms_p50": round(statistics.median(latencies), 1),
+            "latency_ms_p95": round(ordered[min(len(ordered) - 1, int(0.95 * len(ordered)))], 1),
+            "stage_ms_p50": {s: round(statistics.median(v), 1) for s, v in stage_times.items()},
+            # CPU time of the whole process (all threads): a shared machine's load does not inflate it
+            "cpu_ms_p50": round(statistics.median(cpu_times), 1),
+            "load_average": round(os.getloadavg()[0], 2),
+            "screens": len(scores),
+            "themes": list(args.themes),
+            "elements": sum(s.truths for s in scores),
+            "stages": configs,
+        }
+    )
     if not args.json:
         for key, value in result.items():
             print(f"{key:28} {value}")

@@ -8,6 +8,7 @@ the formatter sends one, is counted by OpenAI's published tile rule for high det
 
     python benchmarks/prompt_tokens.py --json            # last line: one JSON object
 """
+
 from __future__ import annotations
 
 import argparse
@@ -107,20 +108,38 @@ def main(argv=None) -> dict:
             prompt = build_prompt(TASK, screen, parts, [], None, use_image=True)
             text = count(prompt.system) + count(prompt.text)
             picture = image_tokens(prompt.image.shape[1], prompt.image.shape[0]) if prompt.image is not None else 0
-            row[formatter_name] = {"text_tokens": text, "image_tokens": picture,
-                                   "screen_tokens": count(parts.screen_text)}
+            row[formatter_name] = {
+                "text_tokens": text,
+                "image_tokens": picture,
+                "screen_tokens": count(parts.screen_text),
+            }
         rows.append(row)
         if not args.json:
-            print(f"{label:<12} {row['elements']:>3} elements  " + "  ".join(
-                f"{f} {row[f]['text_tokens']:>5}+{row[f]['image_tokens']}" for f in FORMATTERS), flush=True)
+            print(
+                f"{label:<12} {row['elements']:>3} elements  "
+                + "  ".join(f"{f} {row[f]['text_tokens']:>5}+{row[f]['image_tokens']}" for f in FORMATTERS),
+                flush=True,
+            )
     if not rows:
         raise SystemExit("no screens to measure")
-    summary = {f: {"text_tokens_mean": round(statistics.mean(r[f]["text_tokens"] for r in rows), 1),
-                   "screen_tokens_mean": round(statistics.mean(r[f]["screen_tokens"] for r in rows), 1),
-                   "image_tokens_mean": round(statistics.mean(r[f]["image_tokens"] for r in rows), 1),
-                   "text_tokens_max": max(r[f]["text_tokens"] for r in rows)} for f in FORMATTERS}
-    result = {"benchmark": "prompt_tokens", "tokenizer": name, "screens": len(rows), "task": TASK,
-              "per_step": summary, "per_screen": rows, "seconds": round(time.perf_counter() - started, 1)}
+    summary = {
+        f: {
+            "text_tokens_mean": round(statistics.mean(r[f]["text_tokens"] for r in rows), 1),
+            "screen_tokens_mean": round(statistics.mean(r[f]["screen_tokens"] for r in rows), 1),
+            "image_tokens_mean": round(statistics.mean(r[f]["image_tokens"] for r in rows), 1),
+            "text_tokens_max": max(r[f]["text_tokens"] for r in rows),
+        }
+        for f in FORMATTERS
+    }
+    result = {
+        "benchmark": "prompt_tokens",
+        "tokenizer": name,
+        "screens": len(rows),
+        "task": TASK,
+        "per_step": summary,
+        "per_screen": rows,
+        "seconds": round(time.perf_counter() - started, 1),
+    }
     print(json.dumps(result))
     return result
 

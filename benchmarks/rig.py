@@ -21,6 +21,7 @@ oracle's Execution SR and the time physics and rendering take per step.
 A part whose API is not there (the plugin periguru-mujoco not installed, a function not written yet)
 prints null for its keys and says why on stderr. The last line of stdout is one JSON object.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -37,9 +38,18 @@ from pathlib import Path
 
 import numpy as np
 
-KEYS = ("tap_hit_rate", "tap_error_px_p95", "rectify_corner_error_px_p95", "rectify_ssim_p50",
-        "calibration_error_mm", "perception_f1_camera", "perception_f1_screenshot", "oracle_execution_sr",
-        "sim_s_per_tap", "wall_ms_per_step_p50")
+KEYS = (
+    "tap_hit_rate",
+    "tap_error_px_p95",
+    "rectify_corner_error_px_p95",
+    "rectify_ssim_p50",
+    "calibration_error_mm",
+    "perception_f1_camera",
+    "perception_f1_screenshot",
+    "oracle_execution_sr",
+    "sim_s_per_tap",
+    "wall_ms_per_step_p50",
+)
 PART_KEYS = {
     "taps": ("tap_hit_rate", "tap_error_px_p95", "sim_s_per_tap"),
     "rectify": ("rectify_corner_error_px_p95", "rectify_ssim_p50"),
@@ -104,8 +114,11 @@ def settings_grid(quick: bool, width: int, height: int) -> list[tuple[str, dict]
     poses = list(POSES.items())[:2] if quick else list(POSES.items())
     lights = list(LIGHTS.items())[:2] if quick else list(LIGHTS.items())
     base = _merge(configured_rig(), {"camera": {"width": width, "height": height}})
-    return [(f"{pose}/{light}", _merge(_merge(base, pose_change), light_change))
-            for pose, pose_change in poses for light, light_change in lights]
+    return [
+        (f"{pose}/{light}", _merge(_merge(base, pose_change), light_change))
+        for pose, pose_change in poses
+        for light, light_change in lights
+    ]
 
 
 def percentile(values, q: float) -> float | None:
@@ -281,9 +294,14 @@ def part_taps_rectify_calibration(args, parts: set[str], bar) -> dict:
                         down = log.down_point
                         hits.append(down is not None and box.contains(Point(*down)))
                         if not hits[-1]:
-                            where = "did not register" if down is None else f"registered at ({down[0]:.0f}, {down[1]:.0f})"
-                            print(f"taps: {name}: missed {box.rounded()} (centre {centre.x:.0f}, {centre.y:.0f}): "
-                                  f"{where}", file=sys.stderr)
+                            where = (
+                                "did not register" if down is None else f"registered at ({down[0]:.0f}, {down[1]:.0f})"
+                            )
+                            print(
+                                f"taps: {name}: missed {box.rounded()} (centre {centre.x:.0f}, {centre.y:.0f}): "
+                                f"{where}",
+                                file=sys.stderr,
+                            )
                         if down is not None:
                             errors.append(math.dist(down, (centre.x, centre.y)))
         finally:
@@ -292,18 +310,27 @@ def part_taps_rectify_calibration(args, parts: set[str], bar) -> dict:
         print(f"rig benchmark: taps, calibration: not measured: {missing}", file=sys.stderr)
         parts = parts - {"taps", "calibration"}
     if "taps" in parts:
-        out.update(tap_hit_rate=sum(hits) / len(hits) if hits else None,
-                   tap_error_px_p95=percentile(errors, 95), sim_s_per_tap=sim_s / taps if taps else None,
-                   taps=taps, taps_unregistered=taps - len(errors),
-                   tap_wall_s_p50=float(statistics.median(tap_wall_s)) if tap_wall_s else None)
+        out.update(
+            tap_hit_rate=sum(hits) / len(hits) if hits else None,
+            tap_error_px_p95=percentile(errors, 95),
+            sim_s_per_tap=sim_s / taps if taps else None,
+            taps=taps,
+            taps_unregistered=taps - len(errors),
+            tap_wall_s_p50=float(statistics.median(tap_wall_s)) if tap_wall_s else None,
+        )
     if "rectify" in parts:
-        out.update(rectify_corner_error_px_p95=percentile(corner_errors, 95),
-                   rectify_ssim_p50=float(statistics.median(ssims)) if ssims else None,
-                   rectified_screens=len(ssims), rectify_refused=refused)
+        out.update(
+            rectify_corner_error_px_p95=percentile(corner_errors, 95),
+            rectify_ssim_p50=float(statistics.median(ssims)) if ssims else None,
+            rectified_screens=len(ssims),
+            rectify_refused=refused,
+        )
     if "calibration" in parts:
-        out.update(calibration_error_mm=float(statistics.mean(calibration_mm)) if calibration_mm else None,
-                   calibration_error_mm_max=max(calibration_mm) if calibration_mm else None,
-                   calibration_failed=calibration_failed)
+        out.update(
+            calibration_error_mm=float(statistics.mean(calibration_mm)) if calibration_mm else None,
+            calibration_error_mm_max=max(calibration_mm) if calibration_mm else None,
+            calibration_failed=calibration_failed,
+        )
     out["settings"] = [name for name, _ in grid]
     return out
 
@@ -361,9 +388,12 @@ def part_perception(args, bar) -> dict:
             rig.close()
     if not shot_scores:
         raise MissingApi("no screens were rendered")
-    return {"perception_f1_camera": summary(camera_scores)["element_f1_50"],
-            "perception_f1_screenshot": summary(shot_scores)["element_f1_50"],
-            "perception_screens": len(shot_scores), "perception_frames_refused": refused}
+    return {
+        "perception_f1_camera": summary(camera_scores)["element_f1_50"],
+        "perception_f1_screenshot": summary(shot_scores)["element_f1_50"],
+        "perception_screens": len(shot_scores),
+        "perception_frames_refused": refused,
+    }
 
 
 def part_oracle(args) -> dict:
@@ -372,8 +402,16 @@ def part_oracle(args) -> dict:
     from periguru.bench.results import load_results
     from periguru.bench.runner import run_benchmark
 
-    overrides = ["+rig=mujoco", f"++rectifier.light={args.light}", "llm.name=oracle", "bench.suites=[single,multi]", "bench.routes=[execution]",
-                 "bench.name=rig-benchmark", f"++rig.camera.width={args.width}", f"++rig.camera.height={args.height}"]
+    overrides = [
+        "+rig=mujoco",
+        f"++rectifier.light={args.light}",
+        "llm.name=oracle",
+        "bench.suites=[single,multi]",
+        "bench.routes=[execution]",
+        "bench.name=rig-benchmark",
+        f"++rig.camera.width={args.width}",
+        f"++rig.camera.height={args.height}",
+    ]
     if args.tasks:
         overrides.append(f"bench.limit={args.tasks}")
     try:
@@ -405,10 +443,15 @@ def part_oracle(args) -> dict:
                 timings = json.loads(line).get("timings", {})
                 if "camera" in timings:
                     per_step.append(timings["camera"] + timings.get("actuator", 0.0))
-    return {"oracle_execution_sr": solved / sum(counts) if sum(counts) else None,
-            "wall_ms_per_step_p50": float(statistics.median(per_step)) if per_step else None,
-            "oracle_exec_sr_single": rates[0], "oracle_exec_sr_multi": rates[1], "oracle_tasks": sum(counts),
-            "oracle_failed": sorted(r.task_id for r in load_results(out_dir) if not r.success), "oracle_run": str(out_dir)}
+    return {
+        "oracle_execution_sr": solved / sum(counts) if sum(counts) else None,
+        "wall_ms_per_step_p50": float(statistics.median(per_step)) if per_step else None,
+        "oracle_exec_sr_single": rates[0],
+        "oracle_exec_sr_multi": rates[1],
+        "oracle_tasks": sum(counts),
+        "oracle_failed": sorted(r.task_id for r in load_results(out_dir) if not r.success),
+        "oracle_run": str(out_dir),
+    }
 
 
 def run_part(name: str, call, results: dict) -> None:
@@ -425,19 +468,31 @@ def run_part(name: str, call, results: dict) -> None:
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--json", action="store_true", help="end with one JSON line (always printed)")
-    parser.add_argument("--quick", action="store_true",
-                        help="2 poses x 2 lights, 25 taps each, 8 perception screens, 3 tasks a suite")
+    parser.add_argument(
+        "--quick", action="store_true", help="2 poses x 2 lights, 25 taps each, 8 perception screens, 3 tasks a suite"
+    )
     parser.add_argument("--parts", nargs="*", default=list(PART_KEYS), choices=list(PART_KEYS))
-    parser.add_argument("--limit", "--tasks", dest="tasks", type=int, default=None,
-                        help="oracle tasks per suite (default all 36 + 36; --quick 3)")
+    parser.add_argument(
+        "--limit",
+        "--tasks",
+        dest="tasks",
+        type=int,
+        default=None,
+        help="oracle tasks per suite (default all 36 + 36; --quick 3)",
+    )
     parser.add_argument("--taps-per-setting", type=int, default=None, help="default 100 (--quick 25)")
-    parser.add_argument("--screens-per-setting", type=int, default=None, help="rectified screens (default 6, --quick 3)")
+    parser.add_argument(
+        "--screens-per-setting", type=int, default=None, help="rectified screens (default 6, --quick 3)"
+    )
     parser.add_argument("--perception-screens", type=int, default=None, help="default 40 (--quick 8)")
     parser.add_argument("--width", type=int, default=1920, help="camera resolution (the rig's default 1920x1080)")
     parser.add_argument("--height", type=int, default=1080)
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--light", default="none", help="the markers rectifier's light correction: none, "
-                        "flat_field, unsharp, both (perception and SSIM)")
+    parser.add_argument(
+        "--light",
+        default="none",
+        help="the markers rectifier's light correction: none, flat_field, unsharp, both (perception and SSIM)",
+    )
     parser.add_argument("--out", default="", help="folder for the oracle's benchmark run (default a temporary one)")
     args = parser.parse_args(argv)
     quick = args.quick
@@ -454,12 +509,18 @@ def main(argv=None) -> int:
     shared = parts & {"taps", "rectify", "calibration"}
     if shared:
         grid = len(settings_grid(quick, args.width, args.height))
-        total = grid * ((args.taps_per_setting if "taps" in shared else 0)
-                        + (args.screens_per_setting if "rectify" in shared else 0))
-        with tqdm(total=total, desc="taps and rectified frames", file=sys.stderr, dynamic_ncols=True, mininterval=2) as bar:
+        total = grid * (
+            (args.taps_per_setting if "taps" in shared else 0)
+            + (args.screens_per_setting if "rectify" in shared else 0)
+        )
+        with tqdm(
+            total=total, desc="taps and rectified frames", file=sys.stderr, dynamic_ncols=True, mininterval=2
+        ) as bar:
             run_part("+".join(sorted(shared)), lambda: part_taps_rectify_calibration(args, shared, bar), results)
     if "perception" in parts:
-        with tqdm(total=args.perception_screens, desc="perception", file=sys.stderr, dynamic_ncols=True, mininterval=2) as bar:
+        with tqdm(
+            total=args.perception_screens, desc="perception", file=sys.stderr, dynamic_ncols=True, mininterval=2
+        ) as bar:
             run_part("perception", lambda: part_perception(args, bar), results)
     if "oracle" in parts:
         run_part("oracle", lambda: part_oracle(args), results)

@@ -8,6 +8,7 @@ the start and true after the reference solution, replayed as pixel touches throu
 actuator. render_ms_p50: the median time to lay out and paint one 1080x2340 screen (every screen of
 every app, in rotating themes, after one warm-up pass). The last line of stdout is one JSON object.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -33,11 +34,10 @@ def replay_ok(task) -> tuple[bool, str]:
 
 
 def render_times(repeats: int) -> list[float]:
-    from periguru.sim.spec.apps import app_ids, get_app
-    from periguru.sim.runtime.phone import Phone
-    from periguru.sim.render.themes import theme_names
-
     from periguru.errors import PeriguruError
+    from periguru.sim.render.themes import theme_names
+    from periguru.sim.runtime.phone import Phone
+    from periguru.sim.spec.apps import app_ids, get_app
 
     themes = theme_names()
     phones = []
@@ -46,7 +46,7 @@ def render_times(repeats: int) -> list[float]:
             phone = Phone(app, theme=themes[len(phones) % len(themes)], size=SIZE, start=screen)
             try:
                 phone.render()
-            except PeriguruError as exc:     # a screen that only makes sense with state set on the way
+            except PeriguruError as exc:  # a screen that only makes sense with state set on the way
                 print(f"render skipped {app}/{screen}: {exc}", file=sys.stderr)
                 continue
             phones.append(phone)
@@ -55,7 +55,7 @@ def render_times(repeats: int) -> list[float]:
         for phone in phones:
             start = time.perf_counter()
             phone.render()
-            if round_:                       # the first round warms the glyph and picture caches
+            if round_:  # the first round warms the glyph and picture caches
                 times.append((time.perf_counter() - start) * 1000)
     return times
 

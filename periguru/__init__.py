@@ -1,4 +1,5 @@
 """PeriGuru: a peripheral phone assistant — camera, computer vision, LLM, robot arm."""
+
 from .hookspecs import hookimpl
 
 __all__ = ["hookimpl"]

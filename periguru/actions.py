@@ -7,6 +7,7 @@ A target is an element id, a point in screenshot pixels, or a grid cell with a s
 AppAgent baseline); the grid formatter turns cells into points before anything is touched.
 `Scroll("down")` moves the view towards what lies below, as a finger swiping up does.
 """
+
 from __future__ import annotations
 
 import json
@@ -17,13 +18,13 @@ from typing import Any
 from .geometry import Point
 
 DIRECTIONS = ("up", "down", "left", "right")
-GRID_AREAS = ("center", "top-left", "top", "top-right", "left", "right",
-              "bottom-left", "bottom", "bottom-right")
+GRID_AREAS = ("center", "top-left", "top", "top-right", "left", "right", "bottom-left", "bottom", "bottom-right")
 
 
 @dataclass(frozen=True)
 class Cell:
     """A grid cell (numbered from 1) and one of its nine sub-areas."""
+
     index: int
     area: str = "center"
 
@@ -64,8 +65,7 @@ class Finish:
 
 Action = Tap | LongPress | Text | Scroll | Back | Finish
 
-FUNCTION_HELP = ('Tap(id), Long_press(id), Text("words to type"), Scroll("up"|"down"|"left"|"right"), '
-                 'Back() or Finish()')
+FUNCTION_HELP = 'Tap(id), Long_press(id), Text("words to type"), Scroll("up"|"down"|"left"|"right"), Back() or Finish()'
 
 
 class ActionParseError(ValueError):
@@ -79,6 +79,7 @@ class ActionParseError(ValueError):
 
 
 # ---------------------------------------------------------------- printing
+
 
 def _number(value: float) -> str:
     return str(int(value)) if float(value).is_integer() else repr(float(value))
@@ -115,6 +116,7 @@ def format_action(action: Action) -> str:
 
 # ---------------------------------------------------------------- JSON
 
+
 def action_to_dict(action: Action) -> dict[str, str]:
     return {"call": format_action(action)}
 
@@ -126,15 +128,31 @@ def action_from_dict(data: dict[str, Any]) -> Action:
 # ---------------------------------------------------------------- parsing
 
 _NAMES = {
-    "tap": "tap", "click": "tap", "press": "tap", "touch": "tap",
-    "long_press": "long", "longpress": "long", "long_tap": "long", "long_click": "long",
-    "text": "text", "type": "text", "input": "text", "type_text": "text", "input_text": "text",
-    "scroll": "scroll", "swipe": "scroll",
-    "back": "back", "go_back": "back", "press_back": "back",
-    "finish": "finish", "done": "finish", "stop": "finish", "end": "finish", "complete": "finish",
+    "tap": "tap",
+    "click": "tap",
+    "press": "tap",
+    "touch": "tap",
+    "long_press": "long",
+    "longpress": "long",
+    "long_tap": "long",
+    "long_click": "long",
+    "text": "text",
+    "type": "text",
+    "input": "text",
+    "type_text": "text",
+    "input_text": "text",
+    "scroll": "scroll",
+    "swipe": "scroll",
+    "back": "back",
+    "go_back": "back",
+    "press_back": "back",
+    "finish": "finish",
+    "done": "finish",
+    "stop": "finish",
+    "end": "finish",
+    "complete": "finish",
 }
-_CALL = re.compile(r"(?<![\w.])(" + "|".join(sorted(_NAMES, key=len, reverse=True)) + r")\s*\(",
-                   re.IGNORECASE)
+_CALL = re.compile(r"(?<![\w.])(" + "|".join(sorted(_NAMES, key=len, reverse=True)) + r")\s*\(", re.IGNORECASE)
 _FUNCTION_LABEL = re.compile(r"^[ \t>*#_-]*(?:function(?:\s+call)?|call)[ \t*_]*:", re.IGNORECASE | re.MULTILINE)
 _BARE = re.compile(r"^[ \t`*_>\"'-]*(finish|done|back)[ \t`*_.!\"'()]*$", re.IGNORECASE | re.MULTILINE)
 _QUOTES = {'"': '"', "'": "'", "“": "”", "‘": "’", "`": "`"}
@@ -218,7 +236,7 @@ def _calls(text: str) -> list[tuple[str, str | None]]:
             frame[2] -= 1
             if frame[2] == 0:
                 stack.pop()
-                call = (frame[1] - 1, frame[0], text[frame[1]:i])
+                call = (frame[1] - 1, frame[0], text[frame[1] : i])
                 (stack[-1][3] if stack else found).append(call)
         if not ch.isspace():
             state.last = ch
@@ -239,7 +257,7 @@ def _without_fences(raw: str) -> str:
         ch = raw[i]
         if state.quote:
             if ch == "\\" and i + 1 < len(raw):
-                out.append(raw[i:i + 2])
+                out.append(raw[i : i + 2])
                 i += 2
                 continue
             if ch == state.quote:
@@ -334,8 +352,10 @@ def _as_int(value: str, what: str) -> int:
         raise ActionParseError(f"{what} must be a number, got {_shown(value)}")
     digits = match.group(1).lstrip("-")
     if len(digits) > MAX_ID_DIGITS:
-        raise ActionParseError(f"{what} has {len(digits)} digits: no screen has such an element or cell "
-                               f"(at most {MAX_ID_DIGITS} digits)", reason="bad_target")
+        raise ActionParseError(
+            f"{what} has {len(digits)} digits: no screen has such an element or cell (at most {MAX_ID_DIGITS} digits)",
+            reason="bad_target",
+        )
     return int(match.group(1))
 
 
@@ -414,7 +434,7 @@ def _direction_from(args: list[str]) -> tuple[str, int | None]:
         elif key is None:
             target = _as_int(value, "the list id in Scroll()")
         else:
-            raise ActionParseError(f"Scroll() does not take {key}: write Scroll(\"down\")")
+            raise ActionParseError(f'Scroll() does not take {key}: write Scroll("down")')
     if direction is None:
         raise ActionParseError('Scroll() needs a direction: Scroll("up"), "down", "left" or "right"')
     return direction, target
@@ -443,11 +463,13 @@ def parse_action(reply: str) -> Action:
     if not isinstance(reply, str) or not reply.strip():
         raise ActionParseError(f"the reply was empty: end it with one function call, {FUNCTION_HELP}")
     if len(reply) > MAX_REPLY_CHARS:
-        raise ActionParseError(f"the reply has {len(reply)} characters, more than the {MAX_REPLY_CHARS} read: "
-                               f"answer briefly and end with one function call, {FUNCTION_HELP}")
+        raise ActionParseError(
+            f"the reply has {len(reply)} characters, more than the {MAX_REPLY_CHARS} read: "
+            f"answer briefly and end with one function call, {FUNCTION_HELP}"
+        )
     text = reply
     labels = list(_FUNCTION_LABEL.finditer(text))
-    sections = [text[labels[-1].end():], text] if labels else [text]
+    sections = [text[labels[-1].end() :], text] if labels else [text]
     error: ActionParseError | None = None
     for section in sections:
         for name, raw in reversed(_calls(section)):

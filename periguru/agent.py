@@ -1,4 +1,5 @@
 """The loop: observe → perceive → prompt → decide → parse → act → record the outcome."""
+
 from __future__ import annotations
 
 import time
@@ -37,6 +38,7 @@ class AgentSettings:
 class Stages:
     """The built stages of one run, typed by their protocols (periguru.stages): any object with the
     stage's method fits, so a test can pass small fakes."""
+
     camera: Camera
     rectifier: Rectifier
     perception: Perceiver
@@ -51,6 +53,7 @@ class EpisodeMemory:
     """What the agent keeps while it runs one episode: the retriever's example (asked once, at the
     first step) and the perceived screen each step was decided on (for backends, through
     `Prompt.screens`; kept whatever `keep_screens` says, without their pictures)."""
+
     examples: list[Example] | None = None
     screens: list[Screen] = field(default_factory=list)
 
@@ -87,11 +90,15 @@ class Agent:
                 failures = 0 if step.outcome.ok else failures + 1
                 bad_replies = [] if step.outcome.ok else bad_replies + [step.reply]
                 if len(bad_replies) >= SAME_BAD_REPLY_LIMIT and len(set(bad_replies[-SAME_BAD_REPLY_LIMIT:])) == 1:
-                    return self._end(episode, "failed", f"the same unusable reply {SAME_BAD_REPLY_LIMIT} "
-                                                        f"times in a row: {step.outcome.feedback}")
+                    return self._end(
+                        episode,
+                        "failed",
+                        f"the same unusable reply {SAME_BAD_REPLY_LIMIT} times in a row: {step.outcome.feedback}",
+                    )
                 if failures >= self.settings.max_failures:
-                    return self._end(episode, "failed", f"{failures} failed steps in a row; last: "
-                                                        f"{step.outcome.feedback}")
+                    return self._end(
+                        episode, "failed", f"{failures} failed steps in a row; last: {step.outcome.feedback}"
+                    )
             return self._end(episode, "step_limit", f"no Finish() within {self.settings.max_steps} steps")
         except KeyboardInterrupt as interrupt:
             self._end(episode, "interrupted", str(interrupt) or "stopped by the user")
@@ -129,9 +136,16 @@ class Agent:
         if self.memory.examples is None:  # the same question every step: asked once per episode
             self.memory.examples = timed("retriever", s.retriever.nearest, episode.task, episode.app)
         examples = self.memory.examples
-        prompt = build_prompt(episode.task, screen, parts, episode.steps,
-                              examples[0] if examples else None,
-                              self.settings.use_image, self.settings.feedback, self.memory.screens)
+        prompt = build_prompt(
+            episode.task,
+            screen,
+            parts,
+            episode.steps,
+            examples[0] if examples else None,
+            self.settings.use_image,
+            self.settings.feedback,
+            self.memory.screens,
+        )
         reply = timed("llm", s.llm.decide, prompt)
         action: Action | None = None
         try:
@@ -141,13 +155,21 @@ class Agent:
         else:
             outcome = self._act(action, prompt.targets, screen, timings, prompt.task)
         self.memory.screens.append(replace(screen, image=None))
-        step = Step(index=index, prompt=prompt.text, reply=reply.text, action=action, outcome=outcome,
-                    timings=timings, usage=reply.usage,
-                    screen=screen.to_dict() if self.settings.keep_screens else None)
+        step = Step(
+            index=index,
+            prompt=prompt.text,
+            reply=reply.text,
+            action=action,
+            outcome=outcome,
+            timings=timings,
+            usage=reply.usage,
+            screen=screen.to_dict() if self.settings.keep_screens else None,
+        )
         return step, screen, frame
 
-    def _act(self, action: Action, targets: Targets, screen: Screen, timings: dict[str, float],
-             task: str = "") -> Outcome:
+    def _act(
+        self, action: Action, targets: Targets, screen: Screen, timings: dict[str, float], task: str = ""
+    ) -> Outcome:
         """Resolve the reply's target (grid cells become points; an element id must be on the
         screen), then let the actuator perform it. Every failure says why in `Outcome.reason`."""
         try:

@@ -1,4 +1,5 @@
 """Pictures people (and multimodal models) look at: element boxes with ids, grids, touch points."""
+
 from __future__ import annotations
 
 from functools import lru_cache
@@ -15,8 +16,16 @@ FONT_CANDIDATES = (
     "/usr/share/fonts/truetype/roboto/hinted/Roboto-Bold.ttf",
     "/usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf",
 )
-PALETTE = [(230, 25, 75), (60, 140, 60), (0, 110, 200), (245, 130, 48), (145, 30, 180),
-           (0, 150, 150), (200, 60, 160), (120, 100, 0)]
+PALETTE = [
+    (230, 25, 75),
+    (60, 140, 60),
+    (0, 110, 200),
+    (245, 130, 48),
+    (145, 30, 180),
+    (0, 150, 150),
+    (200, 60, 160),
+    (120, 100, 0),
+]
 
 
 @lru_cache(maxsize=16)
@@ -66,8 +75,7 @@ def draw_grid(image: np.ndarray, columns: int, rows: int) -> np.ndarray:
     return np.asarray(canvas)
 
 
-def draw_touch(image: np.ndarray, point: Point | None, end: Point | None = None,
-               caption: str = "") -> np.ndarray:
+def draw_touch(image: np.ndarray, point: Point | None, end: Point | None = None, caption: str = "") -> np.ndarray:
     """A ring where the action touched, an arrow for a swipe, and a caption at the top."""
     canvas = Image.fromarray(image).convert("RGB")
     draw = ImageDraw.Draw(canvas)
@@ -75,12 +83,16 @@ def draw_touch(image: np.ndarray, point: Point | None, end: Point | None = None,
     radius = 36 * scale
     if point is not None:
         for width, colour in ((int(10 * scale), (255, 255, 255)), (int(6 * scale), (255, 0, 80))):
-            draw.ellipse((point.x - radius, point.y - radius, point.x + radius, point.y + radius),
-                         outline=colour, width=max(width, 1))
+            draw.ellipse(
+                (point.x - radius, point.y - radius, point.x + radius, point.y + radius),
+                outline=colour,
+                width=max(width, 1),
+            )
         if end is not None:
             draw.line((point.x, point.y, end.x, end.y), fill=(255, 0, 80), width=max(int(8 * scale), 2))
-            draw.ellipse((end.x - radius / 2, end.y - radius / 2, end.x + radius / 2, end.y + radius / 2),
-                         fill=(255, 0, 80))
+            draw.ellipse(
+                (end.x - radius / 2, end.y - radius / 2, end.x + radius / 2, end.y + radius / 2), fill=(255, 0, 80)
+            )
     if caption:
         font = label_font(max(int(34 * scale), 10))
         _tag(draw, 12 * scale, 12 * scale, caption, (20, 20, 20), font)

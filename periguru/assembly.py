@@ -54,8 +54,12 @@ PHONE_SIDE = (16, 10_000)  # px, as periguru.perception.image_checks accepts
 
 
 def _whole(value: Any, low: int | None = None, high: int | None = None) -> bool:
-    return (isinstance(value, int) and not isinstance(value, bool)
-            and (low is None or value >= low) and (high is None or value <= high))
+    return (
+        isinstance(value, int)
+        and not isinstance(value, bool)
+        and (low is None or value >= low)
+        and (high is None or value <= high)
+    )
 
 
 def _text_or_null(value: Any) -> bool:

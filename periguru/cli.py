@@ -6,6 +6,7 @@ before the episode starts (one line, no traceback); 3 a runtime error: a stage f
 episode, or a bug (its traceback is shown, episode.json says "error"); 130 Ctrl-C, 143 SIGTERM
 (one line; the files written so far are whole and agree).
 """
+
 from __future__ import annotations
 
 import functools
@@ -30,9 +31,13 @@ if TYPE_CHECKING:
 
 def plugins_command(argv: list[str]) -> int:
     registry = get_registry()
-    listing = {stage: [{"name": r.name, "package": r.package}
-                       for r in sorted(registry.entries[stage].values(), key=lambda r: r.name)]
-               for stage in STAGES}
+    listing = {
+        stage: [
+            {"name": r.name, "package": r.package}
+            for r in sorted(registry.entries[stage].values(), key=lambda r: r.name)
+        ]
+        for stage in STAGES
+    }
     if "--json" in argv:
         print(json.dumps(listing, indent=1))
         return 0
@@ -57,6 +62,7 @@ EXIT_SUCCESS, EXIT_TASK_FAILED, EXIT_USAGE, EXIT_RUNTIME = 0, 1, 2, 3
 
 class _Run:
     """What the task function tells main(): did it start, where it writes, the worst exit status."""
+
     started = False
     run_dir: Path | None = None
     status = EXIT_SUCCESS
@@ -97,8 +103,11 @@ def run(cfg: DictConfig) -> None:
         return
     except Exception as error:  # a bug: show where, say what the record holds, exit 3
         traceback.print_exc()
-        print(f"periguru: internal error: {type(error).__name__}: {error} (the run so far is in {_Run.run_dir})",
-              file=sys.stderr, flush=True)
+        print(
+            f"periguru: internal error: {type(error).__name__}: {error} (the run so far is in {_Run.run_dir})",
+            file=sys.stderr,
+            flush=True,
+        )
         _report(EXIT_RUNTIME)
         return
     _report(episode_status(episode))
@@ -132,6 +141,7 @@ def run_hydra_app(config_name: str, task_function: Callable[[DictConfig], None])
         store_schemas()
     except PeriguruError as error:
         fail(str(error))
+
     @functools.wraps(task_function)
     def started(cfg: DictConfig) -> None:
         _Run.started = True  # from here on an error is the run's, not the config's
@@ -148,8 +158,7 @@ def run_hydra_app(config_name: str, task_function: Callable[[DictConfig], None])
             fail(f"the config is not valid: {config_error_message(error)}", EXIT_USAGE)
         if not isinstance(error, PeriguruError):  # a bug in a task function: show where
             traceback.print_exc()
-        fail(f"{type(error).__name__}: {error}" if not isinstance(error, PeriguruError) else str(error),
-             EXIT_RUNTIME)
+        fail(f"{type(error).__name__}: {error}" if not isinstance(error, PeriguruError) else str(error), EXIT_RUNTIME)
     finally:
         if not full_errors:
             os.environ.pop("HYDRA_FULL_ERROR", None)

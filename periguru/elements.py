@@ -1,19 +1,30 @@
 """Screen elements: what perception finds and the prompt refers to by id."""
+
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass, field
-from typing import Any, Iterator
+from typing import Any
 
 from .geometry import Box
 
 WIDGET_CLASSES = (
-    "Text", "Icon", "Image", "TextButton", "EditText", "CheckedTextView", "Switch",
-    "PageIndicator", "UpperTaskBar", "Modal", "Drawer", "BackgroundImage",
+    "Text",
+    "Icon",
+    "Image",
+    "TextButton",
+    "EditText",
+    "CheckedTextView",
+    "Switch",
+    "PageIndicator",
+    "UpperTaskBar",
+    "Modal",
+    "Drawer",
+    "BackgroundImage",
 )
 GROUP_CLASSES = ("List", "ListItem", "Keyboard")
 ELEMENT_CLASSES = WIDGET_CLASSES + GROUP_CLASSES
-CONTAINER_CLASSES = ("List", "ListItem", "Modal", "Drawer", "UpperTaskBar", "Keyboard",
-                     "BackgroundImage")
+CONTAINER_CLASSES = ("List", "ListItem", "Modal", "Drawer", "UpperTaskBar", "Keyboard", "BackgroundImage")
 
 
 @dataclass
@@ -24,7 +35,7 @@ class Element:
     text: str = ""
     label: str = ""
     score: float = 1.0
-    children: list["Element"] = field(default_factory=list)
+    children: list[Element] = field(default_factory=list)
     source: str = ""
 
     @property
@@ -32,7 +43,7 @@ class Element:
         """What the element says or means: its text, else its icon label."""
         return self.text or self.label
 
-    def walk(self) -> Iterator["Element"]:
+    def walk(self) -> Iterator[Element]:
         yield self
         for child in self.children:
             yield from child.walk()
@@ -52,10 +63,14 @@ class Element:
         return data
 
     @classmethod
-    def from_dict(cls, data: dict[str, Any]) -> "Element":
+    def from_dict(cls, data: dict[str, Any]) -> Element:
         return cls(
-            id=int(data["id"]), cls=data["cls"], box=Box.from_list(data["box"]),
-            text=data.get("text", ""), label=data.get("label", ""),
-            score=float(data.get("score", 1.0)), source=data.get("source", ""),
+            id=int(data["id"]),
+            cls=data["cls"],
+            box=Box.from_list(data["box"]),
+            text=data.get("text", ""),
+            label=data.get("label", ""),
+            score=float(data.get("score", 1.0)),
+            source=data.get("source", ""),
             children=[cls.from_dict(c) for c in data.get("children", [])],
         )

@@ -1,4 +1,5 @@
 """What happened: the outcome of one action, one step of the loop, one whole episode."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -74,13 +75,13 @@ class Usage:
     cost: float = 0.0
 
     def to_dict(self) -> dict[str, Any]:
-        return {"prompt_tokens": self.prompt_tokens, "completion_tokens": self.completion_tokens,
-                "cost": self.cost}
+        return {"prompt_tokens": self.prompt_tokens, "completion_tokens": self.completion_tokens, "cost": self.cost}
 
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> Usage:
-        return cls(int(data.get("prompt_tokens", 0)), int(data.get("completion_tokens", 0)),
-                   float(data.get("cost", 0.0)))
+        return cls(
+            int(data.get("prompt_tokens", 0)), int(data.get("completion_tokens", 0)), float(data.get("cost", 0.0))
+        )
 
 
 @dataclass
@@ -96,19 +97,31 @@ class Step:
     screen: dict[str, Any] | None = None
 
     def to_dict(self) -> dict[str, Any]:
-        return {"index": self.index, "prompt": self.prompt, "reply": self.reply,
-                "action": action_to_dict(self.action) if self.action is not None else None,
-                "outcome": self.outcome.to_dict(), "timings": dict(self.timings),
-                "usage": self.usage.to_dict(), "screenshot": self.screenshot, "screen": self.screen}
+        return {
+            "index": self.index,
+            "prompt": self.prompt,
+            "reply": self.reply,
+            "action": action_to_dict(self.action) if self.action is not None else None,
+            "outcome": self.outcome.to_dict(),
+            "timings": dict(self.timings),
+            "usage": self.usage.to_dict(),
+            "screenshot": self.screenshot,
+            "screen": self.screen,
+        }
 
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> Step:
-        return cls(index=int(data["index"]), prompt=data["prompt"], reply=data["reply"],
-                   action=action_from_dict(data["action"]) if data.get("action") else None,
-                   outcome=Outcome.from_dict(data["outcome"]),
-                   timings={k: float(v) for k, v in data.get("timings", {}).items()},
-                   usage=Usage.from_dict(data.get("usage", {})),
-                   screenshot=data.get("screenshot", ""), screen=data.get("screen"))
+        return cls(
+            index=int(data["index"]),
+            prompt=data["prompt"],
+            reply=data["reply"],
+            action=action_from_dict(data["action"]) if data.get("action") else None,
+            outcome=Outcome.from_dict(data["outcome"]),
+            timings={k: float(v) for k, v in data.get("timings", {}).items()},
+            usage=Usage.from_dict(data.get("usage", {})),
+            screenshot=data.get("screenshot", ""),
+            screen=data.get("screen"),
+        )
 
 
 @dataclass
@@ -123,13 +136,26 @@ class Episode:
     config: dict[str, Any] = field(default_factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
-        return {"task": self.task, "task_id": self.task_id, "app": self.app,
-                "steps": [s.to_dict() for s in self.steps], "result": self.result,
-                "reason": self.reason, "success": self.success, "config": self.config}
+        return {
+            "task": self.task,
+            "task_id": self.task_id,
+            "app": self.app,
+            "steps": [s.to_dict() for s in self.steps],
+            "result": self.result,
+            "reason": self.reason,
+            "success": self.success,
+            "config": self.config,
+        }
 
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> Episode:
-        return cls(task=data["task"], task_id=data.get("task_id", ""), app=data.get("app", ""),
-                   steps=[Step.from_dict(s) for s in data.get("steps", [])],
-                   result=data.get("result", "running"), reason=data.get("reason", ""),
-                   success=data.get("success"), config=data.get("config", {}))
+        return cls(
+            task=data["task"],
+            task_id=data.get("task_id", ""),
+            app=data.get("app", ""),
+            steps=[Step.from_dict(s) for s in data.get("steps", [])],
+            result=data.get("result", "running"),
+            reason=data.get("reason", ""),
+            success=data.get("success"),
+            config=data.get("config", {}),
+        )

@@ -6,6 +6,7 @@ pictures, its line in steps.jsonl and episode.json) runs inside `deferred()`: a 
 there is held and raised when the block is left, so every file is whole and they all tell the same
 story.
 """
+
 from __future__ import annotations
 
 import signal

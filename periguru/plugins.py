@@ -1,4 +1,5 @@
 """The plugin manager and the registry of stage implementations, by stage and name."""
+
 from __future__ import annotations
 
 import dataclasses
@@ -9,9 +10,10 @@ import os
 import sys
 import types
 import typing
+from collections.abc import Mapping
 from dataclasses import dataclass
-from functools import lru_cache
-from typing import Any, Mapping, Optional
+from functools import cache, lru_cache
+from typing import Any, Optional
 
 import pluggy
 
@@ -93,13 +95,15 @@ class Registry:
                 raise PluginError(f"{package} registered a {stage} without a name")
             if name in self.entries[stage]:
                 other = self.entries[stage][name].package
-                raise PluginError(f"two plugins register the {stage} {name!r}: {other} and {package}; "
-                                  f"uninstall one of them or rename the plugin")
+                raise PluginError(
+                    f"two plugins register the {stage} {name!r}: {other} and {package}; "
+                    f"uninstall one of them or rename the plugin"
+                )
             method = STAGE_OF[stage].method
             if not callable(getattr(cls, method, None)):
-                raise PluginError(f"{package} registered {stage} {name!r} as {cls!r}, "
-                                  f"which has no {method}() method")
+                raise PluginError(f"{package} registered {stage} {name!r} as {cls!r}, which has no {method}() method")
             self.entries[stage][name] = Registration(stage, name, cls, package)
+
         return register
 
     def names(self, stage: str) -> list[str]:
@@ -161,7 +165,7 @@ def _omegaconf_type(annotation: Any) -> Any:
     if origin in (typing.Union, types.UnionType):
         args = [a for a in typing.get_args(annotation) if a is not type(None)]
         if len(args) == 1:
-            return Optional[_omegaconf_type(args[0])]
+            return Optional[_omegaconf_type(args[0])]  # noqa: UP045 (OmegaConf reads typing.Optional)
         return Any
     if origin in (list, tuple):
         items = typing.get_args(annotation)
@@ -173,7 +177,7 @@ def _omegaconf_type(annotation: Any) -> Any:
     return Any
 
 
-@lru_cache(maxsize=None)
+@cache
 def config_schema(cls: type) -> type:
     """A dataclass made from the constructor's keyword parameters: the plugin's typed config."""
     signature = inspect.signature(cls)

@@ -1,5 +1,6 @@
 """The prompt, laid out as the paper does: task, screen, (screenshot), history with feedback,
 (example), then the answer format Observation / Thought / Action / Function."""
+
 from __future__ import annotations
 
 from collections.abc import Sequence
@@ -47,9 +48,16 @@ def describe_example(example: Example) -> str:
     return f"Task: {example.instruction}{app}\nSteps:\n{steps}"
 
 
-def build_prompt(task: str, screen: Screen, parts: PromptParts, history: list[Step],
-                 example: Example | None = None, use_image: bool = False,
-                 feedback: bool = True, screens: Sequence[Screen] = ()) -> Prompt:
+def build_prompt(
+    task: str,
+    screen: Screen,
+    parts: PromptParts,
+    history: list[Step],
+    example: Example | None = None,
+    use_image: bool = False,
+    feedback: bool = True,
+    screens: Sequence[Screen] = (),
+) -> Prompt:
     """The prompt's text from the formatter's parts, and beside it the structure it was made from:
     `screens` are the screens the steps of `history` were decided on, one per step."""
     sections = [f"Task: {task}", f"Screen:\n{parts.screen_text}"]
@@ -57,8 +65,12 @@ def build_prompt(task: str, screen: Screen, parts: PromptParts, history: list[St
     if image is not None:
         sections.append("Screenshot: attached.")
     if history:
-        sections.append("Previous actions" + (" and what happened" if feedback else "") + ":\n"
-                        + "\n".join(describe_step(s, feedback) for s in history))
+        sections.append(
+            "Previous actions"
+            + (" and what happened" if feedback else "")
+            + ":\n"
+            + "\n".join(describe_step(s, feedback) for s in history)
+        )
     else:
         sections.append("Previous actions: none yet.")
     if example is not None:
@@ -66,6 +78,14 @@ def build_prompt(task: str, screen: Screen, parts: PromptParts, history: list[St
     functions = FUNCTIONS + "\n" + (parts.legend or f"Here {DEFAULT_TARGETS}.")
     sections.append(functions)
     sections.append(ANSWER_FORMAT)
-    return Prompt(system=SYSTEM, text="\n\n".join(sections), task=task, screen=screen,
-                  image=image, history=list(history), example=example, targets=parts.targets,
-                  screens=list(screens))
+    return Prompt(
+        system=SYSTEM,
+        text="\n\n".join(sections),
+        task=task,
+        screen=screen,
+        image=image,
+        history=list(history),
+        example=example,
+        targets=parts.targets,
+        screens=list(screens),
+    )

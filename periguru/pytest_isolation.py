@@ -2,6 +2,7 @@
 every test gets its own reply cache, so a reply recorded by one test, or by the user's own runs in
 ~/.cache/periguru, never answers another test's prompt; and its own rig calibration directory, so that
 no test reads or overwrites a calibration of the user's."""
+
 import pytest
 
 from .llms.reply_cache import CACHE_DIR_VARIABLE

@@ -1,5 +1,6 @@
 """Writes an episode to disk as it happens: one JSON line and one annotated picture per step, and the
 camera's frame of the step where a camera (not the phone's own screenshot) saw the phone."""
+
 from __future__ import annotations
 
 import json

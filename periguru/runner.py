@@ -1,4 +1,5 @@
 """One task, start to end: the phone (when simulated), the stages, the agent, the verdict."""
+
 from __future__ import annotations
 
 import sys
@@ -28,9 +29,11 @@ def open_task(cfg: DictConfig):
 
     phone_cfg = cfg.get("phone", {})
     task = get_task(str(task_cfg.id))
-    phone = task.new_phone(theme=phone_cfg.get("theme"),
-                           size=(int(phone_cfg.get("width", 1080)), int(phone_cfg.get("height", 2340))),
-                           seed=int(phone_cfg.get("seed", 0)))
+    phone = task.new_phone(
+        theme=phone_cfg.get("theme"),
+        size=(int(phone_cfg.get("width", 1080)), int(phone_cfg.get("height", 2340))),
+        seed=int(phone_cfg.get("seed", 0)),
+    )
     return task, phone
 
 
@@ -62,16 +65,30 @@ def run_task(cfg: DictConfig, run_dir: Path, quiet: bool = False) -> Episode:
     task, phone = open_task(cfg)
     instruction = cfg.get("task", {}).get("instruction") or (task.instruction if task else None)
     if not instruction:
-        raise PeriguruError("no task: pick one with task.id=ID or give task.instruction=\"...\"")
-    session = Session(run_dir=run_dir, phone=phone, task=task, seed=int(cfg.get("seed", 0)),
-                      rig=OmegaConf.to_container(cfg.rig, resolve=True) if cfg.get("rig") else {})
+        raise PeriguruError('no task: pick one with task.id=ID or give task.instruction="..."')
+    session = Session(
+        run_dir=run_dir,
+        phone=phone,
+        task=task,
+        seed=int(cfg.get("seed", 0)),
+        rig=OmegaConf.to_container(cfg.rig, resolve=True) if cfg.get("rig") else {},
+    )
     stages = build_stages(cfg, session)
-    agent = Agent(stages, agent_settings(cfg), EpisodeRecorder(run_dir),
-                  on_step=None if quiet else print_step, guard=build_guard(cfg, session, stages.actuator))
+    agent = Agent(
+        stages,
+        agent_settings(cfg),
+        EpisodeRecorder(run_dir),
+        on_step=None if quiet else print_step,
+        guard=build_guard(cfg, session, stages.actuator),
+    )
     if not quiet:
         print(f"Task: {instruction}" + (f"  [{task.id}, app {task.app}]" if task else ""), flush=True)
-    episode = agent.run(instruction, task_id=task.id if task else "", app=task.app if task else "",
-                        config=OmegaConf.to_container(cfg, resolve=True))
+    episode = agent.run(
+        instruction,
+        task_id=task.id if task else "",
+        app=task.app if task else "",
+        config=OmegaConf.to_container(cfg, resolve=True),
+    )
     if task is not None and getattr(stages.actuator, "simulated", False):  # a real phone's state is not the sim's
         episode.success = bool(task.is_solved(phone))
         with deferred():  # the verdict is written whole, or not at all
@@ -80,6 +97,9 @@ def run_task(cfg: DictConfig, run_dir: Path, quiet: bool = False) -> Episode:
         write_video(run_dir, quiet)
     if not quiet:
         verdict = {True: "SUCCESS", False: "FAILURE", None: "(no success check)"}[episode.success]
-        print(f"{verdict}: the episode ended ({episode.result}) after {len(episode.steps)} steps: {episode.reason}. "
-              f"Episode written to {run_dir}", flush=True)
+        print(
+            f"{verdict}: the episode ended ({episode.result}) after {len(episode.steps)} steps: {episode.reason}. "
+            f"Episode written to {run_dir}",
+            flush=True,
+        )
     return episode

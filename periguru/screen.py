@@ -1,8 +1,10 @@
 """Frames from a camera and the structured screens perception builds from them."""
+
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass, field
-from typing import Any, Iterator
+from typing import Any
 
 import numpy as np
 
@@ -13,6 +15,7 @@ from .errors import NoElementError
 @dataclass
 class Frame:
     """One camera picture (RGB, HxWx3 uint8) and where it came from."""
+
     image: np.ndarray
     source: str = ""
     timestamp: float = 0.0
@@ -25,6 +28,7 @@ class Screen:
     `elements` holds the roots of the tree; `order` lists element ids in reading order.
     The screenshot itself is not serialised: episodes store it as a PNG next to the JSON.
     """
+
     image: np.ndarray | None
     width: int
     height: int
@@ -33,7 +37,7 @@ class Screen:
     timings: dict[str, float] = field(default_factory=dict)
 
     @classmethod
-    def of_image(cls, image: np.ndarray) -> "Screen":
+    def of_image(cls, image: np.ndarray) -> Screen:
         return cls(image=image, width=int(image.shape[1]), height=int(image.shape[0]))
 
     def walk(self) -> Iterator[Element]:
@@ -61,13 +65,21 @@ class Screen:
         return next((e for e in self.walk() if e.cls == "Keyboard"), None)
 
     def to_dict(self) -> dict[str, Any]:
-        return {"width": self.width, "height": self.height,
-                "elements": [e.to_dict() for e in self.elements],
-                "order": list(self.order), "timings": dict(self.timings)}
+        return {
+            "width": self.width,
+            "height": self.height,
+            "elements": [e.to_dict() for e in self.elements],
+            "order": list(self.order),
+            "timings": dict(self.timings),
+        }
 
     @classmethod
-    def from_dict(cls, data: dict[str, Any], image: np.ndarray | None = None) -> "Screen":
-        return cls(image=image, width=int(data["width"]), height=int(data["height"]),
-                   elements=[Element.from_dict(e) for e in data.get("elements", [])],
-                   order=[int(i) for i in data.get("order", [])],
-                   timings={k: float(v) for k, v in data.get("timings", {}).items()})
+    def from_dict(cls, data: dict[str, Any], image: np.ndarray | None = None) -> Screen:
+        return cls(
+            image=image,
+            width=int(data["width"]),
+            height=int(data["height"]),
+            elements=[Element.from_dict(e) for e in data.get("elements", [])],
+            order=[int(i) for i in data.get("order", [])],
+            timings={k: float(v) for k, v in data.get("timings", {}).items()},
+        )

@@ -1,9 +1,11 @@
 """What a running episode shares with the stages that ask for it (a `session` parameter)."""
+
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 
 @dataclass
@@ -11,6 +13,7 @@ class Session:
     """`phone` is the simulated phone (None on real hardware); `task` the task being run, with
     its reference solution, which only evaluation-only stages such as the oracle may read.
     `rig` is the config's `rig:` section (the camera-and-arm rig's own parameters, empty without one)."""
+
     run_dir: Path
     phone: Any = None
     task: Any = None

@@ -8,6 +8,7 @@ A plugin's constructor takes its parameters as typed keyword arguments with defa
 turns that signature into the typed config Hydra checks. A constructor that also names a
 `session` parameter receives the running `Session` (the simulated phone, the task, the run folder).
 """
+
 from __future__ import annotations
 
 import inspect
@@ -23,9 +24,11 @@ from .guard.request import ConfirmRequest
 from .screen import Frame, Screen
 from .targets import ElementTargets, Targets
 
+
 @dataclass
 class Example:
     """A solved task from the case database, as the retriever hands it to the prompt."""
+
     instruction: str
     app: str
     steps: list[str]
@@ -36,6 +39,7 @@ class Example:
 class PromptParts:
     """What a formatter makes of a screen: the text the LLM reads, optionally a picture, and what
     the ids in a reply address (`targets`: the screen's elements unless the formatter says else)."""
+
     screen_text: str
     image: np.ndarray | None = None
     legend: str = ""
@@ -48,6 +52,7 @@ class Prompt:
     backends read the structure the text was made from: the `screen`, the `targets` its ids address,
     the `history`, and `screens`, the perceived screen each step of the history was decided on
     (always there, whatever the recording settings; see `screen_before`)."""
+
     system: str
     text: str
     task: str
@@ -175,8 +180,11 @@ class StageSpec:
     def call(self) -> str:
         """The method as a plugin writes it, from the protocol: `detect(image: np.ndarray) -> list[Element]`."""
         signature = inspect.signature(getattr(self.protocol, self.method))
-        params = [f"{p.name}: {p.annotation}" + ("" if p.default is p.empty else f" = {p.default!r}")
-                  for p in signature.parameters.values() if p.name != "self"]
+        params = [
+            f"{p.name}: {p.annotation}" + ("" if p.default is p.empty else f" = {p.default!r}")
+            for p in signature.parameters.values()
+            if p.name != "self"
+        ]
         return f"{self.method}({', '.join(params)}) -> {signature.return_annotation}"
 
     @property

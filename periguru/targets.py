@@ -4,6 +4,7 @@ A formatter says which in `PromptParts.targets`; the agent turns the reply's tar
 actuator touches with `resolve` (the one place an element id is checked), and backends read the same
 structure instead of the prompt's text.
 """
+
 from __future__ import annotations
 
 import math
@@ -16,8 +17,14 @@ from .screen import Screen
 
 # Where each sub-area of a grid cell sits, as fractions of the cell's width and height.
 AREA_OFFSETS = {
-    "center": (0.5, 0.5), "top-left": (0.25, 0.25), "top": (0.5, 0.25), "top-right": (0.75, 0.25),
-    "left": (0.25, 0.5), "right": (0.75, 0.5), "bottom-left": (0.25, 0.75), "bottom": (0.5, 0.75),
+    "center": (0.5, 0.5),
+    "top-left": (0.25, 0.25),
+    "top": (0.5, 0.25),
+    "top-right": (0.75, 0.25),
+    "left": (0.25, 0.5),
+    "right": (0.75, 0.5),
+    "bottom-left": (0.25, 0.75),
+    "bottom": (0.5, 0.75),
     "bottom-right": (0.75, 0.75),
 }
 assert set(AREA_OFFSETS) == set(GRID_AREAS)
@@ -40,8 +47,10 @@ def point_on_screen(point: Point, width: float, height: float) -> Point:
     x, y = point.x, point.y
     inside = math.isfinite(x) and math.isfinite(y) and x >= 0 and y >= 0
     if not inside or (width and x >= width) or (height and y >= height):
-        raise BadTargetError(f"the point ({x:.6g}, {y:.6g}) is not on the screen: x must be 0 to "
-                             f"{width:g} and y 0 to {height:g} pixels (or tap an element by its id)")
+        raise BadTargetError(
+            f"the point ({x:.6g}, {y:.6g}) is not on the screen: x must be 0 to "
+            f"{width:g} and y 0 to {height:g} pixels (or tap an element by its id)"
+        )
     return point
 
 
@@ -57,6 +66,7 @@ class ElementTargets:
 class GridTargets:
     """Ids are the cells of a grid of `rows` × `columns` over a `width` × `height` screenshot,
     numbered from 1, left to right and top to bottom; a cell may name one of nine sub-areas."""
+
     rows: int
     columns: int
     width: float

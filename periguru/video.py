@@ -9,6 +9,7 @@ touch). The touch is drawn on the camera frame where the phone case's markers gi
 perspective. OpenCV writes MPEG-4 (`mp4v`, in every opencv-python-headless); when `ffmpeg` is on
 PATH the file is re-encoded to H.264, which browsers play inline.
 """
+
 from __future__ import annotations
 
 import os
@@ -75,8 +76,13 @@ def step_picture(folder: Path, step: Step, height: int) -> np.ndarray | None:
     parts = []
     if camera is not None:
         raw = _read(folder / f"step_{step.index:02d}_raw.png")
-        size = (raw.shape[1], raw.shape[0]) if raw is not None else \
-            (screen.shape[1], screen.shape[0]) if screen is not None else (1080, 2340)
+        size = (
+            (raw.shape[1], raw.shape[0])
+            if raw is not None
+            else (screen.shape[1], screen.shape[0])
+            if screen is not None
+            else (1080, 2340)
+        )
         quad = _locate(camera)
         point = _to_frame(step.outcome.point, quad, size)
         end = _to_frame(step.outcome.end_point, quad, size)
@@ -102,7 +108,7 @@ def _pad(image: np.ndarray, size: tuple[int, int]) -> np.ndarray:
     canvas = np.full((size[1], size[0], 3), 24, np.uint8)
     h, w = min(image.shape[0], size[1]), min(image.shape[1], size[0])
     y, x = (size[1] - h) // 2, (size[0] - w) // 2
-    canvas[y:y + h, x:x + w] = image[:h, :w]
+    canvas[y : y + h, x : x + w] = image[:h, :w]
     return canvas
 
 
@@ -110,14 +116,31 @@ def _h264(source: Path, target: Path) -> bool:
     ffmpeg = shutil.which("ffmpeg")
     if ffmpeg is None:
         return False
-    done = subprocess.run([ffmpeg, "-y", "-loglevel", "error", "-i", str(source), "-c:v", "libx264",
-                           "-pix_fmt", "yuv420p", "-movflags", "+faststart", str(target)],
-                          capture_output=True, text=True)
+    done = subprocess.run(
+        [
+            ffmpeg,
+            "-y",
+            "-loglevel",
+            "error",
+            "-i",
+            str(source),
+            "-c:v",
+            "libx264",
+            "-pix_fmt",
+            "yuv420p",
+            "-movflags",
+            "+faststart",
+            str(target),
+        ],
+        capture_output=True,
+        text=True,
+    )
     return done.returncode == 0 and target.exists() and target.stat().st_size > 0
 
 
-def write_episode_video(folder: Path | str, path: Path | str | None = None, seconds_per_step: float = 1.5,
-                        fps: int = 10, height: int = 720) -> Path:
+def write_episode_video(
+    folder: Path | str, path: Path | str | None = None, seconds_per_step: float = 1.5, fps: int = 10, height: int = 720
+) -> Path:
     """`episode.mp4` in the episode folder (or `path`): one still per step for `seconds_per_step`,
     then the verdict; returns the file written."""
     folder = Path(folder)
@@ -126,8 +149,10 @@ def write_episode_video(folder: Path | str, path: Path | str | None = None, seco
     episode = load_episode(folder)
     pictures = [p for p in (step_picture(folder, step, height) for step in episode.steps) if p is not None]
     if not pictures:
-        raise PeriguruError(f"the episode in {folder} kept no pictures (a run with keep_screens off, or no "
-                            f"step finished): nothing to make a video of")
+        raise PeriguruError(
+            f"the episode in {folder} kept no pictures (a run with keep_screens off, or no "
+            f"step finished): nothing to make a video of"
+        )
     width = max(p.shape[1] for p in pictures)
     size = (width + width % 2, height + height % 2)
     pictures.append(_verdict_card(episode, size))
@@ -135,8 +160,9 @@ def write_episode_video(folder: Path | str, path: Path | str | None = None, seco
     draft = target.with_name(target.stem + ".mp4v.mp4")
     writer = cv2.VideoWriter(str(draft), cv2.VideoWriter_fourcc(*"mp4v"), fps, size)
     if not writer.isOpened():
-        raise PeriguruError("OpenCV could not open an MPEG-4 video writer (mp4v); reinstall "
-                            "opencv-python-headless, which ships one")
+        raise PeriguruError(
+            "OpenCV could not open an MPEG-4 video writer (mp4v); reinstall opencv-python-headless, which ships one"
+        )
     try:
         for picture in pictures:
             still = cv2.cvtColor(_pad(picture, size), cv2.COLOR_RGB2BGR)

@@ -1,4 +1,5 @@
 """Adds the YAML config folders that installed PeriGuru plugins declare to Hydra's search path."""
+
 from hydra.core.config_search_path import ConfigSearchPath
 from hydra.plugins.search_path_plugin import SearchPathPlugin
 

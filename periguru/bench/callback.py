@@ -1,4 +1,5 @@
 """A Hydra callback: when a sweep ends, one table, plots and an index over all its jobs."""
+
 from __future__ import annotations
 
 from pathlib import Path

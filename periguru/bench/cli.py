@@ -1,4 +1,5 @@
 """`periguru-bench`: the task suites under a configuration (a Hydra app over the same conf/)."""
+
 from __future__ import annotations
 
 import json

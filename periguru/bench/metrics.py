@@ -1,4 +1,5 @@
 """The paper's measures over task results: success rate per split and steps of successful multi tasks."""
+
 from __future__ import annotations
 
 import statistics
@@ -53,6 +54,7 @@ def route_summary(results: list[TaskResult], routes: list[str]) -> dict:
         summary[f"{prefix}_avg_steps_multi"] = measured.get("avg_steps_multi")
     if "plan" in by_route and "execution" in by_route:
         planned = {r.task_id for r in by_route["plan"] if r.success}
-        summary["lost_in_execution"] = sorted(r.task_id for r in by_route["execution"]
-                                              if not r.success and r.task_id in planned)
+        summary["lost_in_execution"] = sorted(
+            r.task_id for r in by_route["execution"] if not r.success and r.task_id in planned
+        )
     return summary

@@ -1,4 +1,5 @@
 """Pictures of a sweep: success rate per configuration (as the paper's Fig. 5) and latency per stage."""
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -26,8 +27,7 @@ def plot_success(rows: list[dict], path: Path) -> Path | None:
     import matplotlib.pyplot as plt
     import numpy as np
 
-    splits = [("plan_sr_multi", "multi-step"), ("plan_sr_single", "single-step"),
-              ("plan_sr_generated", "generated")]
+    splits = [("plan_sr_multi", "multi-step"), ("plan_sr_single", "single-step"), ("plan_sr_generated", "generated")]
     if any(row.get("exec_sr_multi") is not None or row.get("exec_sr_single") is not None for row in rows):
         splits += [("exec_sr_multi", "multi-step, rig"), ("exec_sr_single", "single-step, rig")]
     x = np.arange(len(rows))
@@ -35,10 +35,19 @@ def plot_success(rows: list[dict], path: Path) -> Path | None:
     figure, axis = plt.subplots(figsize=(max(6, 1.9 * len(rows) + 2), 4.6))
     for i, (key, name) in enumerate(splits):
         values = [row[key] if row[key] is not None else 0 for row in rows]
-        bars = axis.bar(x + (i - (len(splits) - 1) / 2) * width, values, width, label=name,
-                        hatch="//" if key.startswith("exec") else None)
-        axis.bar_label(bars, labels=[f"{v:.2f}" if row[key] is not None else "" for v, row in zip(values, rows)],
-                       fontsize=7, padding=2)
+        bars = axis.bar(
+            x + (i - (len(splits) - 1) / 2) * width,
+            values,
+            width,
+            label=name,
+            hatch="//" if key.startswith("exec") else None,
+        )
+        axis.bar_label(
+            bars,
+            labels=[f"{v:.2f}" if row[key] is not None else "" for v, row in zip(values, rows)],
+            fontsize=7,
+            padding=2,
+        )
     axis.set_xticks(x, _labels(rows), fontsize=7)
     axis.set_ylim(0, 1.08)
     axis.set_ylabel("success rate (Plan SR; hatched: Execution SR)")
@@ -58,8 +67,14 @@ def plot_latency(summaries: list[tuple[Path, dict]], rows: list[dict], path: Pat
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    stages = sorted({k for _, s in summaries for k in s.get("stage_ms_p50", {})
-                     if "." in k or k in ("camera", "formatter", "llm", "actuator", "retriever")})
+    stages = sorted(
+        {
+            k
+            for _, s in summaries
+            for k in s.get("stage_ms_p50", {})
+            if "." in k or k in ("camera", "formatter", "llm", "actuator", "retriever")
+        }
+    )
     stages = [s for s in stages if s != "perception"]
     figure, axis = plt.subplots(figsize=(max(6, 1.9 * len(rows) + 2), 4.6))
     bottoms = [0.0] * len(summaries)

@@ -1,4 +1,5 @@
 """Everything a finished sweep leaves for people: results.md/.csv, two plots, an index page."""
+
 from __future__ import annotations
 
 from html import escape
@@ -26,15 +27,19 @@ def write_sweep_report(sweep_dir: Path) -> Path:
         f"<td>{_rate(r['plan_sr_single'])}</td><td>{_rate(r['plan_sr_generated'])}</td>"
         f"<td>{_exec(r['exec_sr_multi'])}</td><td>{_exec(r['exec_sr_single'])}</td>"
         f"<td>{_rate(r['avg_steps'])}</td><td>{_rate(r['paper_plan_sr_multi'])}</td>"
-        f"<td>{_rate(r['paper_exec_sr_multi'])}</td></tr>" for r in rows)
-    body = ("<h1>PeriGuru sweep</h1><div class='sub'>Plan SR (software touches) and Execution SR (through the "
-            "rig, with +rig=mujoco) on the simulated phone; the paper's Table I beside (their tasks, not ours)."
-            "</div><table><tr><th>configuration</th>"
-            "<th>detector / lists / order / example / feedback</th><th>plan multi</th><th>plan single</th>"
-            "<th>plan generated</th><th>exec multi</th><th>exec single</th><th>avg steps</th>"
-            "<th>paper plan multi</th><th>paper exec multi</th></tr>" + items + "</table>"
-            "<p><img src='success_rate.png' style='max-width:100%'></p>"
-            "<p><img src='latency.png' style='max-width:100%'></p>")
+        f"<td>{_rate(r['paper_exec_sr_multi'])}</td></tr>"
+        for r in rows
+    )
+    body = (
+        "<h1>PeriGuru sweep</h1><div class='sub'>Plan SR (software touches) and Execution SR (through the "
+        "rig, with +rig=mujoco) on the simulated phone; the paper's Table I beside (their tasks, not ours)."
+        "</div><table><tr><th>configuration</th>"
+        "<th>detector / lists / order / example / feedback</th><th>plan multi</th><th>plan single</th>"
+        "<th>plan generated</th><th>exec multi</th><th>exec single</th><th>avg steps</th>"
+        "<th>paper plan multi</th><th>paper exec multi</th></tr>" + items + "</table>"
+        "<p><img src='success_rate.png' style='max-width:100%'></p>"
+        "<p><img src='latency.png' style='max-width:100%'></p>"
+    )
     if not (root / "summary.json").exists():  # one run's own index (every task, both routes) stays
         (root / "index.html").write_text(_page("PeriGuru sweep", body))
     return md_path

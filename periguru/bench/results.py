@@ -1,4 +1,5 @@
 """One line per finished task and route, appended and flushed as soon as the task ends."""
+
 from __future__ import annotations
 
 import json

@@ -13,6 +13,7 @@
 (e.g. [execution, plan] without a rig, for tests; [execution] for the rig alone). Each task runs once
 per route, in its own episode folder; results.jsonl holds one line per (task, route).
 """
+
 from __future__ import annotations
 
 from omegaconf import DictConfig, OmegaConf
@@ -22,8 +23,11 @@ from ..errors import PeriguruError
 ROUTES = ("execution", "plan")
 SOFTWARE = {"camera": "screenshot", "actuator": "direct"}
 SWAPPED_STAGES = ("camera", "rectifier", "actuator")
-DEFAULT_PLAN_STAGES = {"camera": {"name": "screenshot"}, "rectifier": {"name": "identity"},
-                       "actuator": {"name": "direct", "snap_to_interactive": True}}
+DEFAULT_PLAN_STAGES = {
+    "camera": {"name": "screenshot"},
+    "rectifier": {"name": "identity"},
+    "actuator": {"name": "direct", "snap_to_interactive": True},
+}
 
 
 def uses_rig(cfg: DictConfig) -> bool:
@@ -42,8 +46,7 @@ def routes_of(cfg: DictConfig) -> list[str]:
     chosen = [str(route) for route in chosen]
     unknown = [route for route in chosen if route not in ROUTES]
     if unknown or not chosen or len(set(chosen)) != len(chosen):
-        raise PeriguruError(f"bench.routes must be auto or a list of distinct routes from {list(ROUTES)}, "
-                            f"not {chosen}")
+        raise PeriguruError(f"bench.routes must be auto or a list of distinct routes from {list(ROUTES)}, not {chosen}")
     return chosen
 
 
@@ -55,8 +58,11 @@ def route_config(cfg: DictConfig, route: str) -> DictConfig:
     plan_stages = cfg.get("bench", {}).get("plan_stages") or DEFAULT_PLAN_STAGES
     for stage in SWAPPED_STAGES:
         if stage in plan_stages:
-            swapped[stage] = OmegaConf.to_container(plan_stages[stage]) \
-                if OmegaConf.is_config(plan_stages[stage]) else dict(plan_stages[stage])
+            swapped[stage] = (
+                OmegaConf.to_container(plan_stages[stage])
+                if OmegaConf.is_config(plan_stages[stage])
+                else dict(plan_stages[stage])
+            )
     swapped["rig"] = None  # the software route builds no rig (no scene, no calibration)
     return OmegaConf.create(swapped)
 

@@ -1,5 +1,6 @@
 """Runs every task of the chosen suites under one configuration, once per route (Execution SR through
 a rig, Plan SR in software: periguru.bench.routes); resumes where it stopped."""
+
 from __future__ import annotations
 
 import statistics
@@ -46,13 +47,24 @@ def stage_means(episode: Episode) -> dict[str, float]:
 
 
 def result_of(suite: str, task, episode: Episode, wall_s: float, folder: Path, route: str = "plan") -> TaskResult:
-    return TaskResult(route=route,
-        task_id=task.id, suite=suite, kind=task.kind, app=task.app, success=bool(episode.success),
-        steps=len(episode.steps), optimal_steps=int(task.optimal_steps), result=episode.result,
-        reason=episode.reason, wall_s=wall_s, stage_ms=stage_means(episode),
+    return TaskResult(
+        route=route,
+        task_id=task.id,
+        suite=suite,
+        kind=task.kind,
+        app=task.app,
+        success=bool(episode.success),
+        steps=len(episode.steps),
+        optimal_steps=int(task.optimal_steps),
+        result=episode.result,
+        reason=episode.reason,
+        wall_s=wall_s,
+        stage_ms=stage_means(episode),
         prompt_tokens=sum(s.usage.prompt_tokens for s in episode.steps),
         completion_tokens=sum(s.usage.completion_tokens for s in episode.steps),
-        cost=sum(s.usage.cost for s in episode.steps), episode_dir=str(folder))
+        cost=sum(s.usage.cost for s in episode.steps),
+        episode_dir=str(folder),
+    )
 
 
 def ensure_calibrated(cfg: DictConfig, routes: list[str]) -> None:
@@ -70,8 +82,9 @@ def ensure_calibrated(cfg: DictConfig, routes: list[str]) -> None:
     try:
         ensure = getattr(importlib.import_module(module), function)
     except (ImportError, AttributeError) as error:
-        raise PeriguruError(f"rig.ensure_calibrated = {target} cannot be loaded ({error}); is the rig's plugin "
-                            f"installed?") from None
+        raise PeriguruError(
+            f"rig.ensure_calibrated = {target} cannot be loaded ({error}); is the rig's plugin installed?"
+        ) from None
     ensure(cfg)
 
 
@@ -92,8 +105,15 @@ def run_benchmark(cfg: DictConfig, out_dir: Path, progress: bool = True) -> dict
     if finished:
         print(f"bench: {len(finished)} tasks already done in {out_dir}, {len(pending)} to go", flush=True)
     started = time.perf_counter()
-    bar = tqdm(total=len(runs), initial=len(runs) - len(pending), desc=str(cfg.bench.name),
-               unit="task", disable=not progress, file=sys.stderr, dynamic_ncols=True)
+    bar = tqdm(
+        total=len(runs),
+        initial=len(runs) - len(pending),
+        desc=str(cfg.bench.name),
+        unit="task",
+        disable=not progress,
+        file=sys.stderr,
+        dynamic_ncols=True,
+    )
     successes = dict.fromkeys(routes, 0)
     for suite, task, route in pending:
         folder = out_dir / episodes_folder(routes, route) / task.id
@@ -105,8 +125,14 @@ def run_benchmark(cfg: DictConfig, out_dir: Path, progress: bool = True) -> dict
             bar.close()
             raise
         except Exception as error:  # a broken task must not lose the others
-            episode = Episode(task=task.instruction, task_id=task.id, app=task.app, result="error",
-                              reason=f"{type(error).__name__}: {error}", success=False)
+            episode = Episode(
+                task=task.instruction,
+                task_id=task.id,
+                app=task.app,
+                result="error",
+                reason=f"{type(error).__name__}: {error}",
+                success=False,
+            )
             (folder / "error.txt").parent.mkdir(parents=True, exist_ok=True)
             (folder / "error.txt").write_text(traceback.format_exc())
         result = result_of(suite, task, episode, time.perf_counter() - begun, folder, route)
@@ -131,12 +157,19 @@ def run_benchmark(cfg: DictConfig, out_dir: Path, progress: bool = True) -> dict
 def describe_config(cfg: DictConfig, routes: list[str] | None = None) -> dict:
     llm = cfg.llm
     return {
-        "formatter": str(cfg.formatter.name), "llm": str(llm.name),
-        "model": str(llm.get("model", llm.name)), "image": bool(cfg.agent.use_image),
-        "detector": str(cfg.detector.name), "clusterer": str(cfg.clusterer.name),
-        "sorter": str(cfg.sorter.name), "retriever": str(cfg.retriever.name),
-        "icon_labeller": str(cfg.icon_labeller.name), "feedback": bool(cfg.agent.feedback),
+        "formatter": str(cfg.formatter.name),
+        "llm": str(llm.name),
+        "model": str(llm.get("model", llm.name)),
+        "image": bool(cfg.agent.use_image),
+        "detector": str(cfg.detector.name),
+        "clusterer": str(cfg.clusterer.name),
+        "sorter": str(cfg.sorter.name),
+        "retriever": str(cfg.retriever.name),
+        "icon_labeller": str(cfg.icon_labeller.name),
+        "feedback": bool(cfg.agent.feedback),
         "mode": "execution" if "execution" in (routes or routes_of(cfg)) else "plan",
-        "rig": bool(uses_rig(cfg)), "camera": str(cfg.camera.name), "rectifier": str(cfg.rectifier.name),
+        "rig": bool(uses_rig(cfg)),
+        "camera": str(cfg.camera.name),
+        "rectifier": str(cfg.rectifier.name),
         "actuator": str(cfg.actuator.name),
     }

@@ -5,6 +5,7 @@ the last, `loop` starts again, else the episode ends with a clear error.
 
     periguru camera=files camera.path=photos/ rectifier=contour rectifier.top=image_top ...
 """
+
 from __future__ import annotations
 
 import glob
@@ -37,8 +38,9 @@ def image_paths(path: str) -> list[Path]:
         if not found:
             raise PluginError(f"no image matches {expanded!r}")
         return found
-    raise PluginError(f"no image file or folder {target}: give camera.path as a file, a folder or a glob "
-                      f"such as 'photos/*.jpg'")
+    raise PluginError(
+        f"no image file or folder {target}: give camera.path as a file, a folder or a glob such as 'photos/*.jpg'"
+    )
 
 
 def read_upright(path: Path) -> np.ndarray:
@@ -67,8 +69,10 @@ class FilesCamera:
     def capture(self) -> Frame:
         if self.next >= len(self.paths):
             if not self.loop:
-                raise ImageError(f"the files camera has shown all {len(self.paths)} image(s) from "
-                                 f"{self.paths[0].parent}; add images, or set camera.loop=true")
+                raise ImageError(
+                    f"the files camera has shown all {len(self.paths)} image(s) from "
+                    f"{self.paths[0].parent}; add images, or set camera.loop=true"
+                )
             self.next = 0
         path = self.paths[self.next]
         self.next += 1

@@ -3,5 +3,4 @@
 # Perception was tuned on light, dark, ocean, ocean-dark, and on the failures seen in forest, rose-dark,
 # sand, grape, slate-dark-compact and sunset-dark-large; these themes were never looked at while
 # tuning, and learned models never train on them.
-HELD_OUT_THEMES = ("forest-dark", "rose", "sand-dark", "sunset", "grape-dark", "slate", "light-compact",
-                   "dark-large")
+HELD_OUT_THEMES = ("forest-dark", "rose", "sand-dark", "sunset", "grape-dark", "slate", "light-compact", "dark-large")

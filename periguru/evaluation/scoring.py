@@ -1,6 +1,7 @@
 """Scoring a perceived screen against ground truth: IoU matching, text accuracy, list recall and
 reading-order agreement. Ground truth is given as plain `Truth` records, so that any source (the
 simulated phone, a labelled dataset) can be scored the same way."""
+
 from __future__ import annotations
 
 import re
@@ -17,15 +18,15 @@ class Truth:
     cls: str
     box: Box
     text: str = ""
-    rank: int = 0           # position in the natural reading order
-    readable: bool = True   # its whole text is on screen (not cut by a scroll edge)
+    rank: int = 0  # position in the natural reading order
+    readable: bool = True  # its whole text is on screen (not cut by a scroll edge)
 
 
 @dataclass
 class ScreenScore:
     truths: int = 0
     predictions: int = 0
-    matched: dict = field(default_factory=dict)        # IoU threshold -> matches (class-agnostic)
+    matched: dict = field(default_factory=dict)  # IoU threshold -> matches (class-agnostic)
     matched_class: dict = field(default_factory=dict)  # IoU threshold -> matches of the right class
     chars: int = 0
     char_errors: int = 0
@@ -33,14 +34,16 @@ class ScreenScore:
     list_items_found: int = 0
     list_items_predicted: int = 0
     tau: float | None = None
-    missed: list = field(default_factory=list)         # truths unmatched at IoU 0.5
-    spurious: list = field(default_factory=list)       # predictions unmatched at IoU 0.5
+    missed: list = field(default_factory=list)  # truths unmatched at IoU 0.5
+    spurious: list = field(default_factory=list)  # predictions unmatched at IoU 0.5
 
 
 def match(truths: list[Box], predictions: list[Box], threshold: float) -> list[tuple[int, int]]:
     """One-to-one pairs (truth index, prediction index), greedily by IoU, each at least `threshold`."""
-    pairs = sorted(((t.iou(p), i, j) for i, t in enumerate(truths) for j, p in enumerate(predictions)
-                    if t.intersection(p) > 0), reverse=True)
+    pairs = sorted(
+        ((t.iou(p), i, j) for i, t in enumerate(truths) for j, p in enumerate(predictions) if t.intersection(p) > 0),
+        reverse=True,
+    )
     used_t, used_p, out = set(), set(), []
     for iou, i, j in pairs:
         if iou < threshold:
@@ -92,8 +95,7 @@ def text_errors(truth: str, read: str) -> tuple[int, int]:
     return len(truth), edit_distance(read, truth)
 
 
-def score_screen(screen: Screen, truths: list[Truth], list_items: list[Box],
-                 thresholds=(0.5, 0.75)) -> ScreenScore:
+def score_screen(screen: Screen, truths: list[Truth], list_items: list[Box], thresholds=(0.5, 0.75)) -> ScreenScore:
     elements = [e for e in screen.walk() if e.cls not in GROUPS]
     position = {e.id: k for k, e in enumerate(screen.walk())}
     score = ScreenScore(truths=len(truths), predictions=len(elements))
@@ -109,8 +111,9 @@ def score_screen(screen: Screen, truths: list[Truth], list_items: list[Box],
     for truth in truths:
         if not truth.text or not truth.readable:
             continue
-        inside = sorted((e for e in elements if e.text and truth.box.contains(e.box.center)),
-                        key=lambda e: position[e.id])
+        inside = sorted(
+            (e for e in elements if e.text and truth.box.contains(e.box.center)), key=lambda e: position[e.id]
+        )
         chars, errors = text_errors(truth.text, " ".join(e.text for e in inside))
         score.chars += chars
         score.char_errors += errors
@@ -145,8 +148,9 @@ def summary(scores: list[ScreenScore]) -> dict:
     return out
 
 
-def truths_from_nodes(roots, size: tuple[int, int], min_dp: float = 4.0,
-                      min_item_dp: float = 16.0) -> tuple[list[Truth], list[Box]]:
+def truths_from_nodes(
+    roots, size: tuple[int, int], min_dp: float = 4.0, min_item_dp: float = 16.0
+) -> tuple[list[Truth], list[Box]]:
     """Ground truth from a UIAutomator-like tree (nodes with `vins`, `bounds`, `text`, `hint`,
     `children` and optionally `clip`): the elements, in a natural reading order (depth first,
     siblings line by line), and the list items. Nodes thinner than `min_dp` are left out, and
@@ -169,8 +173,11 @@ def truths_from_nodes(roots, size: tuple[int, int], min_dp: float = 4.0,
                 elif node.vins not in GROUPS:
                     clip = getattr(node, "clip", None)
                     cut = clip is not None and (box.y0 <= clip.y0 + 1 or box.y1 >= clip.y1 - 1)
-                    truths.append(Truth(node.vins, box, node.text or getattr(node, "hint", ""),
-                                        rank=len(truths), readable=not cut))
+                    truths.append(
+                        Truth(
+                            node.vins, box, node.text or getattr(node, "hint", ""), rank=len(truths), readable=not cut
+                        )
+                    )
             visit(node.children)
 
     visit(list(roots))

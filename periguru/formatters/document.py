@@ -1,4 +1,5 @@
 """The paper's HTML-like screen document: nested by the element tree, each with id, class, content."""
+
 from __future__ import annotations
 
 from html import escape
@@ -51,8 +52,10 @@ class DocumentFormatter:
 
     def render(self, screen: Screen, history: list[Step]) -> PromptParts:
         return PromptParts(
-            screen_text=render_document(screen), image=screen.image,
-            legend="Here id is the id of an element in the screen document above.")
+            screen_text=render_document(screen),
+            image=screen.image,
+            legend="Here id is the id of an element in the screen document above.",
+        )
 
 
 @hookimpl

@@ -1,4 +1,5 @@
 """Element labels: numbered boxes drawn on the screenshot, plus a short list of what each number is."""
+
 from __future__ import annotations
 
 from .. import hookimpl
@@ -23,7 +24,9 @@ class LabelsFormatter:
         image = draw_elements(screen.image, screen.elements, self.leaves_only) if screen.image is not None else None
         return PromptParts(
             screen_text="Numbered elements (the numbers are drawn on the screenshot):\n" + text,
-            image=image, legend="Here id is the number labelling an element.")
+            image=image,
+            legend="Here id is the number labelling an element.",
+        )
 
 
 @hookimpl

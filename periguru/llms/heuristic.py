@@ -7,6 +7,7 @@ Its reply keeps the answer format. What it meant by each reply (the words it tou
 position, an icon guess) it remembers itself, per episode, keyed by the step; what happened it
 reads from the history's structured outcomes and the screens the prompt carries.
 """
+
 from __future__ import annotations
 
 import math
@@ -42,18 +43,20 @@ class Candidate:
 class Choice:
     """One decision: the action, the reason in words, the reply's `Action:` line, and what the
     backend remembers of it for later steps."""
+
     action: Action
     why: str
     said: str
-    touched: tuple[str, ...] = ()          # the words of what a touch touched (and of the item it was in)
-    position: int | None = None            # the list position an ordinal picked
-    guess: tuple[int, str] | None = None   # (guesses made before, icon word) when a tap was a guess
-    undoes_guess: bool = False             # a Back because the guessed icon did not open what it was for
+    touched: tuple[str, ...] = ()  # the words of what a touch touched (and of the item it was in)
+    position: int | None = None  # the list position an ordinal picked
+    guess: tuple[int, str] | None = None  # (guesses made before, icon word) when a tap was a guess
+    undoes_guess: bool = False  # a Back because the guessed icon did not open what it was for
 
 
 @dataclass
 class Memory:
     """What the history says was done: words already touched, text typed, list positions used."""
+
     touched: set[str] = field(default_factory=set)
     typed: list[str] = field(default_factory=list)
     ordinal_done: bool = False
@@ -63,11 +66,11 @@ class Memory:
     long_pressed: bool = False
     just_typed: bool = False
     failed_ids: set[int] = field(default_factory=set)
-    guessed: dict[str, int] = field(default_factory=dict)   # icon word -> guesses made so far
-    last_guess: tuple[str, int, bool] | None = None         # (word, index, changed the screen)
-    accepted: set[str] = field(default_factory=set)         # icon words whose guess was kept
-    last_tapped: set[str] = field(default_factory=set)      # what the last tap touched (or guessed), in words
-    before_last: set[str] | None = None                     # the texts of the screen that tap was made on
+    guessed: dict[str, int] = field(default_factory=dict)  # icon word -> guesses made so far
+    last_guess: tuple[str, int, bool] | None = None  # (word, index, changed the screen)
+    accepted: set[str] = field(default_factory=set)  # icon words whose guess was kept
+    last_tapped: set[str] = field(default_factory=set)  # what the last tap touched (or guessed), in words
+    before_last: set[str] | None = None  # the texts of the screen that tap was made on
 
     @classmethod
     def of(cls, prompt: Prompt, choices: dict[int, Choice] | None = None) -> Memory:
@@ -135,8 +138,11 @@ def _leaves_and_items(screen: Screen) -> list[Element]:
     """Elements worth touching, in reading order: all but the keyboard and the app bar's title."""
     found: list[Element] = []
 
-    titles = {next((c.id for c in bar.children if c.cls == "Text"), None)
-              for bar in screen.walk() if bar.cls == "UpperTaskBar" and bar.box.y0 < 0.2 * screen.height}
+    titles = {
+        next((c.id for c in bar.children if c.cls == "Text"), None)
+        for bar in screen.walk()
+        if bar.cls == "UpperTaskBar" and bar.box.y0 < 0.2 * screen.height
+    }
 
     def visit(element: Element) -> None:
         if element.cls in SKIPPED_CLASSES:
@@ -197,8 +203,14 @@ class HeuristicLlm:
     a row before it gives up; `follow_example`: use the retrieved example's steps; `targets`:
     `id`, `point` (for the grid formatter) or `auto` (points when the prompt is a grid)."""
 
-    def __init__(self, min_score: float = 0.4, strong_score: float = 0.7, max_scrolls: int = 3,
-                 follow_example: bool = True, targets: str = "auto"):
+    def __init__(
+        self,
+        min_score: float = 0.4,
+        strong_score: float = 0.7,
+        max_scrolls: int = 3,
+        follow_example: bool = True,
+        targets: str = "auto",
+    ):
         if targets not in ("auto", "id", "point"):
             raise ValueError(f"targets must be auto, id or point, got {targets!r}")
         self.min_score, self.strong_score = min_score, strong_score
@@ -231,8 +243,12 @@ class HeuristicLlm:
             word, index, changed = memory.last_guess
             role = roles.get(word, "")
             if changed and role == "toolbar" and not _guess_confirmed(word, screen):
-                return Choice(Back(), f"the icon I tried did not open {word}, so I go back and try another", "go back",
-                              undoes_guess=True)
+                return Choice(
+                    Back(),
+                    f"the icon I tried did not open {word}, so I go back and try another",
+                    "go back",
+                    undoes_guess=True,
+                )
             if changed:
                 memory.accepted.add(word)
         for word in memory.accepted:
@@ -275,11 +291,15 @@ class HeuristicLlm:
 
         text_first = pending_texts and 0 <= task.text_at < task.ordinal_at
         ordinal_pending = task.ordinal is not None and not memory.ordinal_done and not text_first
-        ordinal_says_which = ordinal_pending and best is not None \
+        ordinal_says_which = (
+            ordinal_pending
+            and best is not None
             and _repeated_in_nth_item(best, _pick_item(task, elements, roles, memory), matcher)
+        )
         if best is not None and best.score >= self.strong_score and not ordinal_says_which:
-            return self._touch(best.element, prompt, long_press,
-                               f"it says {', '.join(sorted(best.matched))}, which the task asks for")
+            return self._touch(
+                best.element, prompt, long_press, f"it says {', '.join(sorted(best.matched))}, which the task asks for"
+            )
         if ordinal_pending:
             chosen = self._ordinal(task, elements, matcher, prompt, long_press, roles, memory)
             if chosen is not None:
@@ -293,44 +313,80 @@ class HeuristicLlm:
             field_ = max(edit_texts, key=lambda e: matcher.score(e).score)
             return self._touch(field_, prompt, False, "the text must be typed into this field first")
         if best is not None:
-            return self._touch(best.element, prompt, long_press,
-                               f"it is the closest match to the task ({', '.join(sorted(best.matched))})")
+            return self._touch(
+                best.element,
+                prompt,
+                long_press,
+                f"it is the closest match to the task ({', '.join(sorted(best.matched))})",
+            )
         if "back" in matcher.pending and memory.done_steps and not memory.trailing_scrolls:
             return Choice(Back(), "the task asks to go back and no element on screen says back", "go back")
         if memory.just_typed and not pending_texts:
-            submit = next((e for e in elements if e.cls != "EditText" and set(words(e.content)) & FINAL_WORDS
-                           and len(words(e.content)) <= 2), None)
+            submit = next(
+                (
+                    e
+                    for e in elements
+                    if e.cls != "EditText" and set(words(e.content)) & FINAL_WORDS and len(words(e.content)) <= 2
+                ),
+                None,
+            )
             if submit is not None:
                 return self._touch(submit, prompt, False, "the text is typed, so I send it")
         if memory.done_steps and not pending_texts and _mostly_done(task, matcher):
-            return Choice(Finish(), "most of what the task names has been done and nothing on screen matches the rest",
-                          "finish")
+            return Choice(
+                Finish(), "most of what the task names has been done and nothing on screen matches the rest", "finish"
+            )
         if memory.trailing_scrolls < self.max_scrolls and not memory.scroll_moved_nothing:
-            return Choice(Scroll("down"), "nothing on the screen matches the task, so I look further down", "scroll down")
+            return Choice(
+                Scroll("down"), "nothing on the screen matches the task, so I look further down", "scroll down"
+            )
         moved = "nothing" if memory.scroll_moved_nothing else "the screen"
-        return Choice(Finish(), f"nothing matched after {memory.trailing_scrolls} scrolls (the last moved {moved}); "
-                                f"nothing is left to try", "finish")
+        return Choice(
+            Finish(),
+            f"nothing matched after {memory.trailing_scrolls} scrolls (the last moved {moved}); nothing is left to try",
+            "finish",
+        )
 
     def _submit(self, elements: list[Element], prompt: Prompt):
         """After typing: the button that says send (or search, post...), else the icon at the right
         of the field (a paper plane), else the keyboard's enter key."""
         screen = prompt.screen
-        button = next((e for e in elements if e.cls != "EditText" and words(e.content)
-                       and set(words(e.content)) <= FINAL_WORDS | {"now"}), None)
+        button = next(
+            (
+                e
+                for e in elements
+                if e.cls != "EditText" and words(e.content) and set(words(e.content)) <= FINAL_WORDS | {"now"}
+            ),
+            None,
+        )
         if button is not None:
             return self._touch(button, prompt, False, "the text is typed, so I send it")
         fields = [e for e in elements if e.cls == "EditText"]
-        beside = [i for f in fields for i in elements if i.cls == "Icon" and not i.content
-                  and i.box.x0 >= f.box.x1 - 10 and abs(i.box.center.y - f.box.center.y) < max(f.box.height, 40)]
+        beside = [
+            i
+            for f in fields
+            for i in elements
+            if i.cls == "Icon"
+            and not i.content
+            and i.box.x0 >= f.box.x1 - 10
+            and abs(i.box.center.y - f.box.center.y) < max(f.box.height, 40)
+        ]
         if beside:
-            return self._touch(min(beside, key=lambda i: i.box.x0), prompt, False,
-                               "the text is typed and the icon beside the field is its send button")
+            return self._touch(
+                min(beside, key=lambda i: i.box.x0),
+                prompt,
+                False,
+                "the text is typed and the icon beside the field is its send button",
+            )
         if screen.keyboard is not None:
-            return Choice(Text("\n"), "the text is typed, so I press the keyboard's enter key to submit it", "press enter")
+            return Choice(
+                Text("\n"), "the text is typed, so I press the keyboard's enter key to submit it", "press enter"
+            )
         return None
 
-    def _icon_guess(self, roles: dict[str, str], memory: Memory, elements: list[Element], prompt: Prompt,
-                    pending_texts: list[str]):
+    def _icon_guess(
+        self, roles: dict[str, str], memory: Memory, elements: list[Element], prompt: Prompt, pending_texts: list[str]
+    ):
         """An icon-only button the task names by meaning (cart, menu, new...), found by where such
         buttons sit: the one there labelled for it, else a guess when no text or label says the word."""
         screen = prompt.screen
@@ -347,18 +403,28 @@ class HeuristicLlm:
             if options and label_says(options[0], word):
                 if _done(word, memory):
                     continue
-                return self._touch(options[0], prompt, False, f"it is labelled {options[0].label}, which means "
-                                   f"{word}, where a {word} button usually sits")
+                return self._touch(
+                    options[0],
+                    prompt,
+                    False,
+                    f"it is labelled {options[0].label}, which means {word}, where a {word} button usually sits",
+                )
             if word in said:
                 continue
             options = options[tried:]
             if options:
-                return self._touch(options[0], prompt, False, f"no text on screen says {word}; an icon there "
-                                   f"is where a {word} button usually sits", guess=(tried, word))
+                return self._touch(
+                    options[0],
+                    prompt,
+                    False,
+                    f"no text on screen says {word}; an icon there is where a {word} button usually sits",
+                    guess=(tried, word),
+                )
         return None
 
-    def _named_item_action(self, roles: dict[str, str], memory: Memory, elements: list[Element], matcher: Matcher,
-                           prompt: Prompt):
+    def _named_item_action(
+        self, roles: dict[str, str], memory: Memory, elements: list[Element], matcher: Matcher, prompt: Prompt
+    ):
         """A per-item action ("remove the milk", "star 'la manzana'"): the icon labelled for it inside
         the one list item whose text names what the task names."""
         actions = [w for w, role in roles.items() if role == "item" and not _done(w, memory)]
@@ -381,11 +447,20 @@ class HeuristicLlm:
         if not found or found[0][0] < self.min_score or (len(found) > 1 and found[1][0] == found[0][0]):
             return None
         _, name, icon = found[0]
-        return self._touch(icon, prompt, False, f"it is labelled {icon.label} inside the item that says {name}",
-                           within=name)
+        return self._touch(
+            icon, prompt, False, f"it is labelled {icon.label} inside the item that says {name}", within=name
+        )
 
-    def _ordinal(self, task: TaskWords, elements: list[Element], matcher: Matcher, prompt: Prompt,
-                 long_press: bool, roles: dict[str, str] | None = None, memory: Memory | None = None):
+    def _ordinal(
+        self,
+        task: TaskWords,
+        elements: list[Element],
+        matcher: Matcher,
+        prompt: Prompt,
+        long_press: bool,
+        roles: dict[str, str] | None = None,
+        memory: Memory | None = None,
+    ):
         """The n-th item of the list, or what inside it matches the task (its like button)."""
         picked = _pick_item(task, elements, roles or {}, memory)
         if picked is None:
@@ -398,16 +473,31 @@ class HeuristicLlm:
             tried = memory.guessed.get(word, 0)
             icons = item_icons(item, word)[tried:]
             if icons and not long_press and label_says(icons[0], word):
-                return self._touch(icons[0], prompt, False, f"its icon inside item {position} of the list "
-                                   f"is labelled {icons[0].label}, which means {word}", position)
+                return self._touch(
+                    icons[0],
+                    prompt,
+                    False,
+                    f"its icon inside item {position} of the list is labelled {icons[0].label}, which means {word}",
+                    position,
+                )
             if icons and not long_press:
-                return self._touch(icons[0], prompt, False, f"item {position} of the list has an icon where "
-                                   f"its {word} button usually sits", guess=(tried, word))
+                return self._touch(
+                    icons[0],
+                    prompt,
+                    False,
+                    f"item {position} of the list has an icon where its {word} button usually sits",
+                    guess=(tried, word),
+                )
         inside = [c for c in (matcher.score(e) for e in item.walk() if e is not item) if c.score >= self.min_score]
         if inside:
             best = max(inside, key=lambda c: c.score)
-            return self._touch(best.element, prompt, long_press, f"it says {', '.join(sorted(best.matched))} "
-                               f"inside item {position} of the list, as the task says", position)
+            return self._touch(
+                best.element,
+                prompt,
+                long_press,
+                f"it says {', '.join(sorted(best.matched))} inside item {position} of the list, as the task says",
+                position,
+            )
         return self._touch(item, prompt, long_press, f"it is item {position} of the list, as the task says", position)
 
     def _example_step(self, example: Example | None, memory: Memory):
@@ -439,8 +529,16 @@ class HeuristicLlm:
                 return self._touch(element, prompt, step.verb == "Long_press" or long_press, reason)
         return None
 
-    def _touch(self, element: Element, prompt: Prompt, long_press: bool, reason: str, position: int | None = None,
-               guess: tuple[int, str] | None = None, within: str = "") -> Choice:
+    def _touch(
+        self,
+        element: Element,
+        prompt: Prompt,
+        long_press: bool,
+        reason: str,
+        position: int | None = None,
+        guess: tuple[int, str] | None = None,
+        within: str = "",
+    ) -> Choice:
         target: int | Point = element.id
         if self.targets == "point" or (self.targets == "auto" and isinstance(prompt.targets, GridTargets)):
             centre = element.box.center
@@ -450,13 +548,22 @@ class HeuristicLlm:
         content = _content_of(element).replace('"', "'")
         action = LongPress(target) if long_press else Tap(target)
         if guess is not None:
-            return Choice(action, f"I tap element {element.id} because {reason}",
-                          f'tap icon guess {guess[0]} for "{guess[1]}"', guess=guess)
+            return Choice(
+                action,
+                f"I tap element {element.id} because {reason}",
+                f'tap icon guess {guess[0]} for "{guess[1]}"',
+                guess=guess,
+            )
         # "tap "bin" in "Whole milk"": the item's words count as touched too
         inside = ' in "{}"'.format(within.replace('"', "'")) if within else ""
         touched = tuple(words(content)) + tuple(words(within.replace('"', "'")))
-        return Choice(action, f"I {verb} element {element.id} because {reason}", f'{verb}{where} "{content}"{inside}',
-                      touched=touched, position=position)
+        return Choice(
+            action,
+            f"I {verb} element {element.id} because {reason}",
+            f'{verb}{where} "{content}"{inside}',
+            touched=touched,
+            position=position,
+        )
 
     # ------------------------------------------------------------------ the reply
 
@@ -465,10 +572,12 @@ class HeuristicLlm:
         texts = [e.content for e in _leaves_and_items(screen) if e.content][:6]
         seen = ", ".join(f'"{t}"' for t in texts) or "nothing readable"
         keyboard = " The keyboard is open." if screen.keyboard is not None else ""
-        return (f"Observation: {sum(1 for _ in screen.walk())} elements; it shows {seen}.{keyboard}\n"
-                f"Thought: {choice.why}.\n"
-                f"Action: {choice.said}\n"
-                f"Function: {format_action(choice.action)}")
+        return (
+            f"Observation: {sum(1 for _ in screen.walk())} elements; it shows {seen}.{keyboard}\n"
+            f"Thought: {choice.why}.\n"
+            f"Action: {choice.said}\n"
+            f"Function: {format_action(choice.action)}"
+        )
 
 
 def _is_heading(element: Element) -> bool:
@@ -480,8 +589,9 @@ def _is_heading(element: Element) -> bool:
     return len(text) >= 3 and text.isupper() and len(text.split()) <= 3
 
 
-def _pick_item(task: TaskWords, elements: list[Element], roles: dict[str, str],
-               memory: Memory | None) -> tuple[Element, int] | None:
+def _pick_item(
+    task: TaskWords, elements: list[Element], roles: dict[str, str], memory: Memory | None
+) -> tuple[Element, int] | None:
     """The list item the task's ordinal points at; with a per-item action to do ("bookmark the third
     story"), counting only the items that have an icon labelled for it when some do."""
     actions = [w for w, role in roles.items() if role == "item" and (memory is None or not _done(w, memory))]
@@ -489,8 +599,9 @@ def _pick_item(task: TaskWords, elements: list[Element], roles: dict[str, str],
     def has_action_icon(item: Element) -> bool:
         return any(label_says(e, word) for e in item.walk() for word in actions)
 
-    return _nth_item(elements, task.ordinal, task.ordinal_noun, horizontal=task.row,
-                     wanted=has_action_icon if actions else None)
+    return _nth_item(
+        elements, task.ordinal, task.ordinal_noun, horizontal=task.row, wanted=has_action_icon if actions else None
+    )
 
 
 def _repeated_in_nth_item(best: Candidate, picked: tuple[Element, int] | None, matcher: Matcher) -> bool:
@@ -531,8 +642,16 @@ def _guess_confirmed(word: str, screen: Screen) -> bool:
 
 
 def _prefer_touchable(element: Element) -> int:
-    order = {"TextButton": 0, "EditText": 0, "Icon": 1, "Switch": 1, "CheckedTextView": 1, "ListItem": 2,
-             "Text": 3, "Image": 4}
+    order = {
+        "TextButton": 0,
+        "EditText": 0,
+        "Icon": 1,
+        "Switch": 1,
+        "CheckedTextView": 1,
+        "ListItem": 2,
+        "Text": 3,
+        "Image": 4,
+    }
     return order.get(element.cls, 5)
 
 
@@ -551,8 +670,13 @@ def _mostly_done(task: TaskWords, matcher: Matcher) -> bool:
     return 2 * len(untouched) <= len(task.content)
 
 
-def _nth_item(elements: list[Element], ordinal: int, noun: str, horizontal: bool = False,
-              wanted: Callable[[Element], bool] | None = None) -> tuple[Element, int] | None:
+def _nth_item(
+    elements: list[Element],
+    ordinal: int,
+    noun: str,
+    horizontal: bool = False,
+    wanted: Callable[[Element], bool] | None = None,
+) -> tuple[Element, int] | None:
     lists = [e for e in elements if e.cls == "List" and any(c.cls == "ListItem" for c in e.children)]
     if lists:
         position = {e.id: i for i, e in enumerate(elements)}

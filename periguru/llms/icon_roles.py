@@ -8,6 +8,7 @@ module turns the task's words into such a role and lists the icons that fit it, 
 an icon whose label names the task's word, then the unlabelled ones, then those whose label names
 another action of the same role (a pencil for "new", a heart for "wishlist").
 """
+
 from __future__ import annotations
 
 import re
@@ -22,7 +23,7 @@ ROLE_WORDS = {
     "side": "menu drawer sidebar hamburger side",
     "new": "new create compose",
     "item": "like favourite favorite wishlist heart bookmark star save hide remove delete pin mute unfollow follow "
-            "share report",
+    "share report",
 }
 _ROLE_OF = {stem(w): role for role, ws in ROLE_WORDS.items() for w in ws.split()}
 ROLE_ORDER = ("side", "toolbar", "new", "item")
@@ -99,8 +100,14 @@ def _in_bottom_bar(element: Element, screen: Screen) -> bool:
 def new_icons(screen: Screen, word: str = "") -> list[Element]:
     """A floating action button: an icon low on the right, above the navigation bar; then the top
     bar's right icons (a "+" or pencil often sits there)."""
-    low = [e for e in screen.walk() if e.cls == "Icon" and e.box.center.x > 0.7 * screen.width
-           and 0.55 * screen.height < e.box.center.y and not _in_bottom_bar(e, screen)]
+    low = [
+        e
+        for e in screen.walk()
+        if e.cls == "Icon"
+        and e.box.center.x > 0.7 * screen.width
+        and 0.55 * screen.height < e.box.center.y
+        and not _in_bottom_bar(e, screen)
+    ]
     low = _ranked(sorted(low, key=lambda e: -e.box.area), word, "new")
     return low + [e for e in toolbar_icons(screen, word, "new") if e not in low]
 

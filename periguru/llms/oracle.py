@@ -2,6 +2,7 @@
 phone's ground truth, which no real backend can, and answers with the *perceived* element that
 best covers the ground-truth target. Its score is the ceiling that perception and execution
 allow any LLM that chooses ids (or grid cells) on the same prompts."""
+
 from __future__ import annotations
 
 from .. import hookimpl
@@ -53,13 +54,16 @@ class OracleLlm:
         task = getattr(session, "task", None)
         phone = getattr(session, "phone", None)
         if task is None or phone is None or not getattr(task, "solution", None):
-            raise PeriguruError("the oracle (evaluation only) needs a simulated task with a reference solution: "
-                                "run it with task.id=ID (periguru-bench does), not a free instruction")
+            raise PeriguruError(
+                "the oracle (evaluation only) needs a simulated task with a reference solution: "
+                "run it with task.id=ID (periguru-bench does), not a free instruction"
+            )
         self.task, self.phone = task, phone
 
     def decide(self, prompt: Prompt) -> Reply:
-        done = sum(1 for s in prompt.history
-                   if s.outcome.ok and s.action is not None and not isinstance(s.action, Finish))
+        done = sum(
+            1 for s in prompt.history if s.outcome.ok and s.action is not None and not isinstance(s.action, Finish)
+        )
         action, why = self._next(prompt, done)
         return Reply(text=f"{NOTICE}\nThought: {why}\nFunction: {format_action(action)}", backend="oracle")
 
@@ -71,7 +75,10 @@ class OracleLlm:
         try:
             step = resolve(self.task, self.task.solution[done], self.phone, done + 1)
         except PeriguruError as error:
-            return Finish(), f"reference step {done + 1} cannot be followed here ({error}); an earlier action went astray"
+            return (
+                Finish(),
+                f"reference step {done + 1} cannot be followed here ({error}); an earlier action went astray",
+            )
         where = f"reference step {done + 1} of {len(self.task.solution)}: {step.describe()}"
         if step.kind == "text":
             return Text(step.text), where

@@ -6,6 +6,7 @@ benchmark can be rerun for free and exactly (`replay` reads only this cache).
 Layout: `<cache_dir>/<backend>/<model>/<key[:2]>/<key>.json`, one small JSON file per reply,
 written atomically, so that parallel sweep jobs can share one cache folder.
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -77,16 +78,28 @@ class ReplyCache:
         except FileNotFoundError:
             return None
         except (OSError, json.JSONDecodeError) as error:
-            raise PeriguruError(f"the cached reply {path} cannot be read ({error}); delete it to record it again") \
-                from None
-        return Reply(text=data["text"], usage=Usage.from_dict(data.get("usage", {})),
-                     backend=data.get("reply_backend", self.backend), cached=True)
+            raise PeriguruError(
+                f"the cached reply {path} cannot be read ({error}); delete it to record it again"
+            ) from None
+        return Reply(
+            text=data["text"],
+            usage=Usage.from_dict(data.get("usage", {})),
+            backend=data.get("reply_backend", self.backend),
+            cached=True,
+        )
 
     def put(self, key: str, prompt: Prompt, reply: Reply) -> Path:
         path = self.path(key)
         path.parent.mkdir(parents=True, exist_ok=True)
-        data = {"key": key, "backend": self.backend, "model": self.model, "task": prompt.task,
-                "text": reply.text, "usage": reply.usage.to_dict(), "reply_backend": reply.backend}
+        data = {
+            "key": key,
+            "backend": self.backend,
+            "model": self.model,
+            "task": prompt.task,
+            "text": reply.text,
+            "usage": reply.usage.to_dict(),
+            "reply_backend": reply.backend,
+        }
         handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=".", suffix=".tmp")
         with os.fdopen(handle, "w", encoding="utf-8") as stream:
             json.dump(data, stream, ensure_ascii=False, indent=1)

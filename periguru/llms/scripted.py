@@ -3,6 +3,7 @@
 For demos, tutorials and tests of the loop itself: it shows what the agent does with any reply
 (a good one, a garbled one, a wrong id) without an LLM.
 """
+
 from __future__ import annotations
 
 from .. import hookimpl

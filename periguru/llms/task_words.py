@@ -1,28 +1,172 @@
 """What an instruction asks for, in words a screen can be matched against: content words (stemmed),
 quoted text to type, and an ordinal ("the third song")."""
+
 from __future__ import annotations
 
 import re
 from dataclasses import dataclass, field
 
-STOP_WORDS = frozenset("""
-a an the and or then to of in on at for from with by into onto my me i you your it its this that these those
-is are be been am please can could would will should now first so up as all any some there here just also
-app application screen page button icon item option called named which what who whose where when how
-list row about
-""".split())
+STOP_WORDS = frozenset(
+    [
+        "a",
+        "an",
+        "the",
+        "and",
+        "or",
+        "then",
+        "to",
+        "of",
+        "in",
+        "on",
+        "at",
+        "for",
+        "from",
+        "with",
+        "by",
+        "into",
+        "onto",
+        "my",
+        "me",
+        "i",
+        "you",
+        "your",
+        "it",
+        "its",
+        "this",
+        "that",
+        "these",
+        "those",
+        "is",
+        "are",
+        "be",
+        "been",
+        "am",
+        "please",
+        "can",
+        "could",
+        "would",
+        "will",
+        "should",
+        "now",
+        "first",
+        "so",
+        "up",
+        "as",
+        "all",
+        "any",
+        "some",
+        "there",
+        "here",
+        "just",
+        "also",
+        "app",
+        "application",
+        "screen",
+        "page",
+        "button",
+        "icon",
+        "item",
+        "option",
+        "called",
+        "named",
+        "which",
+        "what",
+        "who",
+        "whose",
+        "where",
+        "when",
+        "how",
+        "list",
+        "row",
+        "about",
+    ]
+)
 # Verbs that say how, not what: they match a screen's words only weakly.
-LIGHT_WORDS = frozenset("""
-open tap click press touch select choose go goto navigate turn switch set make show view see check find look play
-start launch use enter put get take let want need try visit pick change toggle enable disable type write
-read watch study listen
-""".split())
+LIGHT_WORDS = frozenset(
+    [
+        "open",
+        "tap",
+        "click",
+        "press",
+        "touch",
+        "select",
+        "choose",
+        "go",
+        "goto",
+        "navigate",
+        "turn",
+        "switch",
+        "set",
+        "make",
+        "show",
+        "view",
+        "see",
+        "check",
+        "find",
+        "look",
+        "play",
+        "start",
+        "launch",
+        "use",
+        "enter",
+        "put",
+        "get",
+        "take",
+        "let",
+        "want",
+        "need",
+        "try",
+        "visit",
+        "pick",
+        "change",
+        "toggle",
+        "enable",
+        "disable",
+        "type",
+        "write",
+        "read",
+        "watch",
+        "study",
+        "listen",
+    ]
+)
 # Words that name the last touch after typing (they wait until the text is typed).
-FINAL_WORDS = frozenset("send search submit post save ok done confirm reply comment publish go enter apply".split())
+FINAL_WORDS = frozenset(
+    [
+        "send",
+        "search",
+        "submit",
+        "post",
+        "save",
+        "ok",
+        "done",
+        "confirm",
+        "reply",
+        "comment",
+        "publish",
+        "go",
+        "enter",
+        "apply",
+    ]
+)
 
-ORDINALS = {"top": 1, "first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7,
-            "eighth": 8, "ninth": 9, "tenth": 10, "last": -1}
+ORDINALS = {
+    "top": 1,
+    "first": 1,
+    "second": 2,
+    "third": 3,
+    "fourth": 4,
+    "fifth": 5,
+    "sixth": 6,
+    "seventh": 7,
+    "eighth": 8,
+    "ninth": 9,
+    "tenth": 10,
+    "last": -1,
+}
 _ORDINAL_NUMBER = re.compile(r"^(\d+)(?:st|nd|rd|th)$")
+
+
 def _plural(word: str) -> str:
     if len(word) >= 5 and word.endswith("ies"):
         return word[:-3] + "y"
@@ -88,8 +232,9 @@ for _head, _others in SYNONYMS.items():
 
 # "... to your wishlist": where the thing goes, usually reached by a button on the thing itself.
 _DESTINATION = re.compile(r"\b(?:to|into|in)\s+(?:my|your|the)\s+([\w' -]+?)\s*[.!]?$", re.IGNORECASE)
-_SEARCH_FOR = re.compile(r"\bsearch(?:\s+\w+)?\s+for\s+(?:news\s+about\s+|the\s+)?([\w' -]+?)(?=\s+and\b|\s+then\b|[,.;]|$)",
-                         re.IGNORECASE)
+_SEARCH_FOR = re.compile(
+    r"\bsearch(?:\s+\w+)?\s+for\s+(?:news\s+about\s+|the\s+)?([\w' -]+?)(?=\s+and\b|\s+then\b|[,.;]|$)", re.IGNORECASE
+)
 _THEN = re.compile(r",?\s+(?:and\s+)?then\s+", re.IGNORECASE)
 _WORD = re.compile(r"[a-z0-9]+(?:['’-][a-z0-9]+)*")
 _QUOTED = re.compile(r'"([^"]+)"|“([^”]+)”|‘([^’]+)’|(?<![A-Za-z])\'([^\']+)\'(?![A-Za-z])')
@@ -118,6 +263,7 @@ def unquoted_query(instruction: str) -> list[str]:
 @dataclass
 class TaskWords:
     """An instruction taken apart: what to type, which position, and weighted content words."""
+
     instruction: str
     texts: list[str] = field(default_factory=list)
     ordinal: int | None = None
@@ -127,8 +273,8 @@ class TaskWords:
     row: bool = False
     positions: dict[str, int] = field(default_factory=dict)
     places: set[str] = field(default_factory=set)
-    ordinal_at: int = -1   # where the ordinal's word starts in the instruction
-    text_at: int = -1      # where the first text to type is named in the instruction
+    ordinal_at: int = -1  # where the ordinal's word starts in the instruction
+    text_at: int = -1  # where the first text to type is named in the instruction
 
     @classmethod
     def of(cls, instruction: str) -> TaskWords:
@@ -150,17 +296,17 @@ class TaskWords:
                 number = int(match.group(1))
             if number is None:
                 continue
-            following = [t for t in tokens[i + 1:] if t not in STOP_WORDS]
+            following = [t for t in tokens[i + 1 :] if t not in STOP_WORDS]
             if following and following[0] in LIGHT_WORDS:
                 continue
             ordinal, noun = number, following[0] if following else ""
-            tagged = tagged[:i] + [(t, c) for t, c in tagged[i + 1:] if t != noun]
+            tagged = tagged[:i] + [(t, c) for t, c in tagged[i + 1 :] if t != noun]
             break
         weights: dict[str, float] = {}
         for token, order in tagged:
             if token in STOP_WORDS:
                 continue
-            weight = (0.3 if token in LIGHT_WORDS | places else 1.0) * 0.5 ** order  # later clauses wait
+            weight = (0.3 if token in LIGHT_WORDS | places else 1.0) * 0.5**order  # later clauses wait
             weights[token] = max(weights.get(token, 0.0), weight)
         content = {t for t, _ in tagged if t not in STOP_WORDS | LIGHT_WORDS | places | FINAL_WORDS}
         positions: dict[str, int] = {}
@@ -174,5 +320,16 @@ class TaskWords:
         text_at = instruction.find(texts[0]) if texts else -1
         if texts and unquoted_query(instruction) == texts[:1]:
             text_at = max(0, instruction.lower().find("search"))
-        return cls(instruction, texts, ordinal, noun, weights, content, row=" row" in instruction.lower(),
-                   positions=positions, places=places, ordinal_at=ordinal_at, text_at=text_at)
+        return cls(
+            instruction,
+            texts,
+            ordinal,
+            noun,
+            weights,
+            content,
+            row=" row" in instruction.lower(),
+            positions=positions,
+            places=places,
+            ordinal_at=ordinal_at,
+            text_at=text_at,
+        )

@@ -5,6 +5,7 @@ navigation bar (back, home, recents) are not part of the app and are dropped; th
 Sizes are Android's, in dp: phones are about 411 dp across their shorter side, the status bar is
 24 dp tall, the navigation bar 48 dp, a toolbar 64 dp (112 dp when large) with its icons centred
 28 dp from the edges and its title starting at 16 or 72 dp (Material guidelines)."""
+
 from __future__ import annotations
 
 from statistics import median
@@ -61,8 +62,10 @@ def _anchored(element: Element, width: float, unit: float) -> bool:
     if element.cls == "Icon":
         return abs(box.center.x - 28 * unit) <= 10 * unit or abs(box.center.x - (width - 28 * unit)) <= 10 * unit
     if element.cls == "Text":
-        return min(abs(box.x0 - 16 * unit), abs(box.x0 - 72 * unit)) <= 8 * unit or \
-            abs(box.center.x - width / 2) <= 8 * unit
+        return (
+            min(abs(box.x0 - 16 * unit), abs(box.x0 - 72 * unit)) <= 8 * unit
+            or abs(box.center.x - width / 2) <= 8 * unit
+        )
     return False
 
 
@@ -78,9 +81,15 @@ def app_bar(elements: list[Element], size: tuple[int, int], top: float, scale: f
     bottom = top + TOOLBAR_DP * unit
     texts = [e.box.height for e in elements if e.cls == "Text"]
     large = HEADLINE_SIZE * median(texts) if texts else 0.0  # not the first line of a list under the bar
-    headline = [e for e in elements if e.cls == "Text" and abs(e.box.x0 - 16 * unit) <= 8 * unit
-                and bottom < e.box.y1 <= top + (LARGE_TOOLBAR_DP - 8) * unit and e.box.y0 >= bottom - 8 * unit
-                and e.box.height >= large]
+    headline = [
+        e
+        for e in elements
+        if e.cls == "Text"
+        and abs(e.box.x0 - 16 * unit) <= 8 * unit
+        and bottom < e.box.y1 <= top + (LARGE_TOOLBAR_DP - 8) * unit
+        and e.box.y0 >= bottom - 8 * unit
+        and e.box.height >= large
+    ]
     if headline:
         bottom = top + LARGE_TOOLBAR_DP * unit
     return Element(0, "UpperTaskBar", Box(0, top, width, bottom), source="chrome")
@@ -97,8 +106,9 @@ def tab_row(elements: list[Element], size: tuple[int, int], top: float, scale: f
     unit = dp(size) * scale
     row = top + TABS_DP / 2 * unit
     band = [e for e in elements if top - 4 * unit < e.box.center.y < top + (TABS_DP + 4) * unit]
-    labels = sorted((e for e in band if e.cls == "Text" and abs(e.box.center.y - row) <= 6 * unit),
-                    key=lambda e: e.box.x0)
+    labels = sorted(
+        (e for e in band if e.cls == "Text" and abs(e.box.center.y - row) <= 6 * unit), key=lambda e: e.box.x0
+    )
     if len(labels) < 2 or len(labels) < len(band) or any(e.box.height > 32 * unit for e in labels):
         return top
     step = width / len(labels)

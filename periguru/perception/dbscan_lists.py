@@ -21,6 +21,7 @@ A list is a repetition: in every item the same things sit at the same place. So
    their parts repeat, then lists of one by their shape (`lone_items`).
 The same runs across the screen (rows of stories, chips) on what the vertical pass left.
 """
+
 from __future__ import annotations
 
 from bisect import bisect_left
@@ -37,8 +38,17 @@ from ..geometry import Box
 from .hints import BLOCK
 from .lone_items import lone_items
 
-LIST_MEMBER_CLASSES = ("Text", "Icon", "Image", "TextButton", "EditText", "CheckedTextView", "Switch",
-                       "PageIndicator", BLOCK)
+LIST_MEMBER_CLASSES = (
+    "Text",
+    "Icon",
+    "Image",
+    "TextButton",
+    "EditText",
+    "CheckedTextView",
+    "Switch",
+    "PageIndicator",
+    BLOCK,
+)
 BLOCK_CLASSES = ("TextButton", BLOCK)
 VOTING_CLASSES = ("Icon", "Image")  # the confusion a column repairs: a glyph or a picture
 KINDS = (VOTING_CLASSES, BLOCK_CLASSES)  # classes one column may mix; any other class stands alone
@@ -68,13 +78,16 @@ HOLDERS = ("TextButton", "EditText", "CheckedTextView", "Image", BLOCK)
 
 def _find_holders(items: list[_Item]) -> None:
     for item in items:
-        around = [o for o in items if o is not item and o.element.cls in HOLDERS
-                  and o.box.area > item.box.area and o.box.ioa(item.box) >= 0.8]
+        around = [
+            o
+            for o in items
+            if o is not item and o.element.cls in HOLDERS and o.box.area > item.box.area and o.box.ioa(item.box) >= 0.8
+        ]
         if around:
             item.holder = kind(min(around, key=lambda o: o.box.area).element.cls)
 
 
-def _alike(track: "_Track") -> bool:
+def _alike(track: _Track) -> bool:
     """The same part of every item sits in the same kind of thing: a title in each card, not a
     chip's label, a card's title and a tab's label that happen to line up."""
     holders = Counter(m.holder for m in track.members)
@@ -108,6 +121,7 @@ def _close(a: float, b: float, share: float = SAME_SIZE) -> bool:
 
 
 # ---------------------------------------------------------------- columns and tracks
+
 
 def kind(cls: str) -> str:
     return next((k[0] for k in KINDS if cls in k), cls)
@@ -150,8 +164,11 @@ def _chains(members: list[_Item], period: float, tol: float, min_items: int) -> 
             j = bisect_left(positions, target - tol)
             best = None
             while j < len(members) and positions[j] <= target + tol:
-                if not used[j] and j not in chain and (best is None or abs(positions[j] - target) <
-                                                       abs(positions[best] - target)):
+                if (
+                    not used[j]
+                    and j not in chain
+                    and (best is None or abs(positions[j] - target) < abs(positions[best] - target))
+                ):
                     best = j
                 j += 1
             if best is None:
@@ -179,8 +196,9 @@ def _uniform_track(column: list[_Item], min_items: int) -> _Track | None:
     return _Track(float(median(steps)), list(column))
 
 
-def _tracks(column: list[_Item], unit: float, min_items: int, tol_share: float,
-            horizontal: bool = False, both: bool = False) -> list[_Track]:
+def _tracks(
+    column: list[_Item], unit: float, min_items: int, tol_share: float, horizontal: bool = False, both: bool = False
+) -> list[_Track]:
     """The column's tracks. Along a row, labels are centred under their icons or start where their
     cards start: both are tried, and the better kept (`both`: both kept, for pairs to choose)."""
     uniform = _uniform_track(column, min_items)
@@ -201,23 +219,28 @@ def _tracks(column: list[_Item], unit: float, min_items: int, tol_share: float,
     return [t for v in variants for t in v[2]] if both else best[2]
 
 
-def _periodic(column: list[_Item], unit: float, min_items: int, tol_share: float,
-              horizontal: bool) -> list[_Track]:
+def _periodic(column: list[_Item], unit: float, min_items: int, tol_share: float, horizontal: bool) -> list[_Track]:
     tracks = []
     remaining = list(column)
     lines = not horizontal and any(m.element.cls == "Text" for m in column)
     while len(remaining) >= min_items:
         # items do not overlap, and a list of texts is sparser than the lines of a paragraph
         floor = (1.6 if lines else 1.0) * median(m.box.height for m in remaining)
-        candidates = {round(remaining[j].pos - remaining[i].pos, 1)
-                      for i in range(len(remaining)) for j in range(i + 1, min(i + 4, len(remaining)))}
+        candidates = {
+            round(remaining[j].pos - remaining[i].pos, 1)
+            for i in range(len(remaining))
+            for j in range(i + 1, min(i + 4, len(remaining)))
+        }
         best = None
         for period in sorted(c for c in candidates if c >= floor):
             chains = _chains(remaining, period, tol_share * period + 0.008 * unit, min_items)
             covered = sum(len(c) for c in chains)
             # every other item (a multiple of the period) chains as well, more loosely: not better
-            multiple = best is not None and round(period / best[2]) >= 2 and \
-                abs(period / best[2] - round(period / best[2])) <= tol_share
+            multiple = (
+                best is not None
+                and round(period / best[2]) >= 2
+                and abs(period / best[2] - round(period / best[2])) <= tol_share
+            )
             if covered and (best is None or covered > (1.25 if multiple else 1.0) * best[0]):
                 best = (covered, chains, period)
         if best is None:
@@ -230,6 +253,7 @@ def _periodic(column: list[_Item], unit: float, min_items: int, tol_share: float
 
 
 # ---------------------------------------------------------------- lists and grids
+
 
 def _copies(a: _Track, b: _Track) -> bool:
     """Two columns of a grid: the same kind and size of thing side by side (across the list, a
@@ -254,12 +278,16 @@ def _bridged(a: _Track, b: _Track, items: list[_Item]) -> bool:
 
 def _grid_columns(short: list[_Track], tol_share: float, items: list[_Item]) -> list[_Track]:
     """Of the short tracks, those that have a copy beside them at the same rows: a small grid."""
+
     def aligned(a: _Track, b: _Track) -> bool:  # the cheap tests first
-        if not (_close(a.period, b.period, tol_share)
-                and all(abs(x.pos - y.pos) <= 0.1 * a.period for x, y in zip(a.members, b.members))):
+        if not (
+            _close(a.period, b.period, tol_share)
+            and all(abs(x.pos - y.pos) <= 0.1 * a.period for x, y in zip(a.members, b.members))
+        ):
             return False
         across = abs(a.cross[0] + a.cross[1] - b.cross[0] - b.cross[1]) / 2
         return a.period <= 2 * across and _copies(a, b) and not _bridged(a, b, items)
+
     return [t for t in short if any(o is not t and aligned(t, o) for o in short)]
 
 
@@ -267,8 +295,12 @@ def _same_list(group: list[_Track], track: _Track, tol_share: float, horizontal:
     first = group[0]
     (a0, a1), (b0, b1) = first.span, track.span
     times = round(track.period / first.period)
-    every_other = times >= 2 and _close(times * first.period, track.period, tol_share) \
-        and a0 - first.period <= b0 and b1 <= a1 + first.period
+    every_other = (
+        times >= 2
+        and _close(times * first.period, track.period, tol_share)
+        and a0 - first.period <= b0
+        and b1 <= a1 + first.period
+    )
     if not (_close(first.period, track.period, tol_share) or every_other):
         return False  # a track of every other item, within the list, belongs to it as well
     if min(a1, b1) - max(a0, b0) < 0.5 * min(a1 - a0, b1 - b0):
@@ -286,8 +318,10 @@ def _regular(track: _Track, heights_share: float = 0.1, steps_share: float = 0.0
     (everything does) is not one."""
     heights = [m.element.box.height for m in track.members]  # of a line of text, across a row too
     steps = [b.pos - a.pos for a, b in zip(track.members, track.members[1:])]
-    return (max(heights) - min(heights) <= heights_share * median(heights)
-            and max(steps) - min(steps) <= steps_share * track.period)
+    return (
+        max(heights) - min(heights) <= heights_share * median(heights)
+        and max(steps) - min(steps) <= steps_share * track.period
+    )
 
 
 def _lists(tracks: list[_Track], tol_share: float, horizontal: bool, min_items: int) -> list[list[_Track]]:
@@ -301,8 +335,11 @@ def _lists(tracks: list[_Track], tol_share: float, horizontal: bool, min_items: 
         home = next((g for g in groups if _same_list(g, track, tol_share, horizontal)), None)
         (home.append(track) if home is not None else groups.append([track]))
         placed.update(id(m) for m in track.members)
-    return [g for g in groups if (len(g) > 1 or g[0].cls != "Text" or _regular(g[0]))
-            and (len(g) > 1 or len(g[0].members) >= min_items)]
+    return [
+        g
+        for g in groups
+        if (len(g) > 1 or g[0].cls != "Text" or _regular(g[0])) and (len(g) > 1 or len(g[0].members) >= min_items)
+    ]
 
 
 def _pairs(short: list[_Track], placed: set[int], tol_share: float, horizontal: bool) -> list[list[_Track]]:
@@ -318,8 +355,16 @@ def _pairs(short: list[_Track], placed: set[int], tol_share: float, horizontal: 
     groups: list[list[_Track]] = []
     for track in sorted(candidates, key=lambda t: -t.size[1]):
         mine = {id(m) for m in track.members}
-        home = next((g for g in groups if _same_list(g, track, tol_share, horizontal) and _same_rows(g, track)
-                     and not any(id(m) in mine for t in g for m in t.members)), None)
+        home = next(
+            (
+                g
+                for g in groups
+                if _same_list(g, track, tol_share, horizontal)
+                and _same_rows(g, track)
+                and not any(id(m) in mine for t in g for m in t.members)
+            ),
+            None,
+        )
         (home.append(track) if home is not None else groups.append([track]))
     pairs, used = [], set()
     for group in sorted(groups, key=len, reverse=True):  # the likeliest first; an element is in one only
@@ -336,15 +381,24 @@ def _same_rows(group: list[_Track], track: _Track) -> bool:
     (c0, c1) = track.cross
 
     def further_row(t: _Track) -> bool:
-        return kind(t.cls) == kind(track.cls) and (t.cross[1] <= c0 or c1 <= t.cross[0]) \
-            and _close(t.size[1], track.size[1]) \
+        return (
+            kind(t.cls) == kind(track.cls)
+            and (t.cross[1] <= c0 or c1 <= t.cross[0])
+            and _close(t.size[1], track.size[1])
             and all(abs(a.pos - b.pos) <= 0.1 * t.period for a, b in zip(t.members, track.members))
+        )
+
     if track.cls in VOTING_CLASSES + BLOCK_CLASSES and any(further_row(t) for t in group):
         return False
     rows = [Box.union_all(t.members[k].box for t in group) for k in (0, 1)]
     first, second = (m.box for m in track.members)
-    return (first.y0 < rows[0].y1 and rows[0].y0 < first.y1 and second.y0 < rows[1].y1 and rows[1].y0 < second.y1
-            and max(rows[0].y1, first.y1) <= min(rows[1].y0, second.y0))
+    return (
+        first.y0 < rows[0].y1
+        and rows[0].y0 < first.y1
+        and second.y0 < rows[1].y1
+        and rows[1].y0 < second.y1
+        and max(rows[0].y1, first.y1) <= min(rows[1].y0, second.y0)
+    )
 
 
 def _extended(track: _Track, free: list[_Item], reach: float) -> None:
@@ -357,9 +411,13 @@ def _extended(track: _Track, free: list[_Item], reach: float) -> None:
 
     def fits(item: _Item) -> bool:
         b, ref = item.box, track.members[0].box
-        return (id(item) not in known and kind(item.element.cls) == kind(track.cls)
-                and b.height <= (1 + SAME_SIZE) * h and b.width <= (1 + SAME_SIZE) * w
-                and (abs(b.x0 - ref.x0) <= reach or abs(b.x1 - ref.x1) <= reach))
+        return (
+            id(item) not in known
+            and kind(item.element.cls) == kind(track.cls)
+            and b.height <= (1 + SAME_SIZE) * h
+            and b.width <= (1 + SAME_SIZE) * w
+            and (abs(b.x0 - ref.x0) <= reach or abs(b.x1 - ref.x1) <= reach)
+        )
 
     first, last = track.members[0].box, track.members[-1].box
     before = [i for i in free if fits(i) and abs(i.box.y1 - (first.y1 - track.period)) <= tol]
@@ -390,16 +448,16 @@ def _gap(a: Box, b: Box, along_only: bool) -> float:
     return (dx * dx + dy * dy) ** 0.5
 
 
-def _grouped(seeds: list[_Item], tracked: list[_Item], items: list[_Item], grid: bool,
-             horizontal: bool) -> list[list[_Item]]:
+def _grouped(
+    seeds: list[_Item], tracked: list[_Item], items: list[_Item], grid: bool, horizontal: bool
+) -> list[list[_Item]]:
     """Each seed with its elements: first the other tracks' members, then whatever else lies in
     the list's extent, each joining the nearest seed (along the list; in the plane for a grid)."""
     groups = [[s] for s in seeds]
     bands = [s.box for s in seeds]
 
     def join(item: _Item) -> None:
-        k = min(range(len(seeds)), key=lambda i: (_gap(bands[i], item.box, not grid),
-                                                  abs(seeds[i].pos - item.pos)))
+        k = min(range(len(seeds)), key=lambda i: (_gap(bands[i], item.box, not grid), abs(seeds[i].pos - item.pos)))
         groups[k].append(item)
         bands[k] = bands[k].union(item.box)
 
@@ -445,10 +503,10 @@ def _tiled(bands: list[Box]) -> list[Box]:
 
 @dataclass
 class _Found:
-    items: list[Box]           # in list coordinates
+    items: list[Box]  # in list coordinates
     members: list[_Item]
-    blocks: list[Element]      # widgets that turned out to be the items (cards, grid cells)
-    exact: bool = False        # the items are these boxes (cells, cards), not rows to widen
+    blocks: list[Element]  # widgets that turned out to be the items (cards, grid cells)
+    exact: bool = False  # the items are these boxes (cells, cards), not rows to widen
 
 
 def _spill(copies: list[_Track], others: list[_Track]) -> bool:
@@ -464,8 +522,10 @@ def _with_missed_rows(seeds: list[_Item], others: list[_Track], period: float) -
     are there is a row; its member of the longest such track seeds it."""
     seeds = list(seeds)
     for track in sorted(others, key=lambda t: -len(t.members)):
+
         def nearest(m: _Item) -> float:
-            return min((m.pos - s.pos for s in seeds), key=abs)
+            return min((m.pos - s.pos for s in seeds), key=abs)  # noqa: B023 (used in this iteration)
+
         offsets = [o for o in map(nearest, track.members) if abs(o) <= 0.4 * period]
         if not offsets:
             continue
@@ -485,8 +545,12 @@ def _cut_ends(groups: list[list[_Item]], items: list[_Item], period: float, reac
         band = Box.union_all(m.box for m in row)
 
         def partner(item: _Item) -> bool:
-            return any(kind(m.element.cls) == kind(item.element.cls) and abs(m.box.x0 - item.box.x0) <= reach
-                       and item.box.height <= (1 + SAME_SIZE) * m.box.height for m in row)
+            return any(
+                kind(m.element.cls) == kind(item.element.cls)
+                and abs(m.box.x0 - item.box.x0) <= reach
+                and item.box.height <= (1 + SAME_SIZE) * m.box.height
+                for m in row  # noqa: B023 (used in this iteration)
+            )
 
         if end:
             near = [i for i in free if band.y1 <= i.box.y0 <= band.y1 + 0.5 * period and partner(i)]
@@ -508,10 +572,19 @@ def _cut_row(groups: list[list[_Item]], items: list[_Item], reach: float) -> lis
         seed = group[0].box
         if kind(group[0].element.cls) not in (kind("Image"), kind(BLOCK)):
             return []
-        cell = next((i for i in items if id(i) not in known and kind(i.element.cls) == kind(group[0].element.cls)
-                     and abs(i.box.y0 - seed.y0) <= reach and abs(i.box.y1 - seed.y1) <= reach
-                     and seed.x1 <= i.box.x0 <= seed.x1 + 0.5 * seed.width
-                     and i.box.width <= (1 + SAME_SIZE) * seed.width), None)
+        cell = next(
+            (
+                i
+                for i in items
+                if id(i) not in known
+                and kind(i.element.cls) == kind(group[0].element.cls)
+                and abs(i.box.y0 - seed.y0) <= reach
+                and abs(i.box.y1 - seed.y1) <= reach
+                and seed.x1 <= i.box.x0 <= seed.x1 + 0.5 * seed.width
+                and i.box.width <= (1 + SAME_SIZE) * seed.width
+            ),
+            None,
+        )
         if cell is None:
             return []
         below.append(cell)
@@ -524,6 +597,7 @@ def _layout(group: list[_Track], items: list[_Item], horizontal: bool, unit: flo
         _extended(track, [i for i in items if id(i) not in in_tracks], reach)
         in_tracks.update(id(m) for m in track.members)
         _vote(track)
+
     def gridded(track: _Track) -> bool:  # a column of pictures or cards with a copy beside it
         return track.cls != "Text" and any(o is not track and _copies(track, o) for o in group)
 
@@ -545,8 +619,11 @@ def _layout(group: list[_Track], items: list[_Item], horizontal: bool, unit: flo
         _cut_ends(groups, items, anchor.period, reach)
     members = [m for g in groups for m in g]
     cards = anchor.cls in BLOCK_CLASSES and all(
-        len(g) > 1 and g[0].box.area >= 0.8 * Box.union_all(m.box for m in g).area
-        and g[0].element.box.height > BUTTON_HEIGHT * unit for g in groups)  # chips stay buttons
+        len(g) > 1
+        and g[0].box.area >= 0.8 * Box.union_all(m.box for m in g).area
+        and g[0].element.box.height > BUTTON_HEIGHT * unit
+        for g in groups
+    )  # chips stay buttons
     if cards and (grid or anchor.cls == BLOCK):  # the blocks are the items; what they hold stands inside
         return _Found([g[0].box for g in groups], members, [g[0].element for g in groups], exact=True)
     if not grid:
@@ -556,19 +633,27 @@ def _layout(group: list[_Track], items: list[_Item], horizontal: bool, unit: flo
     return _Found([Box.union_all(m.box for m in g) for g in groups], members, [], exact=True)
 
 
-def find_lists(elements: list[Element], size: tuple[int, int], direction: str, eps: float,
-               min_items: int, tol_share: float) -> tuple[list[Element], set[int], list[Element]]:
+def find_lists(
+    elements: list[Element], size: tuple[int, int], direction: str, eps: float, min_items: int, tol_share: float
+) -> tuple[list[Element], set[int], list[Element]]:
     """(List elements holding their ListItems as children, ids() of the members, absorbed blocks)."""
     unit = float(min(size))
     flip = direction == "horizontal"
     items = [_Item(e, _transposed(e.box) if flip else e.box) for e in elements]
     _find_holders(items)
-    tracks = [t for column in _columns(items, unit, eps, min_items)
-              for t in _tracks(column, unit, min_items, tol_share, flip) if _alike(t)]
-    if GRID_TRACK < min_items:  # short columns count only as the columns of a grid
-        short = [t for column in _columns(items, unit, eps, GRID_TRACK)
-                 for t in _tracks(column, unit, GRID_TRACK, tol_share, flip, both=True)
-                 if len(t.members) < min_items and _alike(t)]
+    tracks = [
+        t
+        for column in _columns(items, unit, eps, min_items)
+        for t in _tracks(column, unit, min_items, tol_share, flip)
+        if _alike(t)
+    ]
+    if min_items > GRID_TRACK:  # short columns count only as the columns of a grid
+        short = [
+            t
+            for column in _columns(items, unit, eps, GRID_TRACK)
+            for t in _tracks(column, unit, GRID_TRACK, tol_share, flip, both=True)
+            if len(t.members) < min_items and _alike(t)
+        ]
         tracks += _grid_columns(short, tol_share, items)
     else:
         short = []
@@ -601,8 +686,13 @@ def find_lists(elements: list[Element], size: tuple[int, int], direction: str, e
 
 
 class DbscanClusterer:
-    def __init__(self, eps: float = 0.02, min_items: int = 3, period_tolerance: float = 0.12,
-                 directions: list[str] = ("vertical", "horizontal")):
+    def __init__(
+        self,
+        eps: float = 0.02,
+        min_items: int = 3,
+        period_tolerance: float = 0.12,
+        directions: list[str] = ("vertical", "horizontal"),
+    ):
         unknown = [d for d in directions if d not in DIRECTIONS]
         if unknown:
             raise PluginError(f"clusterer 'dbscan': unknown direction {unknown[0]!r}; use vertical, horizontal")

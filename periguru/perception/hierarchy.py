@@ -1,11 +1,23 @@
 """Parent and child by geometry: an element nests in the smallest container that holds most of it."""
+
 from __future__ import annotations
 
 from ..elements import Element
 
 NEST_IOA = 0.8  # intersection over the child's area, as the paper's reference code uses
-PARENT_CLASSES = ("Keyboard", "Modal", "Drawer", "BackgroundImage", "UpperTaskBar", "List", "ListItem",
-                  "Image", "TextButton", "EditText", "CheckedTextView")
+PARENT_CLASSES = (
+    "Keyboard",
+    "Modal",
+    "Drawer",
+    "BackgroundImage",
+    "UpperTaskBar",
+    "List",
+    "ListItem",
+    "Image",
+    "TextButton",
+    "EditText",
+    "CheckedTextView",
+)
 # between two boxes of the same size, the container that is more of a container is the parent
 _RANK = {cls: rank for rank, cls in enumerate(reversed(PARENT_CLASSES))}
 
@@ -34,7 +46,9 @@ def build_tree(elements: list[Element], nest_ioa: float = NEST_IOA) -> list[Elem
     roots = []
     for element in flat:
         key = _size_key(element)
-        parent = next((c for c in containers if c is not element and _size_key(c) > key
-                       and c.box.ioa(element.box) >= nest_ioa), None)
+        parent = next(
+            (c for c in containers if c is not element and _size_key(c) > key and c.box.ioa(element.box) >= nest_ioa),
+            None,
+        )
         (parent.children if parent is not None else roots).append(element)
     return roots

@@ -1,4 +1,5 @@
 """Classes that stages pass to one another but no screen may show."""
+
 from __future__ import annotations
 
 from ..elements import Element

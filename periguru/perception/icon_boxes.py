@@ -1,4 +1,5 @@
 """Icon glyphs live in square boxes with a margin (2 dp of 24 in Material icons)."""
+
 from __future__ import annotations
 
 from ..geometry import Box

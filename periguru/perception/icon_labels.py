@@ -1,4 +1,5 @@
 """Icon labeller `none`: leaves every icon unlabelled (the learned labeller is a separate plugin)."""
+
 from __future__ import annotations
 
 import numpy as np

@@ -3,6 +3,7 @@
 The size is checked before any pixel is converted or decoded (a huge float array or a
 decompression bomb is refused, not converted), and every problem is an ImageError.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -27,24 +28,28 @@ def _check_shape(shape: tuple[int, ...]) -> None:
 def check_size(width: int, height: int) -> None:
     """ImageError unless a width × height picture can be used (MIN_SIDE, MAX_SIDE, MAX_PIXELS)."""
     if min(height, width) < MIN_SIDE:
-        raise ImageError(f"the image is {width}x{height} px: too small to hold a phone screen "
-                         f"(at least {MIN_SIDE} px a side)")
+        raise ImageError(
+            f"the image is {width}x{height} px: too small to hold a phone screen (at least {MIN_SIDE} px a side)"
+        )
     if max(height, width) > MAX_SIDE or width * height > MAX_PIXELS:
-        raise ImageError(f"the image is {width}x{height} px: larger than {MAX_SIDE} px a side or "
-                         f"{MAX_PIXELS // 1_000_000} megapixels; downscale it first")
+        raise ImageError(
+            f"the image is {width}x{height} px: larger than {MAX_SIDE} px a side or "
+            f"{MAX_PIXELS // 1_000_000} megapixels; downscale it first"
+        )
 
 
 def _floats_to_uint8(image: np.ndarray) -> np.ndarray:
     """Values in 0..1 (or 0..255) to uint8, block by block; NaN is 0, +inf 255, -inf 0."""
+
     def clean(block: np.ndarray) -> np.ndarray:
         return np.nan_to_num(block.astype(np.float32), nan=0.0, posinf=255.0, neginf=0.0)
 
     rows = range(0, image.shape[0], _BLOCK_ROWS)
-    peak = max(float(clean(image[r:r + _BLOCK_ROWS]).max()) for r in rows)
+    peak = max(float(clean(image[r : r + _BLOCK_ROWS]).max()) for r in rows)
     scale = 255.0 if peak <= 1.0 else 1.0
     out = np.empty(image.shape, np.uint8)
     for r in rows:
-        out[r:r + _BLOCK_ROWS] = np.clip(clean(image[r:r + _BLOCK_ROWS]) * scale, 0, 255).astype(np.uint8)
+        out[r : r + _BLOCK_ROWS] = np.clip(clean(image[r : r + _BLOCK_ROWS]) * scale, 0, 255).astype(np.uint8)
     return out
 
 

@@ -4,6 +4,7 @@ shapes is not recognised.
 
 The keyboard becomes one `Keyboard` element (the precondition `Text()` checks) and its keys leave
 the document: the LLM types with `Text()`, it never taps letters."""
+
 from __future__ import annotations
 
 from statistics import median
@@ -14,8 +15,8 @@ from ..geometry import Box
 MIN_KEYS_PER_ROW = 7
 MIN_ROWS = 3
 KEY_WIDTH = (0.025, 0.15)  # of the screen width: a letter glyph up to a wide key
-ROW_SPREAD = 0.6           # a key row spans at least this share of the width
-ROW_COVER = 0.7            # and its keys cover this share of their span: keys nearly touch
+ROW_SPREAD = 0.6  # a key row spans at least this share of the width
+ROW_COVER = 0.7  # and its keys cover this share of their span: keys nearly touch
 
 
 def _rows(boxes: list[Box]) -> list[list[Box]]:
@@ -48,8 +49,11 @@ def _key_row(row: list[Box], width: float) -> bool:
 def find_keyboard(elements: list[Element], size: tuple[int, int]) -> Box | None:
     width, height = size
     low, high = KEY_WIDTH[0] * width, KEY_WIDTH[1] * width
-    candidates = [e.box for e in elements
-                  if e.box.center.y > height / 2 and low <= e.box.width <= high and e.box.height <= high * 1.5]
+    candidates = [
+        e.box
+        for e in elements
+        if e.box.center.y > height / 2 and low <= e.box.width <= high and e.box.height <= high * 1.5
+    ]
     rows = [r for r in _rows(candidates) if _key_row(r, width)]
     best: list[list[Box]] = []
     run: list[list[Box]] = []

@@ -4,6 +4,7 @@ by its shape (Material list patterns):
   screen's edge (an order, a cart line), with nothing else on its band;
 - a card: a wide block holding a picture and at least two lines of text under it (a lead story).
 """
+
 from __future__ import annotations
 
 from ..elements import Element
@@ -13,12 +14,12 @@ from .hints import BLOCK
 
 VISUALS = ("Icon", "Image")
 CARD_CLASSES = ("Image", BLOCK)
-EDGE = 0.15         # of the width: a row's icon or picture sits this close to the screen's side
-CARD_WIDTH = 0.7    # of the width: a card is at least this wide
-ROW_MAX_DP = 120    # a list row is at most this tall
-ROW_PAD_DP = 12     # list rows have this much space above and below their contents
-TITLE_SIZE = 1.3    # a row's title is at most this much taller than its subtitle (16 over 14 sp);
-                    # a profile's header has a larger name
+EDGE = 0.15  # of the width: a row's icon or picture sits this close to the screen's side
+CARD_WIDTH = 0.7  # of the width: a card is at least this wide
+ROW_MAX_DP = 120  # a list row is at most this tall
+ROW_PAD_DP = 12  # list rows have this much space above and below their contents
+TITLE_SIZE = 1.3  # a row's title is at most this much taller than its subtitle (16 over 14 sp);
+# a profile's header has a larger name
 
 
 def _overlap(a: Box, b: Box) -> float:
@@ -27,13 +28,22 @@ def _overlap(a: Box, b: Box) -> float:
 
 def _subtitle(title: Element, texts: list[Element], reach: float) -> Element | None:
     t = title.box
-    return next((s for s in texts if s is not title and abs(s.box.x0 - t.x0) <= reach
-                 and -0.3 * t.height <= s.box.y0 - t.y1 <= 0.6 * t.height
-                 and s.box.height <= t.height <= TITLE_SIZE * s.box.height), None)
+    return next(
+        (
+            s
+            for s in texts
+            if s is not title
+            and abs(s.box.x0 - t.x0) <= reach
+            and -0.3 * t.height <= s.box.y0 - t.y1 <= 0.6 * t.height
+            and s.box.height <= t.height <= TITLE_SIZE * s.box.height
+        ),
+        None,
+    )
 
 
-def _row(title: Element, texts: list[Element], visuals: list[Element], others: list[Element],
-         size: tuple[int, int]) -> Box | None:
+def _row(
+    title: Element, texts: list[Element], visuals: list[Element], others: list[Element], size: tuple[int, int]
+) -> Box | None:
     width = float(size[0])
     unit = dp(size)
     subtitle = _subtitle(title, texts, 4 * unit)
@@ -57,8 +67,11 @@ def _row(title: Element, texts: list[Element], visuals: list[Element], others: l
             continue
         if _overlap(e.box, row) > 0 and e.box.x1 > band.x0 and e.box.x0 < right:
             return None
-        if e.cls == "Text" and abs(e.box.x0 - band.x0) <= 4 * unit and \
-                min(abs(e.box.y1 - band.y0), abs(e.box.y0 - band.y1)) <= 0.5 * title.box.height:
+        if (
+            e.cls == "Text"
+            and abs(e.box.x0 - band.x0) <= 4 * unit
+            and min(abs(e.box.y1 - band.y0), abs(e.box.y0 - band.y1)) <= 0.5 * title.box.height
+        ):
             return None
     return row
 
@@ -66,8 +79,12 @@ def _row(title: Element, texts: list[Element], visuals: list[Element], others: l
 def _card(block: Element, texts: list[Element], size: tuple[int, int]) -> bool:
     box = block.box
     inside = [t for t in texts if box.ioa(t.box) >= 0.8]
-    return (block.cls in CARD_CLASSES and box.width >= CARD_WIDTH * size[0] and len(inside) >= 2
-            and min(t.box.y0 for t in inside) >= box.y0 + 0.3 * box.height)
+    return (
+        block.cls in CARD_CLASSES
+        and box.width >= CARD_WIDTH * size[0]
+        and len(inside) >= 2
+        and min(t.box.y0 for t in inside) >= box.y0 + 0.3 * box.height
+    )
 
 
 def lone_items(elements: list[Element], size: tuple[int, int]) -> list[Element]:

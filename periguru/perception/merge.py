@@ -7,6 +7,7 @@
 - of two boxes that overlap almost entirely (IoU > 0.9), only the better one stays;
 - later (`absorb_labels`, after list grouping) a text inside a button or a field becomes its text.
 """
+
 from __future__ import annotations
 
 from ..elements import Element
@@ -18,8 +19,8 @@ TEXT_INSIDE_WIDGET = 0.8
 GLYPH_INSIDE_TEXT = 0.7
 DUPLICATE_IOU = 0.9
 SYMBOL_WIDTH = 0.14  # of the screen's shorter side
-BADGE_SIDE = 0.06    # a count badge is at most this big (of the shorter side), ~24 dp
-LINE_HEIGHT = 0.1    # of the shorter side: a line of text is never this tall (~40 dp)
+BADGE_SIDE = 0.06  # a count badge is at most this big (of the shorter side), ~24 dp
+LINE_HEIGHT = 0.1  # of the shorter side: a line of text is never this tall (~40 dp)
 TEXT_BEARING = ("TextButton", "EditText", "CheckedTextView")
 
 
@@ -32,8 +33,12 @@ def _is_glyph_of(widget: Element, text: Element) -> bool:
     """A letter or a word of the text line, possibly boxed as a (square) icon by the detector."""
     w, t = widget.box, text.box
     across = max(0.0, min(w.x1, t.x1) - max(w.x0, t.x0))
-    return (widget.cls not in TEXT_BEARING + HINTS and across >= GLYPH_INSIDE_TEXT * w.width
-            and t.y0 <= w.center.y <= t.y1 and w.height <= 2.6 * t.height)
+    return (
+        widget.cls not in TEXT_BEARING + HINTS
+        and across >= GLYPH_INSIDE_TEXT * w.width
+        and t.y0 <= w.center.y <= t.y1
+        and w.height <= 2.6 * t.height
+    )
 
 
 def _covers(widget: Element, text: Element) -> bool:
@@ -52,8 +57,12 @@ def _strip_icon_prefix(text: Element, widgets: list[Element]) -> None:
     t = text.box
     for w in widgets:
         b = w.box
-        if w.cls == "Icon" and b.height >= 0.8 * t.height and b.y0 < t.center.y < b.y1 \
-                and b.x0 <= t.x0 + 0.2 * t.height < b.x1 < t.x0 + 2 * t.height:
+        if (
+            w.cls == "Icon"
+            and b.height >= 0.8 * t.height
+            and b.y0 < t.center.y < b.y1
+            and b.x0 <= t.x0 + 0.2 * t.height < b.x1 < t.x0 + 2 * t.height
+        ):
             text.text, text.box = rest, Box(min(b.x1, t.x1 - 1), t.y0, t.x1, t.y1)
             return
 
@@ -90,16 +99,19 @@ def _label_of_check_box(box, texts: list[Element], used: set[int]) -> int | None
     side = max(box.width, box.height)
     for i, text in enumerate(texts):
         t = text.box
-        if i not in used and 0 <= t.x0 - box.x1 <= 0.9 * side and abs(t.center.y - box.center.y) <= 0.3 * side \
-                and t.height <= 2.5 * side:
+        if (
+            i not in used
+            and 0 <= t.x0 - box.x1 <= 0.9 * side
+            and abs(t.center.y - box.center.y) <= 0.3 * side
+            and t.height <= 2.5 * side
+        ):
             return i
     return None
 
 
 def _better(a: Element, b: Element) -> Element:
     """Of two duplicates keep the one that says more, then the more confident one."""
-    return max((a, b), key=lambda e: (e.cls not in HINTS, bool(e.text), e.cls in TEXT_BEARING, e.score,
-                                      e.box.area))
+    return max((a, b), key=lambda e: (e.cls not in HINTS, bool(e.text), e.cls in TEXT_BEARING, e.score, e.box.area))
 
 
 def drop_duplicates(elements: list[Element], iou: float = DUPLICATE_IOU) -> list[Element]:
@@ -113,8 +125,7 @@ def drop_duplicates(elements: list[Element], iou: float = DUPLICATE_IOU) -> list
     return kept
 
 
-def merge_text_and_widgets(widgets: list[Element], texts: list[Element],
-                           size: tuple[int, int]) -> list[Element]:
+def merge_text_and_widgets(widgets: list[Element], texts: list[Element], size: tuple[int, int]) -> list[Element]:
     widgets = list(widgets)
     texts = _icon_misreads(texts, widgets, size)
     used: set[int] = set()
@@ -147,8 +158,9 @@ def absorb_labels(elements: list[Element]) -> list[Element]:
     for widget in elements:
         if widget.cls not in TEXT_BEARING:
             continue
-        inside = [p for p in parts if id(p) not in used and p is not widget
-                  and widget.box.ioa(p.box) >= TEXT_INSIDE_WIDGET]
+        inside = [
+            p for p in parts if id(p) not in used and p is not widget and widget.box.ioa(p.box) >= TEXT_INSIDE_WIDGET
+        ]
         texts = [p for p in inside if p.cls == "Text"]
         if texts and not widget.text:
             widget.text = _reading_join(texts)

@@ -1,4 +1,5 @@
 """Turn OCR engines' quadrilaterals into text elements in the original image's pixels."""
+
 from __future__ import annotations
 
 import re
@@ -30,8 +31,14 @@ def text_element(points, text: str, score: float, source: str, offset=(0, 0)) ->
     if not text or x1 <= x0 or y1 <= y0:
         return None
     dx, dy = offset
-    return Element(0, "Text", Box(float(x0) + dx, float(y0) + dy, float(x1) + dx, float(y1) + dy),
-                   text=text, score=float(score), source=source)
+    return Element(
+        0,
+        "Text",
+        Box(float(x0) + dx, float(y0) + dy, float(x1) + dx, float(y1) + dy),
+        text=text,
+        score=float(score),
+        source=source,
+    )
 
 
 INK_STEP = 48  # grey levels between ink and the background around it

@@ -1,5 +1,6 @@
 """onnxruntime for every model here: telemetry off before the first session is made (it must not
 talk to the network), threads that do not busy-wait, one session per model file."""
+
 from __future__ import annotations
 
 import os
@@ -36,7 +37,6 @@ def model_session(path: str, plugin: str, threads: int = 0):
     from ..errors import PluginError
 
     try:
-        return quiet_onnxruntime().InferenceSession(path, polite_options(threads),
-                                                    providers=["CPUExecutionProvider"])
+        return quiet_onnxruntime().InferenceSession(path, polite_options(threads), providers=["CPUExecutionProvider"])
     except Exception as exc:
         raise PluginError(f"{plugin}: cannot load the model {path}: {exc}") from None

@@ -5,6 +5,7 @@
 
 The detector runs first: the system bars and a soft keyboard are found from its widgets, so that
 OCR, the costliest stage, reads only the app's part of the screen."""
+
 from __future__ import annotations
 
 import time
@@ -26,8 +27,9 @@ MIN_OCR_HEIGHT = 8
 
 
 class Perception:
-    def __init__(self, detector: Detector, ocr: Ocr, icon_labeller: IconLabeller, clusterer: Clusterer,
-                 sorter: Sorter) -> None:
+    def __init__(
+        self, detector: Detector, ocr: Ocr, icon_labeller: IconLabeller, clusterer: Clusterer, sorter: Sorter
+    ) -> None:
         self.detector, self.ocr, self.icon_labeller = detector, ocr, icon_labeller
         self.clusterer, self.sorter = clusterer, sorter
 
@@ -64,8 +66,14 @@ class Perception:
         elements += [bar for bar in (toolbar, keyboard and keyboard_element(keyboard)) if bar is not None]
 
         tree = timed("sorter", self.sorter.arrange, elements, size)
-        return Screen(image=image, width=size[0], height=size[1], elements=tree,
-                      order=number_in_reading_order(tree), timings=timings)
+        return Screen(
+            image=image,
+            width=size[0],
+            height=size[1],
+            elements=tree,
+            order=number_in_reading_order(tree),
+            timings=timings,
+        )
 
 
 def read_area(ocr, image: np.ndarray, area: Box) -> list[Element]:

@@ -5,6 +5,7 @@ picture); recognition reads crops cut from the full-resolution image. Recognitio
 crops already read (the same pixels: most of a screen survives a tap or a keyboard) are looked up
 instead of read again. The models load once per process and configuration.
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -34,16 +35,21 @@ def rapidocr_engine(det_side: int, threads: int, box_thresh: float, unclip_ratio
             try:
                 from rapidocr import RapidOCR
             except ImportError as exc:
-                raise PluginError(f"ocr 'rapidocr' needs the rapidocr package: pip install rapidocr ({exc})")
+                raise PluginError(f"ocr 'rapidocr' needs the rapidocr package: pip install rapidocr ({exc})") from exc
             logging.getLogger("RapidOCR").setLevel(logging.ERROR)
-            engine = RapidOCR(params={
-                "Global.log_level": "error", "Global.use_cls": False,
-                "Det.limit_type": "max", "Det.limit_side_len": det_side,
-                "Det.box_thresh": box_thresh, "Det.unclip_ratio": unclip_ratio,
-                # crops are padded to this width at least; 160 keeps short words cheap
-                "Rec.rec_img_shape": [3, 48, 160],
-                "EngineConfig.onnxruntime.intra_op_num_threads": threads if threads > 0 else -1,
-            })
+            engine = RapidOCR(
+                params={
+                    "Global.log_level": "error",
+                    "Global.use_cls": False,
+                    "Det.limit_type": "max",
+                    "Det.limit_side_len": det_side,
+                    "Det.box_thresh": box_thresh,
+                    "Det.unclip_ratio": unclip_ratio,
+                    # crops are padded to this width at least; 160 keeps short words cheap
+                    "Rec.rec_img_shape": [3, 48, 160],
+                    "EngineConfig.onnxruntime.intra_op_num_threads": threads if threads > 0 else -1,
+                }
+            )
             engine._load_det_model()
             engine._load_rec_model()
             for stage in (engine.text_det, engine.text_rec):
@@ -54,8 +60,9 @@ def rapidocr_engine(det_side: int, threads: int, box_thresh: float, unclip_ratio
 
 def _polite_session(session, threads: int):
     """The same model, its threads told not to busy-wait."""
-    return quiet_onnxruntime().InferenceSession(session._model_path, polite_options(threads),
-                                                providers=session.get_providers())
+    return quiet_onnxruntime().InferenceSession(
+        session._model_path, polite_options(threads), providers=session.get_providers()
+    )
 
 
 class _ReadCrops:
@@ -81,9 +88,17 @@ class _ReadCrops:
 
 
 class RapidOcrReader:
-    def __init__(self, det_side: int = 640, text_score: float = 0.5, box_thresh: float = 0.5,
-                 unclip_ratio: float = 1.6, threads: int = 0, line_gap: float = 0.6,
-                 paragraphs: bool = True, cache_size: int = 4096):
+    def __init__(
+        self,
+        det_side: int = 640,
+        text_score: float = 0.5,
+        box_thresh: float = 0.5,
+        unclip_ratio: float = 1.6,
+        threads: int = 0,
+        line_gap: float = 0.6,
+        paragraphs: bool = True,
+        cache_size: int = 4096,
+    ):
         if det_side < 32:
             raise PluginError(f"ocr 'rapidocr': det_side must be at least 32 px, got {det_side}")
         self.text_score, self.line_gap, self.paragraphs = text_score, line_gap, paragraphs
@@ -111,9 +126,11 @@ class RapidOcrReader:
         if found.boxes is None or len(found.boxes) == 0:
             return []
         crops = self.engine.crop_text_regions(bgr, found.boxes)
-        words = [text_element(box, text, score, "rapidocr")
-                 for box, (text, score) in zip(found.boxes, self._recognise(crops))
-                 if score >= self.text_score]
+        words = [
+            text_element(box, text, score, "rapidocr")
+            for box, (text, score) in zip(found.boxes, self._recognise(crops))
+            if score >= self.text_score
+        ]
         return text_elements(image, [w for w in words if w is not None], self.line_gap, self.paragraphs)
 
 

@@ -2,6 +2,7 @@
 
 Both nest elements by geometry first, then order every parent's children. The arranged tree is the
 reading order: a depth-first walk of it reads the screen (the pipeline numbers the ids that way)."""
+
 from __future__ import annotations
 
 from .. import hookimpl

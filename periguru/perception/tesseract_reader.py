@@ -2,6 +2,7 @@
 
 Called as a subprocess with TSV output, so no Python binding is needed. Slower than rapidocr
 and weaker on light text over dark backgrounds; kept as an independent second opinion."""
+
 from __future__ import annotations
 
 import csv
@@ -22,9 +23,16 @@ INSTALL = "install it with: apt-get install tesseract-ocr tesseract-ocr-eng"
 
 
 class TesseractReader:
-    def __init__(self, binary: str = "tesseract", language: str = "eng", page_mode: int = 11,
-                 min_confidence: float = 50.0, timeout_s: float = 60.0, line_gap: float = 0.6,
-                 paragraphs: bool = True):
+    def __init__(
+        self,
+        binary: str = "tesseract",
+        language: str = "eng",
+        page_mode: int = 11,
+        min_confidence: float = 50.0,
+        timeout_s: float = 60.0,
+        line_gap: float = 0.6,
+        paragraphs: bool = True,
+    ):
         path = shutil.which(binary)
         if path is None:
             raise PluginError(f"ocr 'tesseract': the program {binary!r} was not found; {INSTALL}")
@@ -42,8 +50,10 @@ class TesseractReader:
             raise PeriguruError(f"ocr 'tesseract' took longer than {self.timeout_s:.0f} s on one image") from None
         if done.returncode != 0:
             message = done.stderr.decode(errors="replace").strip().splitlines()
-            raise PeriguruError(f"ocr 'tesseract' failed: {message[-1] if message else 'no message'}; "
-                                f"is the language pack installed? {INSTALL}")
+            raise PeriguruError(
+                f"ocr 'tesseract' failed: {message[-1] if message else 'no message'}; "
+                f"is the language pack installed? {INSTALL}"
+            )
         return done.stdout.decode(errors="replace")
 
     def read(self, image: np.ndarray) -> list[Element]:

@@ -4,6 +4,7 @@ The ink depends on the letters: 'ace' is x-height tall, 'Ag' reaches from cap he
 descender. Knowing the letters, the font size follows from the ink's height, and from it the
 line box, centred on the font's middle line. Proportions are those of common UI fonts (Roboto,
 DejaVu, Noto: cap height ~0.72 em, x-height ~0.53 em, descender ~0.21 em)."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -14,8 +15,8 @@ from .ocr_boxes import ink_colour, tighten_to_ink
 from .text_lines import merge_lines
 
 CAP_EM, X_EM, DESCENT_EM = 0.72, 0.53, 0.21
-MIDDLE_EM = 0.34           # the font's middle line (between ascender and descender) over the baseline
-LINE_EM = 1.42             # line height over font size in UI type scales (1.27 to 1.5)
+MIDDLE_EM = 0.34  # the font's middle line (between ascender and descender) over the baseline
+LINE_EM = 1.42  # line height over font size in UI type scales (1.27 to 1.5)
 TALL = set("ABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789bdfhijklt!?#$%&@()[]{}/\\|'\"")
 LOW = set("gjpqyQ(),;[]{}|$@_")
 
@@ -42,9 +43,9 @@ def as_line_boxes(lines: list[Element], line_em: float = LINE_EM) -> list[Elemen
     return lines
 
 
-SAME_SIZE = 0.08      # line heights of one paragraph differ by at most this share
-SAME_COLOUR = 48      # nor their ink colours by more grey levels in any channel
-LEADING = 0.3         # consecutive line boxes of a paragraph touch, give or take this many line heights
+SAME_SIZE = 0.08  # line heights of one paragraph differ by at most this share
+SAME_COLOUR = 48  # nor their ink colours by more grey levels in any channel
+LEADING = 0.3  # consecutive line boxes of a paragraph touch, give or take this many line heights
 
 
 def _continues(paragraph: Element, last: Element, line: Element, colours, i_last: int, i_line: int) -> bool:
@@ -67,8 +68,9 @@ def merge_paragraphs(lines: list[Element], colours: list) -> list[Element]:
     paragraphs: list[tuple[Element, int]] = []  # (paragraph, index of its last line)
     for i in order:
         line = lines[i]
-        home = next((k for k, (p, last) in enumerate(paragraphs)
-                     if _continues(p, lines[last], line, colours, last, i)), None)
+        home = next(
+            (k for k, (p, last) in enumerate(paragraphs) if _continues(p, lines[last], line, colours, last, i)), None
+        )
         if home is None:
             paragraphs.append((Element(0, "Text", line.box, line.text, score=line.score, source=line.source), i))
             continue
@@ -78,8 +80,7 @@ def merge_paragraphs(lines: list[Element], colours: list) -> list[Element]:
     return [p for p, _ in paragraphs]
 
 
-def text_elements(image: np.ndarray, words: list[Element], line_gap: float,
-                  paragraphs: bool = True) -> list[Element]:
+def text_elements(image: np.ndarray, words: list[Element], line_gap: float, paragraphs: bool = True) -> list[Element]:
     """OCR words to text elements: ink boxes, joined into lines, given line boxes, joined into paragraphs."""
     for word in words:
         word.box = tighten_to_ink(image, word.box)

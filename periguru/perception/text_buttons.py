@@ -1,6 +1,7 @@
 """Flat text buttons: a label in the accent colour with no shape around it ("Read comments",
 "Post", a settings action with its icon). It becomes a `TextButton` of Material's size: 40 dp
 tall, 12 dp of padding a side, holding its leading icon if it has one."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -10,7 +11,7 @@ from ..geometry import Box
 from .chrome import dp
 from .ocr_boxes import ink_colour
 
-MIN_CHROMA = 40        # grey levels between the strongest and the weakest channel
+MIN_CHROMA = 40  # grey levels between the strongest and the weakest channel
 MIN_SATURATION = 0.2
 OVERLINE_MARGIN_DP = 24  # a section's overline starts at the screen's margin (16 dp)
 
@@ -35,8 +36,12 @@ def _leading_icon(label: Element, elements: list[Element], unit: float) -> Eleme
     box = label.box
     for e in elements:
         b = e.box
-        if e.cls == "Icon" and b.height <= 30 * unit and 0 <= box.x0 - b.x1 <= 12 * unit \
-                and abs(b.center.y - box.center.y) <= 6 * unit:
+        if (
+            e.cls == "Icon"
+            and b.height <= 30 * unit
+            and 0 <= box.x0 - b.x1 <= 12 * unit
+            and abs(b.center.y - box.center.y) <= 6 * unit
+        ):
             return e
     return None
 
@@ -46,9 +51,13 @@ def promote_text_buttons(image: np.ndarray, elements: list[Element], size: tuple
     absorbed: set[int] = set()
     blocks = [e for e in elements if e.cls in ("TextButton", "EditText", "CheckedTextView")]
     for label in elements:
-        if label.cls != "Text" or len(label.text) < 2 or not _label_like(label.text, label.box, unit) \
-                or any(b.box.ioa(label.box) >= 0.8 for b in blocks) \
-                or not accent(ink_colour(image, label.box)):
+        if (
+            label.cls != "Text"
+            or len(label.text) < 2
+            or not _label_like(label.text, label.box, unit)
+            or any(b.box.ioa(label.box) >= 0.8 for b in blocks)
+            or not accent(ink_colour(image, label.box))
+        ):
             continue
         icon = _leading_icon(label, elements, unit)
         left = icon.box.x0 - 10 * unit if icon is not None else label.box.x0 - 12 * unit
@@ -56,6 +65,7 @@ def promote_text_buttons(image: np.ndarray, elements: list[Element], size: tuple
             absorbed.add(id(icon))
         middle = label.box.center.y
         label.cls = "TextButton"
-        label.box = Box(max(0.0, left), middle - 20 * unit, min(float(size[0]), label.box.x1 + 12 * unit),
-                        middle + 20 * unit)
+        label.box = Box(
+            max(0.0, left), middle - 20 * unit, min(float(size[0]), label.box.x1 + 12 * unit), middle + 20 * unit
+        )
     return [e for e in elements if id(e) not in absorbed]

@@ -1,4 +1,5 @@
 """Recursive XY-cut: split a set of boxes at the widest empty band, rows first, then columns."""
+
 from __future__ import annotations
 
 from ..geometry import Box

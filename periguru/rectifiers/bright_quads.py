@@ -1,5 +1,6 @@
 """Candidate screens in a grey image: bright regions, at a ladder of thresholds, whose outline is
 nearly a quadrilateral (a lit screen inside its dark bezel, whatever the screen shows)."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -12,16 +13,16 @@ from .screen_quad import signed_area
 # Dark themes sit a few grey levels above a black bezel, light themes far above: try many levels.
 LADDER = (6, 8, 10, 12, 14, 17, 20, 24, 28, 34, 40, 50, 65, 80, 100, 125, 150, 180, 210)
 MIN_FILL, MAX_FILL = 0.85, 1.1  # region area / its quadrilateral's area
-MAX_HOLE = 0.3         # the largest dark hole inside, as a share of the region (a plate around a phone fails)
+MAX_HOLE = 0.3  # the largest dark hole inside, as a share of the region (a plate around a phone fails)
 BORDER_PX = 2
 RING_PX = 3
-MAX_SURROUND = 0.8     # the ring around a screen (its bezel) is darker than the screen by at least this
-MAX_CUT_SHARE = 0.5    # a region cut by the frame's edge and larger than this share of it is the table
+MAX_SURROUND = 0.8  # the ring around a screen (its bezel) is darker than the screen by at least this
+MAX_CUT_SHARE = 0.5  # a region cut by the frame's edge and larger than this share of it is the table
 
 
 @dataclass
 class BrightQuad:
-    corners: np.ndarray   # 4×2, clockwise on the image, in the searched image's pixels
+    corners: np.ndarray  # 4×2, clockwise on the image, in the searched image's pixels
     area: float
     fill: float
     level: int
@@ -30,7 +31,7 @@ class BrightQuad:
 @dataclass
 class Search:
     quads: list[BrightQuad] = field(default_factory=list)
-    cut_by_border: float = 0.0   # the largest quad-like region that touched the frame's edge (its area)
+    cut_by_border: float = 0.0  # the largest quad-like region that touched the frame's edge (its area)
 
 
 def quad_of_outline(hull: np.ndarray) -> np.ndarray | None:
@@ -54,7 +55,7 @@ def fit_sides(outline: np.ndarray, corners: np.ndarray, near_px: float = 3.0) ->
         start, end = corners[i], corners[(i + 1) % 4]
         direction = end - start
         length = float(np.linalg.norm(direction))
-        along = (points - start) @ direction / length ** 2
+        along = (points - start) @ direction / length**2
         across = np.abs((points - start) @ np.array([-direction[1], direction[0]]) / length)
         chosen = points[(along > 0.1) & (along < 0.9) & (across < near_px)]
         if len(chosen) < 5:

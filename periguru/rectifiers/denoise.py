@@ -4,6 +4,7 @@
   survives it becomes grains a detector boxes as icons); cheap (tens of ms);
 - nl_means: OpenCV's non-local means, stronger on fine texture but about 5x slower;
 - none: the frame's pixels as they are (a noiseless camera, or a detector trained on noise)."""
+
 from __future__ import annotations
 
 import cv2
@@ -12,7 +13,7 @@ import numpy as np
 from .screen_quad import ScreenQuad
 
 DENOISERS = ("none", "bilateral", "nl_means")
-BILATERAL_DIAMETER = 13   # camera px
+BILATERAL_DIAMETER = 13  # camera px
 BILATERAL_SIGMA_COLOR = 60.0
 BILATERAL_SIGMA_SPACE = 7.0
 NL_MEANS_STRENGTH = 10.0

@@ -3,6 +3,7 @@ bright-to-dark step (screen to bezel) before the darkest point (the bezel);
 a robust line through those steps, and the corners where neighbouring lines meet (as the paper's
 Hough lines, with no clicked corners). Outermost, because the rough quad of a dark-themed screen
 stops short where dark content (a navigation bar) meets the bezel."""
+
 from __future__ import annotations
 
 import cv2
@@ -12,17 +13,17 @@ STEP_PX = 0.5
 ACROSS_PX = (-2.0, -1.0, 0.0, 1.0, 2.0)  # each profile is averaged over this run along the side
 MIN_POINTS = 8
 MIN_EDGE_SEEN = 0.6  # a side's edge is trusted where it shows along this share of the side
-WINDOW_PX = 4.0   # each profile's step is looked for this close to the side's mean edge (the rough side's tilt)
-MIN_STEP = 0.5    # grey levels per pixel, after smoothing: weaker steps in one profile are noise, not an edge
+WINDOW_PX = 4.0  # each profile's step is looked for this close to the side's mean edge (the rough side's tilt)
+MIN_STEP = 0.5  # grey levels per pixel, after smoothing: weaker steps in one profile are noise, not an edge
 DARK_BAND = 0.35  # grey levels: as dark as the bezel
 MIN_MEAN_STEP = 0.2  # the same in a side's mean profile (hundreds of samples: a dark bar against the bezel)
 
 
-def _profiles(gray: np.ndarray, base: np.ndarray, along: np.ndarray, outward: np.ndarray,
-              offsets: np.ndarray) -> np.ndarray:
+def _profiles(
+    gray: np.ndarray, base: np.ndarray, along: np.ndarray, outward: np.ndarray, offsets: np.ndarray
+) -> np.ndarray:
     across = np.array(ACROSS_PX)
-    samples = (base[:, None, None, :] + across[None, :, None, None] * along
-               + offsets[None, None, :, None] * outward)
+    samples = base[:, None, None, :] + across[None, :, None, None] * along + offsets[None, None, :, None] * outward
     count = len(base)
     flat = samples.reshape(count * len(across), len(offsets), 2).astype(np.float32)
     values = cv2.remap(gray, flat[..., 0], flat[..., 1], cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
@@ -43,7 +44,7 @@ def _edge_index(profile: np.ndarray, drop: np.ndarray, min_step: float) -> int |
     than the bezel, is not taken for it."""
     inner = profile[1:-1]
     darkest = int(np.nonzero(inner <= inner.min() + DARK_BAND)[0][-1])
-    inside = drop[:darkest + 1]
+    inside = drop[: darkest + 1]
     if len(inside) < 3:
         return None
     peaks = np.nonzero((inside[1:-1] >= min_step) & (inside[1:-1] >= inside[:-2]) & (inside[1:-1] > inside[2:]))[0] + 1
@@ -86,8 +87,7 @@ def _intersection(line_a, line_b) -> np.ndarray | None:
     return np.array([xa + ta * dxa, ya + ta * dya])
 
 
-def refine_quad(gray: np.ndarray, corners: np.ndarray, inward: float,
-                outward: float) -> tuple[np.ndarray, np.ndarray]:
+def refine_quad(gray: np.ndarray, corners: np.ndarray, inward: float, outward: float) -> tuple[np.ndarray, np.ndarray]:
     """Corners (clockwise) moved onto the screen's edges in `gray` (float32), searching `inward` and
     `outward` px across each side of the rough quad, and the share of each side along which the edge
     was seen (side i runs from corner i to i + 1; a side seen nowhere keeps its rough line)."""

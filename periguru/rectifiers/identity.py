@@ -1,4 +1,5 @@
 """Rectifier `identity`: the frame already is the screenshot (the simulated phone's own pixels)."""
+
 from __future__ import annotations
 
 import numpy as np

@@ -5,13 +5,14 @@
   bright background, then gain;
 - unsharp: gain, then an unsharp mask (as the paper's reference code) against the camera's blur;
 - all: flat_field, gain and unsharp; none: the warped pixels as they are."""
+
 from __future__ import annotations
 
 import cv2
 import numpy as np
 
 LIGHT_CORRECTIONS = ("none", "gain", "flat_field", "unsharp", "all")
-WHITE = 250.0        # a screenshot's white
+WHITE = 250.0  # a screenshot's white
 MAX_GAIN = 2.0
 MIN_BACKGROUND = 80  # a screen whose local maxima stay below this has no bright background to measure light on
 
@@ -24,8 +25,9 @@ def gain(image: np.ndarray) -> np.ndarray:
 
 def flat_field(image: np.ndarray) -> np.ndarray:
     height, width = image.shape[:2]
-    small = cv2.resize(cv2.cvtColor(image, cv2.COLOR_RGB2GRAY), (max(1, width // 8), max(1, height // 8)),
-                       interpolation=cv2.INTER_AREA).astype(np.float32)
+    small = cv2.resize(
+        cv2.cvtColor(image, cv2.COLOR_RGB2GRAY), (max(1, width // 8), max(1, height // 8)), interpolation=cv2.INTER_AREA
+    ).astype(np.float32)
     background = cv2.dilate(small, cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (9, 9)))
     background = cv2.GaussianBlur(background, (0, 0), max(small.shape) / 12)
     if float(np.median(background)) < MIN_BACKGROUND:

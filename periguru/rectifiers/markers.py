@@ -1,6 +1,7 @@
 """Rectifier `markers`: the four ArUco markers on the phone case (periguru.rig.phone_case) give the
 screen's homography; a frame missing markers, too dark, glared or with an implausible fit is refused
 with a RectifyError that says why."""
+
 from __future__ import annotations
 
 import cv2
@@ -41,9 +42,19 @@ class MarkersRectifier:
     before the warp (periguru.rectifiers.denoise: bilateral, the default; nl_means; none); `case`: the phone case (a PhoneCase or
     its fields; default the standard one)."""
 
-    def __init__(self, width: int = 0, height: int = 0, min_markers: int = 3, light: str = "gain",
-                 max_glare: float = 0.01, min_screen_px: float = 120.0, max_error_px: float = 6.0,
-                 refine_edges: bool = True, denoise: str = "bilateral", case: PhoneCase | dict | None = None):
+    def __init__(
+        self,
+        width: int = 0,
+        height: int = 0,
+        min_markers: int = 3,
+        light: str = "gain",
+        max_glare: float = 0.01,
+        min_screen_px: float = 120.0,
+        max_error_px: float = 6.0,
+        refine_edges: bool = True,
+        denoise: str = "bilateral",
+        case: PhoneCase | dict | None = None,
+    ):
         self.case = PhoneCase(**case) if isinstance(case, dict) else case or PhoneCase()
         self.size = output_size(width, height, self.case)
         if not 2 <= min_markers <= len(self.case.markers):
@@ -73,27 +84,40 @@ class MarkersRectifier:
                 found.setdefault(int(marker_id), []).append(marker_corners.reshape(4, 2).astype(np.float64))
         self._require_markers(found, image)
         frame_points = np.concatenate([c for marker_id in sorted(found) for c in found[marker_id]])
-        screen_points = np.concatenate([self._corners_px[marker_id] for marker_id in sorted(found)
-                                        for _ in found[marker_id]])
+        screen_points = np.concatenate(
+            [self._corners_px[marker_id] for marker_id in sorted(found) for _ in found[marker_id]]
+        )
         homography, inliers = cv2.findHomography(frame_points, screen_points, cv2.RANSAC, RANSAC_PX)
         if homography is None:
-            raise RectifyError("the markers' corners fit no perspective (a degenerate view); look at the "
-                               "phone case less obliquely", "implausible", retry=True)
+            raise RectifyError(
+                "the markers' corners fit no perspective (a degenerate view); look at the phone case less obliquely",
+                "implausible",
+                retry=True,
+            )
         inliers = inliers.ravel().astype(bool)
         marker_of_point = np.concatenate([[marker_id] * 4 for marker_id in sorted(found) for _ in found[marker_id]])
         fitted = {int(m) for m in marker_of_point[inliers]}
         if len(fitted) < self.min_markers:
-            raise RectifyError(f"the markers do not agree on where the screen is (only {len(fitted)} of "
-                               f"{len(found)} fit one perspective): a marker may be misprinted, bent or "
-                               f"reflecting; check the phone case", "implausible", retry=True)
+            raise RectifyError(
+                f"the markers do not agree on where the screen is (only {len(fitted)} of "
+                f"{len(found)} fit one perspective): a marker may be misprinted, bent or "
+                f"reflecting; check the phone case",
+                "implausible",
+                retry=True,
+            )
         projected = cv2.perspectiveTransform(frame_points[inliers][None], homography)[0]
         error = float(np.mean(np.linalg.norm(projected - screen_points[inliers], axis=1)))
         if error > self.max_error_px:
-            raise RectifyError(f"the markers fit the screen's perspective only to {error:.1f} px (at most "
-                               f"{self.max_error_px:.1f}): the case may be bent or the lens distorts; "
-                               f"flatten the case or calibrate the lens", "implausible", retry=True)
-        screen_corners = cv2.perspectiveTransform(ScreenQuad(np.zeros((4, 2)), self.size).target[None],
-                                                  np.linalg.inv(homography))[0]
+            raise RectifyError(
+                f"the markers fit the screen's perspective only to {error:.1f} px (at most "
+                f"{self.max_error_px:.1f}): the case may be bent or the lens distorts; "
+                f"flatten the case or calibrate the lens",
+                "implausible",
+                retry=True,
+            )
+        screen_corners = cv2.perspectiveTransform(
+            ScreenQuad(np.zeros((4, 2)), self.size).target[None], np.linalg.inv(homography)
+        )[0]
         if self.refine_edges:
             screen_corners = self._onto_edges(luminance(image), screen_corners)
         quad = ScreenQuad(screen_corners, self.size)
@@ -113,15 +137,21 @@ class MarkersRectifier:
             return
         missing = [f"{i} ({self._where[i]})" for i in self.case.marker_ids if i not in found]
         if not found:
-            raise dim_error(image, "the markers") or RectifyError(f"no phone case in view: none of the ArUco markers {list(self.case.marker_ids)} "
-                               f"({self.case.dictionary}) is in the {image.shape[1]}x{image.shape[0]} frame; "
-                               f"put the phone in its case under the camera, or use rectifier=contour for a "
-                               f"phone without markers", "no_phone")
-        raise RectifyError(f"only part of the phone case is in view: markers {sorted(found)} seen, "
-                           f"{', '.join(missing)} missing (at least {self.min_markers} of "
-                           f"{len(self.case.markers)} are needed); move the camera or the phone so that all "
-                           f"four corners show, and keep the arm and hands off the markers", "partial",
-                           retry=True)
+            raise dim_error(image, "the markers") or RectifyError(
+                f"no phone case in view: none of the ArUco markers {list(self.case.marker_ids)} "
+                f"({self.case.dictionary}) is in the {image.shape[1]}x{image.shape[0]} frame; "
+                f"put the phone in its case under the camera, or use rectifier=contour for a "
+                f"phone without markers",
+                "no_phone",
+            )
+        raise RectifyError(
+            f"only part of the phone case is in view: markers {sorted(found)} seen, "
+            f"{', '.join(missing)} missing (at least {self.min_markers} of "
+            f"{len(self.case.markers)} are needed); move the camera or the phone so that all "
+            f"four corners show, and keep the arm and hands off the markers",
+            "partial",
+            retry=True,
+        )
 
 
 @hookimpl

@@ -1,4 +1,5 @@
 """The size of the screenshot a rectifier warps to: given, or the phone case's."""
+
 from __future__ import annotations
 
 from ..rig.phone_case import PhoneCase

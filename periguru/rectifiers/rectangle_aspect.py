@@ -4,6 +4,7 @@ principal point at the image centre. That needs both pairs of opposite sides to 
 tilted about one of the rectangle's axes only (the rig's usual view: over the phone's bottom edge)
 leaves the focal length free, and then the given one, else a prior of the frame's long side
 (a 53° field of view), is used."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -20,13 +21,14 @@ def rectangle_aspect(corners: np.ndarray, frame_size: tuple[int, int], focal_px:
     k2 = np.dot(np.cross(m1, m4), m3) / np.dot(np.cross(m2, m4), m3)
     k3 = np.dot(np.cross(m1, m4), m2) / np.dot(np.cross(m3, m4), m2)
     n2, n3 = k2 * m2 - m1, k3 * m3 - m1
-    focal_sq = focal_px ** 2
+    focal_sq = focal_px**2
     if focal_sq <= 0:
         focal_sq = float(max(frame_size)) ** 2
         if min(abs(n2[2]), abs(n3[2])) > MIN_CONVERGENCE:
-            solved = -((n2[0] * n3[0] - (n2[0] * n3[2] + n2[2] * n3[0]) * u0 + n2[2] * n3[2] * u0 * u0)
-                       + (n2[1] * n3[1] - (n2[1] * n3[2] + n2[2] * n3[1]) * v0 + n2[2] * n3[2] * v0 * v0)
-                       ) / (n2[2] * n3[2])
+            solved = -(
+                (n2[0] * n3[0] - (n2[0] * n3[2] + n2[2] * n3[0]) * u0 + n2[2] * n3[2] * u0 * u0)
+                + (n2[1] * n3[1] - (n2[1] * n3[2] + n2[2] * n3[1]) * v0 + n2[2] * n3[2] * v0 * v0)
+            ) / (n2[2] * n3[2])
             diagonal = float(np.hypot(*frame_size))
             if np.isfinite(solved) and (0.2 * diagonal) ** 2 < solved < (10 * diagonal) ** 2:
                 focal_sq = solved

@@ -2,6 +2,7 @@
 turns; the long sides are the phone's sides, and the rule `top` says which short side is the top:
 the one nearer the image's top (image_top, the default: the phone lies with its top away from a
 camera that stands over its bottom edge), bottom, left or right."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -32,10 +33,12 @@ def orient(corners: np.ndarray, top: str, sides: np.ndarray) -> tuple[np.ndarray
     long_side = float(max(lengths[1 - first_short], lengths[3 - first_short]))
     if abs(scores[0] - scores[1]) < MIN_SEPARATION * long_side:
         direction = top.removeprefix("image_")
-        raise RectifyError(f"cannot tell which end of the screen is the phone's top: the phone lies across "
-                           f"the {direction} of the camera's view, and the rule is that its top is the end "
-                           f"nearer the image's {direction}; turn the phone so its long side points that way, "
-                           f"or set rectifier.top (image_top, image_bottom, image_left, image_right)",
-                           "orientation")
+        raise RectifyError(
+            f"cannot tell which end of the screen is the phone's top: the phone lies across "
+            f"the {direction} of the camera's view, and the rule is that its top is the end "
+            f"nearer the image's {direction}; turn the phone so its long side points that way, "
+            f"or set rectifier.top (image_top, image_bottom, image_left, image_right)",
+            "orientation",
+        )
     top_side = first_short if scores[0] > scores[1] else first_short + 2
     return np.roll(corners, -top_side, axis=0), np.roll(sides, -top_side)

@@ -1,5 +1,6 @@
 """The screen's four corners in a camera frame, the checks that keep a wrong quad from becoming a
 screenshot, and the perspective warp from the frame to an upright screenshot."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -60,29 +61,48 @@ def check_quad(quad: ScreenQuad, frame_size: tuple[int, int], min_screen_px: flo
     the frame and large enough to read. `how` says how it was found, for the messages."""
     corners = quad.corners
     if corners.shape != (4, 2) or not np.all(np.isfinite(corners)):
-        raise RectifyError(f"the {how} gave no finite screen corners (a degenerate fit); check that the "
-                           f"whole phone is in view and sharp", "implausible", retry=True)
+        raise RectifyError(
+            f"the {how} gave no finite screen corners (a degenerate fit); check that the "
+            f"whole phone is in view and sharp",
+            "implausible",
+            retry=True,
+        )
     if signed_area(corners) <= 0 or not cv2.isContourConvex(corners.astype(np.float32)):
-        raise RectifyError(f"the {how} gave a screen outline that is not a convex quadrilateral "
-                           f"(corners {np.round(corners).astype(int).tolist()}): an implausible fit, not "
-                           f"a screen; check the camera sees the phone's front, whole and in focus",
-                           "implausible", retry=True)
+        raise RectifyError(
+            f"the {how} gave a screen outline that is not a convex quadrilateral "
+            f"(corners {np.round(corners).astype(int).tolist()}): an implausible fit, not "
+            f"a screen; check the camera sees the phone's front, whole and in focus",
+            "implausible",
+            retry=True,
+        )
     angles = corner_angles_deg(corners)
     if angles.min() < MIN_CORNER_ANGLE_DEG:
-        raise RectifyError(f"the {how} gave a screen outline with a {angles.min():.0f}° corner (a "
-                           f"rectangle seen by the camera keeps its corners above {MIN_CORNER_ANGLE_DEG:.0f}°): "
-                           f"an implausible fit; look at the phone less obliquely", "implausible", retry=True)
+        raise RectifyError(
+            f"the {how} gave a screen outline with a {angles.min():.0f}° corner (a "
+            f"rectangle seen by the camera keeps its corners above {MIN_CORNER_ANGLE_DEG:.0f}°): "
+            f"an implausible fit; look at the phone less obliquely",
+            "implausible",
+            retry=True,
+        )
     width, height = frame_size
     margin = 2.0
-    outside = [name for name, (x, y) in zip(CORNER_NAMES, corners)
-               if not (-margin <= x <= width + margin and -margin <= y <= height + margin)]
+    outside = [
+        name
+        for name, (x, y) in zip(CORNER_NAMES, corners)
+        if not (-margin <= x <= width + margin and -margin <= y <= height + margin)
+    ]
     if outside:
-        raise RectifyError(f"the screen's {', '.join(outside)} corner{'s are' if len(outside) > 1 else ' is'} "
-                           f"outside the camera's view ({width}x{height}): only part of the phone is in "
-                           f"the frame; move the camera or the phone so that the whole screen shows",
-                           "partial")
+        raise RectifyError(
+            f"the screen's {', '.join(outside)} corner{'s are' if len(outside) > 1 else ' is'} "
+            f"outside the camera's view ({width}x{height}): only part of the phone is in "
+            f"the frame; move the camera or the phone so that the whole screen shows",
+            "partial",
+        )
     shortest = float(quad.side_lengths().min())
     if shortest < min_screen_px:
-        raise RectifyError(f"the screen is only {shortest:.0f} px across in the camera frame (at least "
-                           f"{min_screen_px:.0f} px are needed to read it): move the camera closer, zoom "
-                           f"in or raise its resolution", "too_small")
+        raise RectifyError(
+            f"the screen is only {shortest:.0f} px across in the camera frame (at least "
+            f"{min_screen_px:.0f} px are needed to read it): move the camera closer, zoom "
+            f"in or raise its resolution",
+            "too_small",
+        )

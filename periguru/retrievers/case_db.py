@@ -1,10 +1,11 @@
 """The case database: solved tasks (instruction, app, steps in words), from YAML files.
 
-    cases:
-      - app: settings
-        instruction: Turn on Bluetooth
-        steps: ['Tap "Settings"', 'Tap "Bluetooth"', Finish]
+cases:
+  - app: settings
+    instruction: Turn on Bluetooth
+    steps: ['Tap "Settings"', 'Tap "Bluetooth"', Finish]
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -42,8 +43,12 @@ def _case(entry, where: str) -> Case:
             parse_case_step(str(step))
         except PeriguruError as error:
             raise PeriguruError(f"{where}, step {number}: {error}") from None
-    return Case(str(entry["instruction"]).strip(), str(entry.get("app", "")), tuple(str(s) for s in steps),
-                str(entry.get("id", "")))
+    return Case(
+        str(entry["instruction"]).strip(),
+        str(entry.get("app", "")),
+        tuple(str(s) for s in steps),
+        str(entry.get("id", "")),
+    )
 
 
 def load_cases(path: str | Path) -> list[Case]:
@@ -51,8 +56,10 @@ def load_cases(path: str | Path) -> list[Case]:
     try:
         data = yaml.safe_load(path.read_text(encoding="utf-8"))
     except FileNotFoundError:
-        raise PeriguruError(f"the case database {path} does not exist; give retriever.cases=PATH to a YAML "
-                            f"file with a `cases:` list, or leave it empty for the built-in one") from None
+        raise PeriguruError(
+            f"the case database {path} does not exist; give retriever.cases=PATH to a YAML "
+            f"file with a `cases:` list, or leave it empty for the built-in one"
+        ) from None
     except yaml.YAMLError as error:
         raise PeriguruError(f"the case database {path} is not valid YAML: {error}") from None
     entries = data.get("cases") if isinstance(data, dict) else data

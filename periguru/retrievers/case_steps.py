@@ -3,6 +3,7 @@ says rather than by an id that exists only on one screen.
 
     Tap "Settings"     Long_press "Photo 3"     Type "hello"     Scroll down     Back     Finish
 """
+
 from __future__ import annotations
 
 import re
@@ -31,8 +32,12 @@ class CaseStep:
 def parse_case_step(text: str) -> CaseStep:
     match = _STEP.match(text or "")
     if not match:
-        raise PeriguruError(f"case step {text!r} is not one of: " + ', '.join(
-            ['Tap "LABEL"', 'Long_press "LABEL"', 'Type "TEXT"', "Scroll up|down|left|right", "Back", "Finish"]))
+        raise PeriguruError(
+            f"case step {text!r} is not one of: "
+            + ", ".join(
+                ['Tap "LABEL"', 'Long_press "LABEL"', 'Type "TEXT"', "Scroll up|down|left|right", "Back", "Finish"]
+            )
+        )
     verb = next(v for v in VERBS if v.lower() == match.group(1).lower())
     argument = match.group(2) if match.group(2) is not None else (match.group(3) or "")
     if verb in ("Tap", "Long_press", "Type") and match.group(2) is None:

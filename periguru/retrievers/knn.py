@@ -1,5 +1,6 @@
 """Retriever `knn`: the solved tasks nearest to the instruction, by TF-IDF (words and character
 n-grams, so that "photos" finds "photo") and cosine distance, searched with scikit-learn."""
+
 from __future__ import annotations
 
 import re
@@ -23,8 +24,15 @@ class KnnRetriever:
     at least `min_score` similar (cosine, 0..1); a case of the same app gains `same_app_bonus`.
     A case with the very instruction asked is never returned (no answer leaks into the prompt)."""
 
-    def __init__(self, cases: str = "", k: int = 1, min_score: float = 0.2, same_app_bonus: float = 0.1,
-                 include_task_suites: bool = False, exclude_same: bool = True):
+    def __init__(
+        self,
+        cases: str = "",
+        k: int = 1,
+        min_score: float = 0.2,
+        same_app_bonus: float = 0.1,
+        include_task_suites: bool = False,
+        exclude_same: bool = True,
+    ):
         if k < 1:
             raise PeriguruError("retriever.k must be at least 1")
         paths = [p.strip() for p in cases.split(",") if p.strip()] or [str(built_in_path())]
@@ -39,7 +47,8 @@ class KnnRetriever:
 
         self.vectorizer = make_union(
             TfidfVectorizer(analyzer="word", ngram_range=(1, 2), sublinear_tf=True, stop_words="english"),
-            TfidfVectorizer(analyzer="char_wb", ngram_range=(3, 5), sublinear_tf=True))
+            TfidfVectorizer(analyzer="char_wb", ngram_range=(3, 5), sublinear_tf=True),
+        )
         matrix = self.vectorizer.fit_transform([_normal(c.instruction) for c in self.cases])
         self.index = NearestNeighbors(metric="cosine", algorithm="brute").fit(matrix)
 
@@ -60,8 +69,10 @@ class KnnRetriever:
                 score += self.same_app_bonus
             scored.append((score, row))
         scored.sort(key=lambda pair: (-pair[0], pair[1]))
-        return [Example(self.cases[row].instruction, self.cases[row].app, list(self.cases[row].steps), round(score, 4))
-                for score, row in scored[: self.k]]
+        return [
+            Example(self.cases[row].instruction, self.cases[row].app, list(self.cases[row].steps), round(score, 4))
+            for score, row in scored[: self.k]
+        ]
 
 
 @hookimpl

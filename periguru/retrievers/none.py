@@ -1,4 +1,5 @@
 """Retriever `none`: no example in the prompt."""
+
 from __future__ import annotations
 
 from .. import hookimpl

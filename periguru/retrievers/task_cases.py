@@ -1,5 +1,6 @@
 """Solved tasks of the simulated phone's suites as cases: each reference solution is played on a
 fresh phone and written down in the step language, by what each touched node says."""
+
 from __future__ import annotations
 
 from functools import lru_cache

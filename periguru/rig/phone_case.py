@@ -1,6 +1,7 @@
 """The phone case (holder plate) the camera looks at: the screen's physical size and the ArUco
 markers printed around it. The MuJoCo scene draws exactly this; the `markers` rectifier reads it;
 a real rig prints `PhoneCase().marker_sheet()` and measures the same distances."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -44,7 +45,9 @@ class PhoneCase:
 
     def __post_init__(self):
         if not self.markers:
-            layout = _corner_markers(self.screen_width_mm, self.screen_height_mm, self.marker_side_mm, self.marker_gap_mm)
+            layout = _corner_markers(
+                self.screen_width_mm, self.screen_height_mm, self.marker_side_mm, self.marker_gap_mm
+            )
             object.__setattr__(self, "markers", layout)
 
     @property
@@ -106,5 +109,5 @@ class PhoneCase:
         for marker in self.markers:
             x0 = round((marker.x_mm - self.marker_side_mm / 2 - left) * px_per_mm)
             y0 = round((marker.y_mm - self.marker_side_mm / 2 - top) * px_per_mm)
-            sheet[y0:y0 + side, x0:x0 + side] = cv2.aruco.generateImageMarker(dictionary, marker.id, side)
+            sheet[y0 : y0 + side, x0 : x0 + side] = cv2.aruco.generateImageMarker(dictionary, marker.id, side)
         return sheet

@@ -3,6 +3,7 @@ corners, mapped through the rectifier's homography, against the screenshot's cor
 px), SSIM of the rectified screen against the true screenshot (grey, Gaussian window σ 1.5, as Wang
 et al. 2004), and time per frame. `measure_synthetic` runs a rectifier over synthetic frames
 (synthetic_camera) of several screens, poses and lights; benchmarks/rig.py reports it."""
+
 from __future__ import annotations
 
 import time
@@ -23,13 +24,17 @@ def ssim(image: np.ndarray, reference: np.ndarray) -> float:
     """Mean structural similarity of two same-size images (RGB or grey, uint8), on grey."""
     if image.shape[:2] != reference.shape[:2]:
         raise ValueError(f"SSIM needs images of one size, not {image.shape[:2]} and {reference.shape[:2]}")
+
     def grey(picture):
         picture = cv2.cvtColor(picture, cv2.COLOR_RGB2GRAY) if picture.ndim == 3 else picture
         return picture.astype(np.float32)
+
     x, y = grey(image), grey(reference)
     c1, c2 = (0.01 * 255) ** 2, (0.03 * 255) ** 2
+
     def blur(values):
         return cv2.GaussianBlur(values, (0, 0), SSIM_SIGMA)
+
     mx, my = blur(x), blur(y)
     vx, vy, cxy = blur(x * x) - mx * mx, blur(y * y) - my * my, blur(x * y) - mx * my
     index = ((2 * mx * my + c1) * (2 * cxy + c2)) / ((mx * mx + my * my + c1) * (vx + vy + c2))
@@ -76,11 +81,16 @@ class RectifyScore:
     def summary(self) -> dict:
         def stat(values, q):
             return round(float(np.percentile(values, q)), 3) if values else None
-        return {"rectify_corner_error_px_p95": stat(self.corner_errors_px, 95),
-                "rectify_corner_error_px_p50": stat(self.corner_errors_px, 50),
-                "rectify_ssim_p50": stat(self.ssims, 50), "rectify_ssim_min": stat(self.ssims, 0),
-                "rectify_ms_p50": stat(self.milliseconds, 50),
-                "rectify_frames": len(self.ssims) + len(self.refusals), "rectify_refused": len(self.refusals)}
+
+        return {
+            "rectify_corner_error_px_p95": stat(self.corner_errors_px, 95),
+            "rectify_corner_error_px_p50": stat(self.corner_errors_px, 50),
+            "rectify_ssim_p50": stat(self.ssims, 50),
+            "rectify_ssim_min": stat(self.ssims, 0),
+            "rectify_ms_p50": stat(self.milliseconds, 50),
+            "rectify_frames": len(self.ssims) + len(self.refusals),
+            "rectify_refused": len(self.refusals),
+        }
 
 
 def score_frames(rectifier, frames) -> RectifyScore:
@@ -96,14 +106,23 @@ def score_frames(rectifier, frames) -> RectifyScore:
         score.milliseconds.append((time.perf_counter() - start) * 1000)
         quad = rectifier.locate(synthetic.image)
         score.corner_errors_px.extend(corner_errors_px(quad.homography, synthetic.screen_corners, quad.size).tolist())
-        reference = screenshot if screenshot.shape[:2] == image.shape[:2] else \
-            cv2.resize(screenshot, image.shape[1::-1], interpolation=cv2.INTER_AREA)
+        reference = (
+            screenshot
+            if screenshot.shape[:2] == image.shape[:2]
+            else cv2.resize(screenshot, image.shape[1::-1], interpolation=cv2.INTER_AREA)
+        )
         score.ssims.append(ssim(image, reference))
     return score
 
 
-def synthetic_frames(poses=SYNTHETIC_POSES, lights=SYNTHETIC_LIGHTS, screens=SYNTHETIC_SCREENS,
-                     markers: bool = True, case: PhoneCase | None = None, seed: int = 0):
+def synthetic_frames(
+    poses=SYNTHETIC_POSES,
+    lights=SYNTHETIC_LIGHTS,
+    screens=SYNTHETIC_SCREENS,
+    markers: bool = True,
+    case: PhoneCase | None = None,
+    seed: int = 0,
+):
     """(pose, SyntheticFrame, screenshot) for every screen × pose × light, one after another."""
     from ..sim.runtime.phone import Phone
 
@@ -116,15 +135,23 @@ def synthetic_frames(poses=SYNTHETIC_POSES, lights=SYNTHETIC_LIGHTS, screens=SYN
                 yield pose, render_frame(screenshot, pose, light, case, markers=markers, seed=frame_seed), screenshot
 
 
-def measure_synthetic(rectifier: str = "markers", poses=SYNTHETIC_POSES, lights=SYNTHETIC_LIGHTS,
-                      screens=SYNTHETIC_SCREENS, seed: int = 0, **params) -> dict:
+def measure_synthetic(
+    rectifier: str = "markers",
+    poses=SYNTHETIC_POSES,
+    lights=SYNTHETIC_LIGHTS,
+    screens=SYNTHETIC_SCREENS,
+    seed: int = 0,
+    **params,
+) -> dict:
     """Corner error, SSIM and time of the rectifier `markers` or `contour` (with `params`) over
     synthetic frames; frames of the contour rectifier have no markers and its `top` follows the pose."""
     from ..rectifiers.contour import ContourRectifier
     from ..rectifiers.markers import MarkersRectifier
 
     score = RectifyScore()
-    for pose, synthetic, screenshot in synthetic_frames(poses, lights, screens, markers=rectifier == "markers", seed=seed):
+    for pose, synthetic, screenshot in synthetic_frames(
+        poses, lights, screens, markers=rectifier == "markers", seed=seed
+    ):
         if rectifier == "markers":
             instance = MarkersRectifier(**params)
         elif rectifier == "contour":

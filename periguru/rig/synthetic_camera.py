@@ -5,6 +5,7 @@ uneven light, a glare spot, blur and sensor noise. The true screen corners come 
 
 World coordinates are millimetres on the table from the screen's top-left corner: x to the
 screen's right, y to its bottom, z into the table (the camera is at negative z)."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -15,10 +16,10 @@ import numpy as np
 from .phone_case import PhoneCase
 
 SHEET_PX_PER_MM = 8.0
-BEZEL_MM = (3.0, 7.0)        # the phone's body beyond the glass: sides, top and bottom
+BEZEL_MM = (3.0, 7.0)  # the phone's body beyond the glass: sides, top and bottom
 BODY_CORNER_MM = 8.0
 BODY_RGB = (16, 16, 18)
-GLARE_PEAK = 400.0           # grey levels a glare spot adds at its centre: it clips
+GLARE_PEAK = 400.0  # grey levels a glare spot adds at its centre: it clips
 
 
 @dataclass(frozen=True)
@@ -37,7 +38,9 @@ class CameraPose:
     size: tuple[int, int] = (1920, 1080)
 
     def rotation_and_centre(self, case: PhoneCase) -> tuple[np.ndarray, np.ndarray]:
-        target = np.array([case.screen_width_mm / 2 + self.shift_mm[0], case.screen_height_mm / 2 + self.shift_mm[1], 0.0])
+        target = np.array(
+            [case.screen_width_mm / 2 + self.shift_mm[0], case.screen_height_mm / 2 + self.shift_mm[1], 0.0]
+        )
         tilt, yaw, roll = np.radians([self.tilt_deg, self.yaw_deg, self.roll_deg])
         spin = np.array([[np.cos(yaw), np.sin(yaw), 0], [-np.sin(yaw), np.cos(yaw), 0], [0, 0, 1]])
         centre = target + spin @ (self.distance_mm * np.array([0.0, np.sin(tilt), -np.cos(tilt)]))
@@ -78,8 +81,8 @@ class Lighting:
 
 @dataclass
 class SyntheticFrame:
-    image: np.ndarray            # RGB uint8
-    screen_corners: np.ndarray   # the screen's top-left, top-right, bottom-right, bottom-left, frame px
+    image: np.ndarray  # RGB uint8
+    screen_corners: np.ndarray  # the screen's top-left, top-right, bottom-right, bottom-left, frame px
     screen_homography: np.ndarray  # screenshot px (pixel corners) → frame px
 
 
@@ -140,21 +143,26 @@ def _downscale(homography: np.ndarray, point: np.ndarray) -> float:
     return float(1 / np.sqrt(max(area, 1e-9)))
 
 
-def _warp_layer(image: np.ndarray, alpha: np.ndarray, homography: np.ndarray,
-                size: tuple[int, int]) -> tuple[np.ndarray, np.ndarray]:
+def _warp_layer(
+    image: np.ndarray, alpha: np.ndarray, homography: np.ndarray, size: tuple[int, int]
+) -> tuple[np.ndarray, np.ndarray]:
     """A layer (pixel centres → frame by `homography`) and its coverage, blurred as much as the
     camera shrinks them so that they do not alias: a minified edge lands where it truly is."""
     height, width = alpha.shape
     sigma = 0.45 * _downscale(homography, np.array([width / 2, height / 2], np.float64))
     if sigma <= 0.5:
-        return (cv2.warpPerspective(image, homography, size, flags=cv2.INTER_LINEAR),
-                cv2.warpPerspective(alpha, homography, size, flags=cv2.INTER_LINEAR))
+        return (
+            cv2.warpPerspective(image, homography, size, flags=cv2.INTER_LINEAR),
+            cv2.warpPerspective(alpha, homography, size, flags=cv2.INTER_LINEAR),
+        )
     pad = int(np.ceil(3 * sigma)) + 1
     image = cv2.GaussianBlur(cv2.copyMakeBorder(image, pad, pad, pad, pad, cv2.BORDER_REPLICATE), (0, 0), sigma)
     alpha = cv2.GaussianBlur(cv2.copyMakeBorder(alpha, pad, pad, pad, pad, cv2.BORDER_CONSTANT, value=0), (0, 0), sigma)
     shifted = homography @ np.array([[1, 0, -pad], [0, 1, -pad], [0, 0, 1]], np.float64)
-    return (cv2.warpPerspective(image, shifted, size, flags=cv2.INTER_LINEAR),
-            cv2.warpPerspective(alpha, shifted, size, flags=cv2.INTER_LINEAR))
+    return (
+        cv2.warpPerspective(image, shifted, size, flags=cv2.INTER_LINEAR),
+        cv2.warpPerspective(alpha, shifted, size, flags=cv2.INTER_LINEAR),
+    )
 
 
 def _light(size: tuple[int, int], light: Lighting) -> np.ndarray:
@@ -166,8 +174,14 @@ def _light(size: tuple[int, int], light: Lighting) -> np.ndarray:
     return light.exposure * (1 - light.falloff * along) * vignette
 
 
-def render_frame(screenshot: np.ndarray, pose: CameraPose = CameraPose(), light: Lighting = Lighting(),
-                 case: PhoneCase | None = None, markers: bool = True, seed: int = 0) -> SyntheticFrame:
+def render_frame(
+    screenshot: np.ndarray,
+    pose: CameraPose = CameraPose(),
+    light: Lighting = Lighting(),
+    case: PhoneCase | None = None,
+    markers: bool = True,
+    seed: int = 0,
+) -> SyntheticFrame:
     """One camera frame of `screenshot` on the phone in `case` (default the standard one), seen
     from `pose` under `light`; `markers`: whether the holder plate with its markers is there."""
     case = case or PhoneCase()
@@ -177,8 +191,13 @@ def render_frame(screenshot: np.ndarray, pose: CameraPose = CameraPose(), light:
     frame = _table(size, rng)
 
     plate, cover, (left, top) = _plate(case, markers)
-    plate_to_frame = table @ np.array([[1 / SHEET_PX_PER_MM, 0, left + 0.5 / SHEET_PX_PER_MM],
-                                       [0, 1 / SHEET_PX_PER_MM, top + 0.5 / SHEET_PX_PER_MM], [0, 0, 1]])
+    plate_to_frame = table @ np.array(
+        [
+            [1 / SHEET_PX_PER_MM, 0, left + 0.5 / SHEET_PX_PER_MM],
+            [0, 1 / SHEET_PX_PER_MM, top + 0.5 / SHEET_PX_PER_MM],
+            [0, 0, 1],
+        ]
+    )
     frame = _over(frame, *_warp_layer(plate, cover, plate_to_frame, size))
 
     height_px, width_px = screenshot.shape[:2]
@@ -191,14 +210,16 @@ def render_frame(screenshot: np.ndarray, pose: CameraPose = CameraPose(), light:
     frame = cv2.multiply(frame, cv2.merge([_light(size, light)] * 3))
     if light.glare is not None:
         gx, gy, radius = light.glare
-        ys, xs = np.mgrid[0:size[1], 0:size[0]].astype(np.float32)
+        ys, xs = np.mgrid[0 : size[1], 0 : size[0]].astype(np.float32)
         spot = np.exp(-(((xs - gx * size[0]) ** 2 + (ys - gy * size[1]) ** 2) / (2 * (radius * size[0]) ** 2)))
         frame = cv2.add(frame, cv2.merge([GLARE_PEAK * spot] * 3))
     if light.blur > 0:
         frame = cv2.GaussianBlur(frame, (0, 0), light.blur)
     if light.noise > 0:
         frame = cv2.add(frame, _gaussian_noise(frame.shape, light.noise, rng))
-    corners_mm = np.array([[0, 0], [case.screen_width_mm, 0], [case.screen_width_mm, case.screen_height_mm],
-                           [0, case.screen_height_mm]], np.float64)
+    corners_mm = np.array(
+        [[0, 0], [case.screen_width_mm, 0], [case.screen_width_mm, case.screen_height_mm], [0, case.screen_height_mm]],
+        np.float64,
+    )
     corners = cv2.perspectiveTransform(corners_mm[None], table)[0]
     return SyntheticFrame(cv2.convertScaleAbs(frame), corners, screen_homography)

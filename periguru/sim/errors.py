@@ -1,4 +1,5 @@
 """Errors in app and task files, and in driving the phone."""
+
 from __future__ import annotations
 
 from ..errors import PeriguruError

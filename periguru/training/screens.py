@@ -1,5 +1,6 @@
 """What the learned models here train on: the simulated phone's themes that no benchmark holds out,
 its two screen sizes, and procedurally generated screens."""
+
 from __future__ import annotations
 
 import random
@@ -11,6 +12,7 @@ SIZES = ((1080, 2340), (720, 1600))
 
 def training_themes() -> list[str]:
     from ..sim.render.themes import theme_names
+
     return [t for t in theme_names() if t not in HELD_OUT_THEMES]
 
 

@@ -1,5 +1,6 @@
 """What the trainers of this package share: torch (or how to get it), one seed for everything, and
 an atomic ONNX export. Imports torch only when called."""
+
 from __future__ import annotations
 
 import random
@@ -30,15 +31,24 @@ def seed_everything(torch, seed: int, threads: int = 0) -> None:
         torch.set_num_threads(threads)
 
 
-def export_onnx_file(net, example, path: Path, inputs: list[str], outputs: list[str],
-                     dynamic_axes: dict | None = None) -> Path:
+def export_onnx_file(
+    net, example, path: Path, inputs: list[str], outputs: list[str], dynamic_axes: dict | None = None
+) -> Path:
     """Writes `net` (in eval mode) to `path` through a partial file, so a crash leaves no half model."""
     import torch
 
     partial = path.with_suffix(".onnx.partial")
     with warnings.catch_warnings():  # the TorchScript exporter needs no onnxscript; torch calls it legacy
         warnings.simplefilter("ignore", DeprecationWarning)
-        torch.onnx.export(net, example, str(partial), input_names=inputs, output_names=outputs,
-                          dynamic_axes=dynamic_axes, opset_version=17, dynamo=False)
+        torch.onnx.export(
+            net,
+            example,
+            str(partial),
+            input_names=inputs,
+            output_names=outputs,
+            dynamic_axes=dynamic_axes,
+            opset_version=17,
+            dynamo=False,
+        )
     partial.replace(path)
     return path

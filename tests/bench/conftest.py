@@ -1,4 +1,5 @@
 """The MuJoCo rig for the benchmark's tests: calibrated once per session in a private folder."""
+
 import importlib.util
 import os
 import subprocess
@@ -15,8 +16,13 @@ def calibrated_rig_env(tmp_path_factory):
         pytest.skip("the MuJoCo rig (plugins/mujoco, periguru-mujoco) is not installed: bash scripts/setup.sh --mujoco")
     folder = tmp_path_factory.mktemp("rig")
     env = dict(os.environ, PERIGURU_CALIBRATION_DIR=str(folder / "calibration"))
-    done = subprocess.run([sys.executable, "-m", "periguru.cli", "calibrate", "+rig=mujoco",
-                           f"hydra.run.dir={folder / 'calibrate'}"], cwd=folder, capture_output=True, text=True,
-                          timeout=900, env=env)
+    done = subprocess.run(
+        [sys.executable, "-m", "periguru.cli", "calibrate", "+rig=mujoco", f"hydra.run.dir={folder / 'calibrate'}"],
+        cwd=folder,
+        capture_output=True,
+        text=True,
+        timeout=900,
+        env=env,
+    )
     assert done.returncode == 0, done.stderr[-3000:]
     return env

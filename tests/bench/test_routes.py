@@ -1,4 +1,5 @@
 """Plan SR and Execution SR from one periguru-bench run: the routes, their results, their table."""
+
 import csv
 import json
 import os
@@ -15,8 +16,14 @@ from periguru.errors import PeriguruError
 
 
 def bench(*args, cwd, timeout=600):
-    return subprocess.run([sys.executable, "-m", "periguru.bench.cli", *args], cwd=cwd, capture_output=True,
-                          text=True, timeout=timeout, env=dict(os.environ))
+    return subprocess.run(
+        [sys.executable, "-m", "periguru.bench.cli", *args],
+        cwd=cwd,
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+        env=dict(os.environ),
+    )
 
 
 def lines(path):
@@ -39,8 +46,16 @@ def test_without_a_rig_only_plan_sr_runs_and_with_one_both_do():
 
 
 def test_the_plan_route_swaps_the_rig_for_the_software_stages_and_keeps_the_decision():
-    cfg = composed("camera.name=mujoco", "rectifier.name=markers", "actuator.name=mujoco", "+rig.camera.width=640",
-                   "+rig.name=mujoco", "formatter.name=labels", "llm.name=oracle", "agent.feedback=false")
+    cfg = composed(
+        "camera.name=mujoco",
+        "rectifier.name=markers",
+        "actuator.name=mujoco",
+        "+rig.camera.width=640",
+        "+rig.name=mujoco",
+        "formatter.name=labels",
+        "llm.name=oracle",
+        "agent.feedback=false",
+    )
     plan = route_config(cfg, "plan")
     assert dict(plan.camera) == {"name": "screenshot"} and dict(plan.rectifier) == {"name": "identity"}
     assert plan.actuator.name == "direct" and plan.actuator.snap_to_interactive is True
@@ -57,9 +72,14 @@ def result(task_id, route, success, suite="multi", steps=4):
 
 
 def test_summary_holds_plan_and_execution_rates_and_what_the_rig_lost():
-    results = [result("a", "execution", True), result("a", "plan", True), result("b", "execution", False),
-               result("b", "plan", True, steps=3), result("c", "execution", True, "single", 2),
-               result("c", "plan", False, "single", 2)]
+    results = [
+        result("a", "execution", True),
+        result("a", "plan", True),
+        result("b", "execution", False),
+        result("b", "plan", True, steps=3),
+        result("c", "execution", True, "single", 2),
+        result("c", "plan", False, "single", 2),
+    ]
     summary = route_summary(results, ["execution", "plan"])
     assert summary["exec_sr_multi"] == 0.5 and summary["plan_sr_multi"] == 1.0
     assert summary["exec_sr_single"] == 1.0 and summary["plan_sr_single"] == 0.0
@@ -73,13 +93,20 @@ def test_summary_holds_plan_and_execution_rates_and_what_the_rig_lost():
 @pytest.mark.slow
 def test_one_run_records_both_routes_per_task_resumes_and_fills_both_columns(tmp_path):
     run_dir = tmp_path / "run"
-    args = (f"hydra.run.dir={run_dir}", "bench.suites=[single]", "bench.limit=2", "llm.name=oracle",
-            "bench.progress=false", "bench.routes=[execution,plan]")
+    args = (
+        f"hydra.run.dir={run_dir}",
+        "bench.suites=[single]",
+        "bench.limit=2",
+        "llm.name=oracle",
+        "bench.progress=false",
+        "bench.routes=[execution,plan]",
+    )
     first = bench(*args, cwd=tmp_path)
     assert first.returncode == 0, first.stderr[-3000:]
     results = lines(run_dir / "results.jsonl")
     assert sorted((r["task_id"], r["route"]) for r in results) == sorted(
-        (t, route) for t in {r["task_id"] for r in results} for route in ("execution", "plan"))
+        (t, route) for t in {r["task_id"] for r in results} for route in ("execution", "plan")
+    )
     assert {r["episode_dir"].split("/")[-2] for r in results} == {"episodes", "plan_episodes"}
     summary = json.loads((run_dir / "summary.json").read_text())
     assert summary["routes"] == ["execution", "plan"] and summary["config"]["mode"] == "execution"
@@ -90,8 +117,11 @@ def test_one_run_records_both_routes_per_task_resumes_and_fills_both_columns(tmp
     assert "Execution SR multi" in (run_dir / "index.html").read_text()
 
     # a crash between the routes of a task: only the missing route runs again
-    kept = [line for line in (run_dir / "results.jsonl").read_text().splitlines()
-            if not (json.loads(line)["route"] == "plan" and json.loads(line)["task_id"] == results[-1]["task_id"])]
+    kept = [
+        line
+        for line in (run_dir / "results.jsonl").read_text().splitlines()
+        if not (json.loads(line)["route"] == "plan" and json.loads(line)["task_id"] == results[-1]["task_id"])
+    ]
     (run_dir / "results.jsonl").write_text("\n".join(kept) + "\n")
     again = bench(*args, cwd=tmp_path)
     assert again.returncode == 0, again.stderr[-3000:]
@@ -103,9 +133,24 @@ def test_one_run_records_both_routes_per_task_resumes_and_fills_both_columns(tmp
 def test_a_rig_run_gives_execution_sr_through_the_arm_and_plan_sr_in_software(tmp_path, calibrated_rig_env):
     env = calibrated_rig_env
     run_dir = tmp_path / "run"
-    done = subprocess.run([sys.executable, "-m", "periguru.bench.cli", f"hydra.run.dir={run_dir}", "+rig=mujoco",
-                           "bench.suites=[single]", "bench.limit=2", "llm.name=oracle", "bench.progress=false"],
-                          cwd=tmp_path, capture_output=True, text=True, timeout=1800, env=env)
+    done = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "periguru.bench.cli",
+            f"hydra.run.dir={run_dir}",
+            "+rig=mujoco",
+            "bench.suites=[single]",
+            "bench.limit=2",
+            "llm.name=oracle",
+            "bench.progress=false",
+        ],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=1800,
+        env=env,
+    )
     assert done.returncode == 0, done.stderr[-3000:]
     results = lines(run_dir / "results.jsonl")
     assert sorted(r["route"] for r in results) == ["execution"] * 2 + ["plan"] * 2

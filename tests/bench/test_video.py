@@ -1,5 +1,6 @@
 """The episode as the camera saw it: the recorder keeps the camera frame beside the rectified screen,
 the report shows both, and episode.mp4 draws each touch where it lands in the camera's view."""
+
 import json
 import os
 import subprocess
@@ -30,7 +31,7 @@ def photographed_case(screenshot: np.ndarray, case: PhoneCase):
     sheet = cv2.cvtColor(case.marker_sheet(PX_PER_MM), cv2.COLOR_GRAY2RGB)
     x0, y0 = round(-left * PX_PER_MM), round(-top * PX_PER_MM)
     w, h = round(case.screen_width_mm * PX_PER_MM), round(case.screen_height_mm * PX_PER_MM)
-    sheet[y0:y0 + h, x0:x0 + w] = cv2.resize(screenshot, (w, h), interpolation=cv2.INTER_AREA)
+    sheet[y0 : y0 + h, x0 : x0 + w] = cv2.resize(screenshot, (w, h), interpolation=cv2.INTER_AREA)
     sh, sw = sheet.shape[:2]
     source = np.float32([[0, 0], [sw, 0], [sw, sh], [0, sh]])
     target = np.float32([[430, 60], [850, 90], [900, 900], [380, 880]])
@@ -50,8 +51,13 @@ def recorded_episode(folder, camera: bool):
     recorder.start(episode)
     touch = Point(540, 700)
     for index in range(2):
-        step = Step(index=index, prompt="p", reply="Function: Tap(1)", action=Tap(1),
-                    outcome=Outcome(True, "done", point=touch, changed=True))
+        step = Step(
+            index=index,
+            prompt="p",
+            reply="Function: Tap(1)",
+            action=Tap(1),
+            outcome=Outcome(True, "done", point=touch, changed=True),
+        )
         episode.steps.append(step)
         recorder.record(episode, step, Screen.of_image(shot), Frame(frame_image, source="test"))
     episode.result, episode.success = "finished", True
@@ -107,12 +113,22 @@ def test_the_video_draws_the_touch_where_it_lands_in_the_camera_view(tmp_path):
 @pytest.mark.slow
 def test_a_video_is_made_from_the_command_line_and_an_empty_folder_says_why(tmp_path):
     recorded_episode(tmp_path / "run", camera=False)
-    done = subprocess.run([sys.executable, "-m", "periguru.video", str(tmp_path / "run")], capture_output=True,
-                          text=True, timeout=300, env=dict(os.environ))
+    done = subprocess.run(
+        [sys.executable, "-m", "periguru.video", str(tmp_path / "run")],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        env=dict(os.environ),
+    )
     assert done.returncode == 0, done.stderr
     assert cv2.VideoCapture(str(tmp_path / "run" / "episode.mp4")).isOpened()
-    empty = subprocess.run([sys.executable, "-m", "periguru.video", str(tmp_path)], capture_output=True, text=True,
-                           timeout=300, env=dict(os.environ))
+    empty = subprocess.run(
+        [sys.executable, "-m", "periguru.video", str(tmp_path)],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        env=dict(os.environ),
+    )
     assert empty.returncode == 2 and "no recorded episode" in empty.stderr and "Traceback" not in empty.stderr
 
 
@@ -133,9 +149,22 @@ def test_agent_video_true_writes_the_video_after_the_verdict(tmp_path):
 
 @pytest.mark.slow
 def test_a_rig_episode_writes_its_video_with_the_camera_frames(tmp_path, calibrated_rig_env):
-    done = subprocess.run([sys.executable, "-m", "periguru.cli", f"hydra.run.dir={tmp_path}", "+rig=mujoco",
-                           "task.id=news.open_top_story", "llm.name=oracle", "agent.video=true"],
-                          capture_output=True, text=True, timeout=1200, env=calibrated_rig_env)
+    done = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "periguru.cli",
+            f"hydra.run.dir={tmp_path}",
+            "+rig=mujoco",
+            "task.id=news.open_top_story",
+            "llm.name=oracle",
+            "agent.video=true",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=1200,
+        env=calibrated_rig_env,
+    )
     assert done.returncode == 0, done.stderr[-3000:]
     episode = json.loads((tmp_path / "episode.json").read_text())
     assert episode["steps"] and all((tmp_path / camera_file(s["index"])).exists() for s in episode["steps"])

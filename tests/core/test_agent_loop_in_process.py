@@ -1,5 +1,6 @@
 """The agent loop in the process, with small fake stages: how an episode ends, what each step's
 outcome says (feedback for the LLM, `reason` for code), and what the backend is given."""
+
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -19,9 +20,16 @@ from periguru.targets import ElementTargets, GridTargets, Targets
 
 def settings_screen() -> Screen:
     texts = ["Settings", "Wi-Fi", "Bluetooth", "Display", "Battery"]
-    elements = [Element(i + 1, "Text", Box(40, 150 + 120 * i, 1040, 230 + 120 * i), text=t) for i, t in enumerate(texts)]
-    return Screen(image=np.zeros((2340, 1080, 3), np.uint8), width=1080, height=2340, elements=elements,
-                  order=[e.id for e in elements])
+    elements = [
+        Element(i + 1, "Text", Box(40, 150 + 120 * i, 1040, 230 + 120 * i), text=t) for i, t in enumerate(texts)
+    ]
+    return Screen(
+        image=np.zeros((2340, 1080, 3), np.uint8),
+        width=1080,
+        height=2340,
+        elements=elements,
+        order=[e.id for e in elements],
+    )
 
 
 class FakeCamera:
@@ -37,6 +45,7 @@ class FakeRectifier:
 @dataclass
 class FakePerception:
     """The same perceived screen every step (a fresh copy, as real perception makes)."""
+
     make: object = settings_screen
 
     def perceive(self, image: np.ndarray) -> Screen:
@@ -63,6 +72,7 @@ class FakeRetriever:
 @dataclass
 class FakeLlm:
     """Answers with its replies in turn (then the last one again) and keeps every prompt it saw."""
+
     replies: list[str]
     prompts: list[Prompt] = field(default_factory=list)
     started: list[str] = field(default_factory=list)
@@ -78,6 +88,7 @@ class FakeLlm:
 @dataclass
 class FakeActuator:
     """Performs nothing; answers with `outcome(action)` and keeps the actions it was given."""
+
     outcome: object = lambda action: Outcome(True, "", changed=True)
     performed: list[Action] = field(default_factory=list)
 
@@ -87,9 +98,15 @@ class FakeActuator:
 
 
 def agent(llm, actuator=None, formatter=None, retriever=None, perception=None, **settings) -> Agent:
-    stages = Stages(camera=FakeCamera(), rectifier=FakeRectifier(), perception=perception or FakePerception(),
-                    formatter=formatter or FakeFormatter(), retriever=retriever or FakeRetriever(), llm=llm,
-                    actuator=actuator or FakeActuator())
+    stages = Stages(
+        camera=FakeCamera(),
+        rectifier=FakeRectifier(),
+        perception=perception or FakePerception(),
+        formatter=formatter or FakeFormatter(),
+        retriever=retriever or FakeRetriever(),
+        llm=llm,
+        actuator=actuator or FakeActuator(),
+    )
     return Agent(stages, AgentSettings(**settings))
 
 
@@ -189,8 +206,11 @@ def test_the_backend_gets_the_screen_of_every_earlier_step_whatever_keep_screens
 @pytest.mark.parametrize("task", ["Change the ringtone", "Open Bluetooth", "Open Display, then go back"])
 def test_keep_screens_on_or_off_gives_the_heuristic_the_same_actions(task):
     def stuck(action):  # a screen that never moves: the heuristic must see that from the screens
-        return Outcome(True, "nothing moved: the screen cannot scroll down here", changed=False, reason="cannot_scroll") \
-            if isinstance(action, Scroll) else Outcome(True, "", changed=True)
+        return (
+            Outcome(True, "nothing moved: the screen cannot scroll down here", changed=False, reason="cannot_scroll")
+            if isinstance(action, Scroll)
+            else Outcome(True, "", changed=True)
+        )
 
     runs = {}
     for keep in (True, False):

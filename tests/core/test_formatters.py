@@ -18,16 +18,31 @@ def contacts_screen():
     tree = [
         Element(1, "Text", Box(40, 150, 600, 230), text="Contacts"),
         Element(2, "EditText", Box(40, 250, 1040, 330), text="Search"),
-        Element(3, "List", Box(0, 350, 1080, 900), children=[
-            Element(4, "ListItem", Box(0, 350, 1080, 520), children=[
-                Element(5, "Icon", Box(20, 380, 120, 480), label="call"),
-                Element(6, "Text", Box(140, 390, 800, 450), text="Alice <Smith>"),
-            ]),
-            Element(7, "ListItem", Box(0, 520, 1080, 690), children=[
-                Element(8, "Icon", Box(20, 550, 120, 650)),
-                Element(9, "Text", Box(140, 560, 800, 620), text="Bob"),
-            ]),
-        ]),
+        Element(
+            3,
+            "List",
+            Box(0, 350, 1080, 900),
+            children=[
+                Element(
+                    4,
+                    "ListItem",
+                    Box(0, 350, 1080, 520),
+                    children=[
+                        Element(5, "Icon", Box(20, 380, 120, 480), label="call"),
+                        Element(6, "Text", Box(140, 390, 800, 450), text="Alice <Smith>"),
+                    ],
+                ),
+                Element(
+                    7,
+                    "ListItem",
+                    Box(0, 520, 1080, 690),
+                    children=[
+                        Element(8, "Icon", Box(20, 550, 120, 650)),
+                        Element(9, "Text", Box(140, 560, 800, 620), text="Bob"),
+                    ],
+                ),
+            ],
+        ),
         Element(10, "TextButton", Box(700, 2000, 1040, 2100), text="Add contact"),
     ]
     return Screen(image=image, width=1080, height=2340, elements=tree, order=list(range(1, 11)))

@@ -109,8 +109,9 @@ def test_every_default_plugin_module_imports():
 
 @pytest.mark.slow
 def test_the_plugins_command_lists_every_stage_as_json():
-    out = subprocess.run([sys.executable, "-m", "periguru.cli", "plugins", "--json"], check=True,
-                         capture_output=True, text=True).stdout
+    out = subprocess.run(
+        [sys.executable, "-m", "periguru.cli", "plugins", "--json"], check=True, capture_output=True, text=True
+    ).stdout
     listing = json.loads(out)
     assert set(listing) == set(get_registry().entries)
     assert {"name": "document", "package": "periguru"} in listing["formatter"]

@@ -1,5 +1,6 @@
 """The heuristic backend on perceived screens: word and icon matches, ordinals, typing, examples,
 scrolling and finishing, each decided from the prompt alone."""
+
 from screens import Ids, chat, contacts, done, element, find, home, prompt_for, screen_of, settings, songs
 
 from periguru.actions import Back, Finish, LongPress, Scroll, Tap, Text, parse_action
@@ -68,16 +69,16 @@ def test_finishes_when_the_history_shows_every_named_thing_done():
 def test_follows_the_general_steps_of_a_similar_solved_task():
     example = Example("Turn on Bluetooth", "settings", ['Tap "Settings"', 'Tap "Bluetooth"', "Finish"])
     start, page = home(), settings()
-    assert drive("Turn on Wi-Fi", [start, page], example) == [Tap(find(start, "settings")),
-                                                            Tap(find(page, "Wi-Fi"))]
+    assert drive("Turn on Wi-Fi", [start, page], example) == [Tap(find(start, "settings")), Tap(find(page, "Wi-Fi"))]
     assert drive("Turn on Wi-Fi", [start]) == [Scroll("down")]
 
 
 def test_does_not_retap_an_element_that_just_failed():
     screen = settings()
     wifi = find(screen, "Wi-Fi")
-    failed = done(0, Tap(wifi), reply=f'Action: tap "Wi-Fi"\nFunction: Tap({wifi})', ok=False,
-                  feedback="the tap missed")
+    failed = done(
+        0, Tap(wifi), reply=f'Action: tap "Wi-Fi"\nFunction: Tap({wifi})', ok=False, feedback="the tap missed"
+    )
     reply = HeuristicLlm().decide(prompt_for("Turn on Wi-Fi", screen, [failed]))
     assert parse_action(reply.text) not in (Tap(wifi), Finish())
 
@@ -131,9 +132,11 @@ def test_then_clauses_are_done_in_order_with_one_back_between():
 
 def test_typed_text_is_sent_with_the_button_that_says_so():
     ids = Ids()
-    composer = screen_of(element(ids, "EditText", 1300, "On my way!", x1=800),
-                         element(ids, "TextButton", 1300, "Send", x0=850),
-                         element(ids, "Keyboard", 1450, h=800))
+    composer = screen_of(
+        element(ids, "EditText", 1300, "On my way!", x1=800),
+        element(ids, "TextButton", 1300, "Send", x0=850),
+        element(ids, "Keyboard", 1450, h=800),
+    )
     typed = done(1, Text("On my way!"), reply='Action: type "On my way!"\nFunction: Text("On my way!")')
     opened = done(0, Tap(1), reply='Action: tap "Daniel"\nFunction: Tap(1)')
     reply = HeuristicLlm().decide(prompt_for('Tell Daniel "On my way!"', composer, [opened, typed]))
@@ -142,15 +145,43 @@ def test_typed_text_is_sent_with_the_button_that_says_so():
 
 def test_an_ordinal_goes_to_the_list_its_heading_names():
     ids = Ids()
-    chips = element(ids, "List", 200, h=100, children=[
-        element(ids, "ListItem", 200, x0=40 + 200 * i, x1=220 + 200 * i, h=100,
-                children=[element(ids, "Text", 210, name, x0=50 + 200 * i, x1=210 + 200 * i, h=60)])
-        for i, name in enumerate(["All", "Fashion", "Home"])])
+    chips = element(
+        ids,
+        "List",
+        200,
+        h=100,
+        children=[
+            element(
+                ids,
+                "ListItem",
+                200,
+                x0=40 + 200 * i,
+                x1=220 + 200 * i,
+                h=100,
+                children=[element(ids, "Text", 210, name, x0=50 + 200 * i, x1=210 + 200 * i, h=60)],
+            )
+            for i, name in enumerate(["All", "Fashion", "Home"])
+        ],
+    )
     heading = element(ids, "Text", 400, "Deals of the day")
-    deals = element(ids, "List", 500, h=300, children=[
-        element(ids, "ListItem", 500, x0=40 + 330 * i, x1=340 + 330 * i, h=300,
-                children=[element(ids, "Text", 700, f"Deal {i + 1}", x0=50 + 330 * i, x1=330 + 330 * i, h=60)])
-        for i in range(3)])
+    deals = element(
+        ids,
+        "List",
+        500,
+        h=300,
+        children=[
+            element(
+                ids,
+                "ListItem",
+                500,
+                x0=40 + 330 * i,
+                x1=340 + 330 * i,
+                h=300,
+                children=[element(ids, "Text", 700, f"Deal {i + 1}", x0=50 + 330 * i, x1=330 + 330 * i, h=60)],
+            )
+            for i in range(3)
+        ],
+    )
     screen = screen_of(chips, heading, deals)
     second = list(deals.children)[1]
     assert drive("Open the second deal", [screen])[0] == Tap(second.id)
@@ -158,8 +189,11 @@ def test_an_ordinal_goes_to_the_list_its_heading_names():
 
 def test_an_unquoted_search_is_typed_into_the_search_field_first():
     ids = Ids()
-    shop = screen_of(element(ids, "EditText", 150, "Search groceries"),
-                     element(ids, "Text", 400, "Whole milk"), element(ids, "TextButton", 500, "Add to cart"))
+    shop = screen_of(
+        element(ids, "EditText", 150, "Search groceries"),
+        element(ids, "Text", 400, "Whole milk"),
+        element(ids, "TextButton", 500, "Add to cart"),
+    )
     ids = Ids()
     typing = screen_of(element(ids, "EditText", 150, "Search groceries"), element(ids, "Keyboard", 1450, h=800))
     task = "Search for oat milk and add it to the cart"

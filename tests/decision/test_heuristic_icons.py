@@ -1,5 +1,6 @@
 """The heuristic on icon-only buttons, typing then submitting, and headings: synthetic screens for
 the rules, and whole episodes through real perception of the simulated phone."""
+
 import pytest
 from hydra import compose, initialize_config_module
 from screens import Ids, element, prompt_for, screen_of
@@ -13,14 +14,31 @@ from periguru.runner import run_task
 
 def toolbar_screen():
     ids = Ids()
-    bar = element(ids, "UpperTaskBar", 60, h=160, children=[
-        element(ids, "Icon", 90, x0=30, x1=130, h=100),
-        element(ids, "Text", 100, "Morning Post", x0=170, x1=600, h=80),
-        element(ids, "Icon", 90, x0=820, x1=920, h=100),
-        element(ids, "Icon", 90, x0=950, x1=1050, h=100)])
-    items = [element(ids, "ListItem", 400 + 300 * i, h=280, children=[
-        element(ids, "Text", 420 + 300 * i, f"Story number {i + 1} about the weather", x0=60, x1=800),
-        element(ids, "Icon", 560 + 300 * i, x0=940, x1=1020, h=80)]) for i in range(3)]
+    bar = element(
+        ids,
+        "UpperTaskBar",
+        60,
+        h=160,
+        children=[
+            element(ids, "Icon", 90, x0=30, x1=130, h=100),
+            element(ids, "Text", 100, "Morning Post", x0=170, x1=600, h=80),
+            element(ids, "Icon", 90, x0=820, x1=920, h=100),
+            element(ids, "Icon", 90, x0=950, x1=1050, h=100),
+        ],
+    )
+    items = [
+        element(
+            ids,
+            "ListItem",
+            400 + 300 * i,
+            h=280,
+            children=[
+                element(ids, "Text", 420 + 300 * i, f"Story number {i + 1} about the weather", x0=60, x1=800),
+                element(ids, "Icon", 560 + 300 * i, x0=940, x1=1020, h=80),
+            ],
+        )
+        for i in range(3)
+    ]
     heading = element(ids, "Text", 300, "LATEST", x1=300, h=60)
     return screen_of(bar, heading, element(ids, "List", 400, h=900, children=items))
 
@@ -69,10 +87,13 @@ def test_a_new_episode_forgets_the_guesses_of_the_last():
     llm = HeuristicLlm()
     first = llm.decide(prompt_for("Open my shopping cart", screen))
     history = [Step(0, "", first.text, Tap(right_outer.id), Outcome(True, "", changed=True))]
-    assert parse_action(llm.decide(prompt_for("Open my shopping cart", screen, history, screens=[screen])).text) == Back()
+    assert (
+        parse_action(llm.decide(prompt_for("Open my shopping cart", screen, history, screens=[screen])).text) == Back()
+    )
     llm.start("Open my shopping cart")
-    assert parse_action(llm.decide(prompt_for("Open my shopping cart", screen, history, screens=[screen])).text) \
-        != Back(), "without its own guess on record, the earlier tap is not a guess to undo"
+    assert (
+        parse_action(llm.decide(prompt_for("Open my shopping cart", screen, history, screens=[screen])).text) != Back()
+    ), "without its own guess on record, the earlier tap is not a guess to undo"
 
 
 def test_the_side_menu_is_the_top_left_icon():
@@ -114,8 +135,9 @@ def run(task_id, tmp_path):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("task_id, most_steps", [("news.open_top_story", 2), ("shop.open_cart", 4),
-                                                  ("messages.tell_daniel", 6)])
+@pytest.mark.parametrize(
+    "task_id, most_steps", [("news.open_top_story", 2), ("shop.open_cart", 4), ("messages.tell_daniel", 6)]
+)
 @pytest.mark.slow
 def test_real_screens_from_the_simulated_phone(task_id, most_steps, tmp_path):
     episode = run(task_id, tmp_path)

@@ -2,6 +2,7 @@
 synonyms stand for the task's word, the task's ordinal or the item's name says which item's icon,
 a label that fits a role keeps the icon in that role's guesses, a dialog that follows is confirmed;
 and whole episodes through real perception."""
+
 import pytest
 from hydra import compose, initialize_config_module
 from screens import Ids, element, prompt_for, screen_of
@@ -17,15 +18,32 @@ from periguru.runner import run_task
 def feed(label="favorite border", top_right="search"):
     """A top bar, then posts: an unlabelled avatar, a name, a line of text and a labelled action icon."""
     ids = Ids()
-    bar = element(ids, "UpperTaskBar", 60, h=160, children=[
-        element(ids, "Icon", 90, label="menu", x0=30, x1=130, h=100),
-        element(ids, "Text", 100, "Morning Post", x0=170, x1=600, h=80),
-        element(ids, "Icon", 90, label=top_right, x0=950, x1=1050, h=100)])
-    posts = [element(ids, "ListItem", 300 + 300 * i, h=280, children=[
-        element(ids, "Icon", 320 + 300 * i, x0=50, x1=150, h=100),
-        element(ids, "Text", 320 + 300 * i, f"Writer {i + 1} @writer{i + 1}", x0=180, x1=800, h=60),
-        element(ids, "Text", 400 + 300 * i, f"Post number {i + 1} about the weather", x0=180, x1=800, h=60),
-        element(ids, "Icon", 480 + 300 * i, label=label, x0=940, x1=1020, h=80)]) for i in range(3)]
+    bar = element(
+        ids,
+        "UpperTaskBar",
+        60,
+        h=160,
+        children=[
+            element(ids, "Icon", 90, label="menu", x0=30, x1=130, h=100),
+            element(ids, "Text", 100, "Morning Post", x0=170, x1=600, h=80),
+            element(ids, "Icon", 90, label=top_right, x0=950, x1=1050, h=100),
+        ],
+    )
+    posts = [
+        element(
+            ids,
+            "ListItem",
+            300 + 300 * i,
+            h=280,
+            children=[
+                element(ids, "Icon", 320 + 300 * i, x0=50, x1=150, h=100),
+                element(ids, "Text", 320 + 300 * i, f"Writer {i + 1} @writer{i + 1}", x0=180, x1=800, h=60),
+                element(ids, "Text", 400 + 300 * i, f"Post number {i + 1} about the weather", x0=180, x1=800, h=60),
+                element(ids, "Icon", 480 + 300 * i, label=label, x0=940, x1=1020, h=80),
+            ],
+        )
+        for i in range(3)
+    ]
     return screen_of(bar, element(ids, "List", 300, h=900, children=posts))
 
 
@@ -81,15 +99,37 @@ def split_stories():
     """A one-story banner list, then stories that perception split in two items: the headline, then
     its source with the bookmark."""
     ids = Ids()
-    banner = element(ids, "List", 200, h=500, children=[element(ids, "ListItem", 200, h=500, children=[
-        element(ids, "Text", 500, "Top story of the day about the weather", x1=900)])])
+    banner = element(
+        ids,
+        "List",
+        200,
+        h=500,
+        children=[
+            element(
+                ids,
+                "ListItem",
+                200,
+                h=500,
+                children=[element(ids, "Text", 500, "Top story of the day about the weather", x1=900)],
+            )
+        ],
+    )
     parts = []
     for i in range(3):
         y = 800 + 300 * i
         parts.append(element(ids, "ListItem", y, h=100, children=[element(ids, "Text", y, f"Headline {i + 1}")]))
-        parts.append(element(ids, "ListItem", y + 120, h=100, children=[
-            element(ids, "Text", y + 130, f"Source {i + 1} · 2 min read", x1=700),
-            element(ids, "Icon", y + 130, label="bookmark border", x0=940, x1=1020)]))
+        parts.append(
+            element(
+                ids,
+                "ListItem",
+                y + 120,
+                h=100,
+                children=[
+                    element(ids, "Text", y + 130, f"Source {i + 1} · 2 min read", x1=700),
+                    element(ids, "Icon", y + 130, label="bookmark border", x0=940, x1=1020),
+                ],
+            )
+        )
     return screen_of(banner, element(ids, "List", 800, h=900, children=parts))
 
 
@@ -102,14 +142,26 @@ def test_an_ordinal_counts_the_items_that_have_the_action_and_skips_lists_too_sh
 
 def cart(dialog=False):
     ids = Ids()
-    items = [element(ids, "ListItem", 300 + 200 * i, h=180, children=[
-        element(ids, "Text", 320 + 200 * i, name, x0=60, x1=700),
-        element(ids, "Icon", 320 + 200 * i, label="delete outline", x0=940, x1=1020)])
-        for i, name in enumerate(["Sourdough loaf", "Whole milk", "Wildflower honey"])]
+    items = [
+        element(
+            ids,
+            "ListItem",
+            300 + 200 * i,
+            h=180,
+            children=[
+                element(ids, "Text", 320 + 200 * i, name, x0=60, x1=700),
+                element(ids, "Icon", 320 + 200 * i, label="delete outline", x0=940, x1=1020),
+            ],
+        )
+        for i, name in enumerate(["Sourdough loaf", "Whole milk", "Wildflower honey"])
+    ]
     roots = [element(ids, "Text", 120, "Your cart"), element(ids, "List", 300, h=600, children=items)]
     if dialog:
-        roots += [element(ids, "Text", 1200, "Remove Whole milk?"), element(ids, "TextButton", 1400, "Keep", x1=500),
-                  element(ids, "TextButton", 1400, "Remove", x0=580)]
+        roots += [
+            element(ids, "Text", 1200, "Remove Whole milk?"),
+            element(ids, "TextButton", 1400, "Keep", x1=500),
+            element(ids, "TextButton", 1400, "Remove", x0=580),
+        ]
     return screen_of(*roots)
 
 
@@ -127,12 +179,22 @@ def test_the_item_the_task_names_gets_its_labelled_action_then_the_dialog_is_con
 
 def test_a_quoted_name_says_which_items_icon_and_is_not_typed_afterwards():
     ids = Ids()
-    words_ = [element(ids, "ListItem", 400 + 200 * i, h=180, children=[
-        element(ids, "Text", 420 + 200 * i, word, x0=60, x1=700),
-        element(ids, "Icon", 420 + 200 * i, label="star border", x0=940, x1=1020)])
-        for i, word in enumerate(["hola", "gracias", "la manzana"])]
-    screen = screen_of(element(ids, "EditText", 150, "Search in Spanish or English"),
-                       element(ids, "List", 400, h=600, children=words_))
+    words_ = [
+        element(
+            ids,
+            "ListItem",
+            400 + 200 * i,
+            h=180,
+            children=[
+                element(ids, "Text", 420 + 200 * i, word, x0=60, x1=700),
+                element(ids, "Icon", 420 + 200 * i, label="star border", x0=940, x1=1020),
+            ],
+        )
+        for i, word in enumerate(["hola", "gracias", "la manzana"])
+    ]
+    screen = screen_of(
+        element(ids, "EditText", 150, "Search in Spanish or English"), element(ids, "List", 400, h=600, children=words_)
+    )
     task = 'Star the word "la manzana"'
     llm = HeuristicLlm()
     first = llm.decide(prompt_for(task, screen))
@@ -149,16 +211,27 @@ def test_a_search_icon_labelled_search_opens_the_field_for_an_unquoted_search():
 
 def run(task_id, tmp_path, labeller):
     with initialize_config_module("periguru.conf", version_base=None):
-        cfg = compose("periguru", overrides=[f"task.id={task_id}", "llm_cache.enabled=false",
-                                             f"icon_labeller.name={labeller}"])
+        cfg = compose(
+            "periguru", overrides=[f"task.id={task_id}", "llm_cache.enabled=false", f"icon_labeller.name={labeller}"]
+        )
     return run_task(cfg, tmp_path, quiet=True)
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("task_id, most_steps", [
-    ("chirp.like_first", 2), ("headlines.save_second", 2), ("campus.bookmark_third_lecture", 2),
-    ("news.bookmark_third", 2), ("bazaar.wish_second_deal", 3), ("messages.new_chat", 2),
-    ("flashcards.open_settings", 2), ("shop.remove_milk", 4), ("news.search_mars", 7)])
+@pytest.mark.parametrize(
+    "task_id, most_steps",
+    [
+        ("chirp.like_first", 2),
+        ("headlines.save_second", 2),
+        ("campus.bookmark_third_lecture", 2),
+        ("news.bookmark_third", 2),
+        ("bazaar.wish_second_deal", 3),
+        ("messages.new_chat", 2),
+        ("flashcards.open_settings", 2),
+        ("shop.remove_milk", 4),
+        ("news.search_mars", 7),
+    ],
+)
 @pytest.mark.slow
 def test_real_screens_with_labelled_icons(task_id, most_steps, tmp_path):
     episode = run(task_id, tmp_path, "classifier")

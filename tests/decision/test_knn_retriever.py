@@ -1,4 +1,5 @@
 """The knn retriever over the built-in case database and over a case file of one's own."""
+
 import pytest
 
 from periguru.errors import PeriguruError
@@ -27,10 +28,12 @@ def test_nothing_similar_gives_no_example():
 
 def test_the_same_app_breaks_a_tie_and_the_same_task_is_never_returned(tmp_path):
     path = tmp_path / "cases.yaml"
-    path.write_text("cases:\n"
-                    "  - {app: mail, instruction: Open the inbox, steps: ['Tap \"Inbox\"', Finish]}\n"
-                    "  - {app: chat, instruction: Open the inbox, steps: ['Tap \"Chats\"', Finish]}\n"
-                    "  - {app: chat, instruction: Open the archive, steps: ['Tap \"Archive\"', Finish]}\n")
+    path.write_text(
+        "cases:\n"
+        "  - {app: mail, instruction: Open the inbox, steps: ['Tap \"Inbox\"', Finish]}\n"
+        "  - {app: chat, instruction: Open the inbox, steps: ['Tap \"Chats\"', Finish]}\n"
+        "  - {app: chat, instruction: Open the archive, steps: ['Tap \"Archive\"', Finish]}\n"
+    )
     retriever = KnnRetriever(cases=str(path), k=3, min_score=0.0)
     assert [e.app for e in retriever.nearest("open the inbox please", "chat")][:2] == ["chat", "mail"]
     assert [e.instruction for e in retriever.nearest("Open the inbox")] == ["Open the archive"]
@@ -63,5 +66,5 @@ def test_solved_suite_tasks_become_cases_written_by_what_was_touched():
     assert len(suite_cases) >= 20
     own = next(c for c in suite_cases if c.id == task.id)
     assert own.steps[-1] == "Finish" and all(parse_case_step(s) for s in own.steps)
-    assert own.steps[0].startswith(("Tap \"", "Long_press \"", "Scroll", "Back"))
+    assert own.steps[0].startswith(('Tap "', 'Long_press "', "Scroll", "Back"))
     assert task.instruction not in [e.instruction for e in retriever.nearest(task.instruction, task.app)]

@@ -1,5 +1,6 @@
 """The oracle on the simulated phone: it follows the reference solution through the perceived
 elements that cover the ground-truth targets, and says it is evaluation-only."""
+
 import pytest
 from hydra import compose, initialize_config_module
 

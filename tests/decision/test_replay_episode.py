@@ -1,4 +1,5 @@
 """A whole episode recorded through the reply cache, then rerun by `replay` with no backend at all."""
+
 import pytest
 from hydra import compose, initialize_config_module
 
@@ -28,6 +29,7 @@ def test_a_replayed_episode_repeats_the_recorded_one_without_calling_a_backend(t
     replayed, _, solved_again = episode(tmp_path / "b", cache, "+llm=replay", f"llm.cache_dir={cache}", wrap=False)
     assert solved_again
     assert [s.reply for s in replayed.steps] == [s.reply for s in recorded.steps]
-    missed, _, _ = episode(tmp_path / "c", cache, "+llm=replay", f"llm.cache_dir={cache}", "phone.theme=dark",
-                           wrap=False)
+    missed, _, _ = episode(
+        tmp_path / "c", cache, "+llm=replay", f"llm.cache_dir={cache}", "phone.theme=dark", wrap=False
+    )
     assert missed.result == "error" and "no cached reply of oracle/oracle" in missed.reason

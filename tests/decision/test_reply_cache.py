@@ -1,4 +1,5 @@
 """Replies cached on disk under (backend, model, prompt, image); replay reads only the cache."""
+
 import numpy as np
 import pytest
 from screens import prompt_for, settings
@@ -32,9 +33,12 @@ def test_a_second_identical_prompt_is_answered_from_disk(tmp_path):
 
 def test_the_key_covers_backend_model_prompt_text_and_image_bytes():
     prompt = prompt_for("Turn on Wi-Fi", settings())
-    keys = {reply_key("litellm", "gpt-4o", prompt), reply_key("litellm", "gpt-4o-mini", prompt),
-            reply_key("heuristic", "gpt-4o", prompt),
-            reply_key("litellm", "gpt-4o", prompt_for("Turn on Bluetooth", settings()))}
+    keys = {
+        reply_key("litellm", "gpt-4o", prompt),
+        reply_key("litellm", "gpt-4o-mini", prompt),
+        reply_key("heuristic", "gpt-4o", prompt),
+        reply_key("litellm", "gpt-4o", prompt_for("Turn on Bluetooth", settings())),
+    }
     image = np.zeros((8, 4, 3), np.uint8)
     prompt.image = image
     keys.add(reply_key("litellm", "gpt-4o", prompt))
@@ -71,6 +75,7 @@ def test_replay_is_not_wrapped_twice_and_usage_survives(tmp_path):
     class Paid:
         def decide(self, prompt):
             from periguru.episode import Usage
+
             return Reply("Function: Back()", Usage(900, 40, 0.0031), backend="litellm")
 
     prompt = prompt_for("Go back", settings())

@@ -1,11 +1,12 @@
 """The whole loop with real plugins: the simulated phone, real perception, real touches."""
-import pytest
+
 import json
 import signal
 import subprocess
 import sys
 import time
 
+import pytest
 from e2e_helpers import read_steps
 
 
@@ -48,9 +49,20 @@ def test_the_same_bad_reply_three_times_ends_the_episode(periguru):
 def test_ctrl_c_loses_no_finished_step(tmp_path):
     run_dir = tmp_path / "run"
     process = subprocess.Popen(
-        [sys.executable, "-m", "periguru.cli", f"hydra.run.dir={run_dir}", "llm.name=scripted",
-         "+llm.then='Scroll(\"down\")'", "agent.max_steps=60"], cwd=tmp_path,
-        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        [
+            sys.executable,
+            "-m",
+            "periguru.cli",
+            f"hydra.run.dir={run_dir}",
+            "llm.name=scripted",
+            "+llm.then='Scroll(\"down\")'",
+            "agent.max_steps=60",
+        ],
+        cwd=tmp_path,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
     steps_file = run_dir / "steps.jsonl"
     deadline = time.time() + 240
     while time.time() < deadline and process.poll() is None:
@@ -72,9 +84,10 @@ def test_ctrl_c_loses_no_finished_step(tmp_path):
 def test_a_sweep_runs_one_job_per_value(tmp_path):
     from e2e_helpers import run_periguru
 
-    result = run_periguru("-m", f"hydra.sweep.dir={tmp_path / 'sweep'}", "+formatter=document,labels",
-                          "llm.name=scripted", cwd=tmp_path)
+    result = run_periguru(
+        "-m", f"hydra.sweep.dir={tmp_path / 'sweep'}", "+formatter=document,labels", "llm.name=scripted", cwd=tmp_path
+    )
     assert result.returncode == 1, result.stderr[-3000:]  # 1: both jobs Finish() before the task is done
     prompts = [read_steps(tmp_path / "sweep" / str(job))[0]["prompt"] for job in (0, 1)]
-    assert '<div id=' in prompts[0] or '<p id=' in prompts[0]
+    assert "<div id=" in prompts[0] or "<p id=" in prompts[0]
     assert "Numbered elements" in prompts[1]

@@ -1,4 +1,5 @@
 """The default task with the other detector, chosen from the command line."""
+
 import pytest
 
 from periguru.perception.yolo import WEIGHTS

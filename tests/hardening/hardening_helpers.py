@@ -1,5 +1,6 @@
 """Helpers of the bad-input corpus (tests/hardening): every input is handled (a clear error, feedback, or a named bound) within
 a generous time limit. The limit is a hang detector, not a speed test."""
+
 from __future__ import annotations
 
 import signal
@@ -25,6 +26,7 @@ class Hung(Exception):
 @contextmanager
 def time_limit(seconds: float = HANG_LIMIT_S):
     """Raise Hung when the block runs longer than `seconds` (SIGALRM: the main thread only)."""
+
     def on_alarm(signum, frame):
         raise Hung(f"still running after {seconds} s: a hang or unbounded work")
 
@@ -38,8 +40,13 @@ def time_limit(seconds: float = HANG_LIMIT_S):
 
 
 def screen() -> Screen:
-    return Screen(image=np.zeros((2340, 1080, 3), np.uint8), width=1080, height=2340,
-                  elements=[Element(1, "Button", Box(0, 0, 1080, 200), text="Menu")], order=[1])
+    return Screen(
+        image=np.zeros((2340, 1080, 3), np.uint8),
+        width=1080,
+        height=2340,
+        elements=[Element(1, "Button", Box(0, 0, 1080, 200), text="Menu")],
+        order=[1],
+    )
 
 
 @dataclass

@@ -2,6 +2,7 @@
 happened (0 success, 1 task failed, 2 usage/config error, 3 runtime error, 130 SIGINT, 143 SIGTERM),
 a config error is one message naming the key, the value and what is allowed (no traceback), and an
 interrupted run leaves every file whole and consistent. Real subprocesses."""
+
 from __future__ import annotations
 
 import json
@@ -24,8 +25,13 @@ TASK = "task.id=bazaar.free_shipping"
 def periguru(tmp_path: Path, *overrides: str) -> subprocess.Popen:
     env = dict(os.environ, PERIGURU_REPLY_CACHE=str(tmp_path / "replies"), PYTHONUNBUFFERED="1")
     env.pop("HYDRA_FULL_ERROR", None)
-    return subprocess.Popen([sys.executable, "-m", "periguru.cli", *overrides, f"hydra.run.dir={tmp_path / 'run'}"],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+    return subprocess.Popen(
+        [sys.executable, "-m", "periguru.cli", *overrides, f"hydra.run.dir={tmp_path / 'run'}"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        env=env,
+    )
 
 
 def finished(process: subprocess.Popen) -> tuple[int, str, str]:
@@ -66,8 +72,9 @@ def test_a_group_file_that_does_not_parse_is_named_with_its_line(tmp_path):
     group = tmp_path / "conf" / "llm"
     group.mkdir(parents=True)
     (group / "broken.yaml").write_text("name: heuristic\n  bad: [unclosed\n")
-    status, out, err = finished(periguru(tmp_path, TASK, f"hydra.searchpath=[file://{tmp_path / 'conf'}]",
-                                         "+llm=broken"))
+    status, out, err = finished(
+        periguru(tmp_path, TASK, f"hydra.searchpath=[file://{tmp_path / 'conf'}]", "+llm=broken")
+    )
     assert status == 2 and "Traceback" not in err
     assert f"{group / 'broken.yaml'}:2: the YAML does not parse" in err
 
@@ -101,8 +108,9 @@ def wait_for_a_step(process: subprocess.Popen) -> None:
 
 @pytest.mark.parametrize("signum, status", [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
 def test_an_interrupt_is_one_line_and_every_file_is_whole(tmp_path, signum, status):
-    process = periguru(tmp_path, TASK, "llm.name=scripted", "+llm.then='Scroll(down)'",
-                       "agent.max_steps=200", "agent.max_failures=200")
+    process = periguru(
+        tmp_path, TASK, "llm.name=scripted", "+llm.then='Scroll(down)'", "agent.max_steps=200", "agent.max_failures=200"
+    )
     wait_for_a_step(process)
     time.sleep(0.7)  # somewhere inside a later step
     process.send_signal(signum)
@@ -110,7 +118,8 @@ def test_an_interrupt_is_one_line_and_every_file_is_whole(tmp_path, signum, stat
     assert code == status, err
     assert "Traceback" not in err
     assert [line for line in err.splitlines() if line.strip()] == [
-        f"periguru: stopped by {signal.Signals(signum).name}; the episode so far is in {tmp_path / 'run'}"]
+        f"periguru: stopped by {signal.Signals(signum).name}; the episode so far is in {tmp_path / 'run'}"
+    ]
     run = tmp_path / "run"
     episode = episode_of(tmp_path)
     lines = [json.loads(line) for line in (run / "steps.jsonl").read_text().splitlines()]

@@ -1,5 +1,6 @@
 """Images that are huge, odd or broken: the size is checked before any conversion, and every
 problem is an ImageError (never a DecompressionBombError, MemoryError or ValueError)."""
+
 from __future__ import annotations
 
 import struct
@@ -46,11 +47,14 @@ def test_odd_values_still_convert():
 
 def png_claiming(width: int, height: int) -> bytes:
     """A small PNG whose header claims width × height (its pixel data is a few bytes)."""
+
     def chunk(kind: bytes, data: bytes) -> bytes:
         return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+
     header = struct.pack(">IIBBBBB", width, height, 8, 0, 0, 0, 0)
-    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header) + chunk(b"IDAT", zlib.compress(b"\0" * 64))
-            + chunk(b"IEND", b""))
+    return (
+        b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header) + chunk(b"IDAT", zlib.compress(b"\0" * 64)) + chunk(b"IEND", b"")
+    )
 
 
 FILES = {

@@ -1,20 +1,45 @@
 """Properties of the action parser: its time grows linearly with the reply's length, and any
 string survives Text(...) printed then parsed."""
+
 from __future__ import annotations
 
-import pytest
 import contextlib
 import json
 import time
 
+import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from periguru.actions import ActionParseError, Text, format_action, parse_action
 
 # Pieces LLM replies (and hostile ones) are made of: calls opened and not closed, quotes, fences.
-PIECES = ["Tap(", "Text(\"", "tap(", "'", "\"", "(", ")", "```", "```python\n", "\\", ",", "x=", "5",
-          "Function: ", "\n", " ", "I'm", "Back()", "Finish", "“", "”", "Scroll(down", "[", "]"]
+PIECES = [
+    "Tap(",
+    'Text("',
+    "tap(",
+    "'",
+    '"',
+    "(",
+    ")",
+    "```",
+    "```python\n",
+    "\\",
+    ",",
+    "x=",
+    "5",
+    "Function: ",
+    "\n",
+    " ",
+    "I'm",
+    "Back()",
+    "Finish",
+    "“",
+    "”",
+    "Scroll(down",
+    "[",
+    "]",
+]
 
 
 def best_time(reply: str, runs: int = 3) -> float:

@@ -1,5 +1,6 @@
 """Nothing done is lost: a bug in a stage still leaves episode.json saying "error", and a signal
 that arrives while a step is written is held until its files are whole and agree."""
+
 from __future__ import annotations
 
 import json
@@ -17,8 +18,15 @@ from periguru.recorder import EpisodeRecorder
 
 def stages(**replace) -> Stages:
     still = Still()
-    parts = {"camera": still, "rectifier": still, "perception": still, "formatter": still, "retriever": still,
-             "llm": ScriptedLlmFake(['Scroll("down")']), "actuator": RecordingActuatorFake()}
+    parts = {
+        "camera": still,
+        "rectifier": still,
+        "perception": still,
+        "formatter": still,
+        "retriever": still,
+        "llm": ScriptedLlmFake(['Scroll("down")']),
+        "actuator": RecordingActuatorFake(),
+    }
     parts.update(replace)
     return Stages(**parts)
 
@@ -64,7 +72,11 @@ def test_a_signal_during_a_write_waits_until_the_files_agree(tmp_path, handlers)
     assert episode["result"] == "interrupted" and "SIGTERM" in episode["reason"]
     assert len(episode["steps"]) == len(lines) == 2  # the step being written was finished, no more
     assert sorted(p.name for p in tmp_path.glob("step_*.png")) == [
-        "step_00.png", "step_00_raw.png", "step_01.png", "step_01_raw.png"]
+        "step_00.png",
+        "step_00_raw.png",
+        "step_01.png",
+        "step_01_raw.png",
+    ]
     assert not list(tmp_path.glob("*.tmp"))
 
 

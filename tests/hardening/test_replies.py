@@ -1,5 +1,6 @@
 """LLM replies that are long, unclosed, nested, quoted or aim off the screen: each is parsed in
 linear time (or refused at a named bound) and never becomes a touch somewhere else."""
+
 from __future__ import annotations
 
 import pytest
@@ -58,13 +59,28 @@ def test_named_bounds_say_what_they_are():
     assert parse_action(LONG_REPLIES["lines before a call"]) == Tap(5)
 
 
-QUOTED = ["```Tap(9)```", "```python\nFinish()\n```", "a ``` b", "Function: Back()", "it's", "(", ")",
-          "\\", '"', "“quoted”", "Tap(3)", "```", "`", "line\nbreak"]
+QUOTED = [
+    "```Tap(9)```",
+    "```python\nFinish()\n```",
+    "a ``` b",
+    "Function: Back()",
+    "it's",
+    "(",
+    ")",
+    "\\",
+    '"',
+    "“quoted”",
+    "Tap(3)",
+    "```",
+    "`",
+    "line\nbreak",
+]
 
 
 @pytest.mark.parametrize("text", QUOTED)
 def test_quoted_text_is_typed_exactly(text):
     import json
+
     assert parse_action(f"Text({json.dumps(text)})") == Text(text)
     assert parse_action(f"Thought: type it.\nFunction: Text({json.dumps(text)})") == Text(text)
 
@@ -75,9 +91,17 @@ def test_fences_outside_quotes_are_still_stripped():
     assert parse_action("I'm not sure. Tap(I'm lost) Tap(5)") == Tap(5)
 
 
-OFF_SCREEN = ["Tap(x=1e99, y=1e99)", "Tap(x=-5, y=100)", "Tap(x=100, y=-0.5)", "Tap(x=1080, y=100)",
-              "Tap(x=100, y=2340)", "Tap(x=nan, y=100)", "Tap(x=inf, y=100)", "Long_press(x=1e308, y=1)",
-              "Tap(-1, 1e999)"]
+OFF_SCREEN = [
+    "Tap(x=1e99, y=1e99)",
+    "Tap(x=-5, y=100)",
+    "Tap(x=100, y=-0.5)",
+    "Tap(x=1080, y=100)",
+    "Tap(x=100, y=2340)",
+    "Tap(x=nan, y=100)",
+    "Tap(x=inf, y=100)",
+    "Long_press(x=1e308, y=1)",
+    "Tap(-1, 1e999)",
+]
 
 
 @pytest.mark.parametrize("reply", OFF_SCREEN)
@@ -90,8 +114,15 @@ def test_a_point_off_the_screen_is_refused_not_clamped(reply):
 def test_the_agent_gives_bad_target_feedback_and_touches_nothing():
     replies = OFF_SCREEN + ["Tap(" + "9" * 5000 + ")", "Finish()"]
     actuator, still = RecordingActuatorFake(), Still()
-    stages = Stages(camera=still, rectifier=still, perception=still, formatter=still, retriever=still,
-                    llm=ScriptedLlmFake(replies), actuator=actuator)
+    stages = Stages(
+        camera=still,
+        rectifier=still,
+        perception=still,
+        formatter=still,
+        retriever=still,
+        llm=ScriptedLlmFake(replies),
+        actuator=actuator,
+    )
     with time_limit():
         episode = Agent(stages, AgentSettings(max_steps=20, max_failures=20)).run("open the menu")
     assert actuator.performed == []

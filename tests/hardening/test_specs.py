@@ -1,6 +1,7 @@
 """App and task files that would exhaust time or memory: alias bombs, huge repetitions, loops over
 loops, huge format widths, deep nesting. Each is a SpecError that names file:line, in time; one
 broken file in an added folder leaves the other tasks loadable."""
+
 from __future__ import annotations
 
 import re
@@ -69,8 +70,10 @@ EXPRESSIONS = {
 
 
 def app_with(expression: str) -> str:
-    return ('id: bad\nname: Bad\nstart: home\nstate: {n: 1}\nscreens:\n  home:\n    body:\n'
-            f'      - {{type: text, text: "{{{expression}}}"}}\n')
+    return (
+        "id: bad\nname: Bad\nstart: home\nstate: {n: 1}\nscreens:\n  home:\n    body:\n"
+        f'      - {{type: text, text: "{{{expression}}}"}}\n'
+    )
 
 
 @pytest.mark.parametrize("name", EXPRESSIONS)
@@ -100,7 +103,7 @@ BROKEN_TASK_FILES = {
     "unknown_app.yaml": "app: nowhere\ntasks: []\n",
     "bomb.yaml": laughs(),
     "costly.yaml": "app: news\ntasks:\n  - id: news.costly\n    instruction: x\n    kind: feasible\n"
-                   "    success: \"'a' * 1000000000 == 'a'\"\n",
+    "    success: \"'a' * 1000000000 == 'a'\"\n",
 }
 
 

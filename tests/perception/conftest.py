@@ -1,16 +1,26 @@
 import pytest
 from painter import contacts_screen
 
-from periguru.plugins import get_registry
 from periguru.perception.pipeline import Perception
+from periguru.plugins import get_registry
 
 
 def build_perception(**stages) -> Perception:
     registry = get_registry()
-    names = {"detector": "uied", "ocr": "rapidocr", "icon_labeller": "none", "clusterer": "dbscan",
-             "sorter": "xycut", **stages}
-    return Perception(*(registry.create(stage, {"name": names[stage]}) for stage in
-                        ("detector", "ocr", "icon_labeller", "clusterer", "sorter")))
+    names = {
+        "detector": "uied",
+        "ocr": "rapidocr",
+        "icon_labeller": "none",
+        "clusterer": "dbscan",
+        "sorter": "xycut",
+        **stages,
+    }
+    return Perception(
+        *(
+            registry.create(stage, {"name": names[stage]})
+            for stage in ("detector", "ocr", "icon_labeller", "clusterer", "sorter")
+        )
+    )
 
 
 @pytest.fixture(scope="session")

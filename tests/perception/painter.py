@@ -3,6 +3,7 @@
 Independent of the simulated phone on purpose: these screens pin down perception's behaviour on
 pictures whose every element we placed ourselves, at any resolution and in light or dark themes.
 """
+
 from __future__ import annotations
 
 import random
@@ -15,26 +16,84 @@ from periguru.geometry import Box
 
 ROBOTO = "/usr/share/fonts/truetype/roboto/unhinted/RobotoTTF/Roboto-{}.ttf"
 ICONS_TTF = "/usr/share/fonts/truetype/material-design-icons-iconfont/MaterialIcons-Regular.ttf"
-GLYPHS = {"menu": 0xE5D2, "search": 0xE8B6, "more_vert": 0xE5D4, "star": 0xE838, "person": 0xE7FD,
-          "call": 0xE0B0, "mail": 0xE158, "settings": 0xE8B8, "share": 0xE80D, "home": 0xE88A,
-          "favorite": 0xE87D, "send": 0xE163, "wifi": 0xE63E, "battery_full": 0xE1A4,
-          "signal_cellular_4_bar": 0xE1C8, "check_box": 0xE834, "arrow_back": 0xE5C4, "add": 0xE145}
+GLYPHS = {
+    "menu": 0xE5D2,
+    "search": 0xE8B6,
+    "more_vert": 0xE5D4,
+    "star": 0xE838,
+    "person": 0xE7FD,
+    "call": 0xE0B0,
+    "mail": 0xE158,
+    "settings": 0xE8B8,
+    "share": 0xE80D,
+    "home": 0xE88A,
+    "favorite": 0xE87D,
+    "send": 0xE163,
+    "wifi": 0xE63E,
+    "battery_full": 0xE1A4,
+    "signal_cellular_4_bar": 0xE1C8,
+    "check_box": 0xE834,
+    "arrow_back": 0xE5C4,
+    "add": 0xE145,
+}
 
 THEMES = {
-    "light": dict(bg=(255, 255, 255), fg=(33, 33, 33), dim=(117, 117, 117), bar=(98, 0, 238),
-                  on_bar=(255, 255, 255), accent=(3, 169, 244), line=(224, 224, 224), key=(240, 240, 240),
-                  kbd=(210, 213, 219)),
-    "dark": dict(bg=(18, 18, 18), fg=(236, 236, 236), dim=(160, 160, 160), bar=(40, 40, 48),
-                 on_bar=(236, 236, 236), accent=(187, 134, 252), line=(60, 60, 60), key=(70, 70, 70),
-                 kbd=(40, 40, 40)),
-    "teal": dict(bg=(250, 250, 245), fg=(20, 40, 40), dim=(96, 110, 110), bar=(0, 121, 107),
-                 on_bar=(255, 255, 255), accent=(255, 87, 34), line=(210, 220, 215), key=(235, 240, 238),
-                 kbd=(200, 210, 205)),
+    "light": {
+        "bg": (255, 255, 255),
+        "fg": (33, 33, 33),
+        "dim": (117, 117, 117),
+        "bar": (98, 0, 238),
+        "on_bar": (255, 255, 255),
+        "accent": (3, 169, 244),
+        "line": (224, 224, 224),
+        "key": (240, 240, 240),
+        "kbd": (210, 213, 219),
+    },
+    "dark": {
+        "bg": (18, 18, 18),
+        "fg": (236, 236, 236),
+        "dim": (160, 160, 160),
+        "bar": (40, 40, 48),
+        "on_bar": (236, 236, 236),
+        "accent": (187, 134, 252),
+        "line": (60, 60, 60),
+        "key": (70, 70, 70),
+        "kbd": (40, 40, 40),
+    },
+    "teal": {
+        "bg": (250, 250, 245),
+        "fg": (20, 40, 40),
+        "dim": (96, 110, 110),
+        "bar": (0, 121, 107),
+        "on_bar": (255, 255, 255),
+        "accent": (255, 87, 34),
+        "line": (210, 220, 215),
+        "key": (235, 240, 238),
+        "kbd": (200, 210, 205),
+    },
 }
-NAMES = ["Alice Johnson", "Bob Martinez", "Carla Weiss", "Daniel Okafor", "Emma Lindqvist",
-         "Farid Haddad", "Grace Chen", "Hugo Moreau", "Irene Rossi", "Jonas Becker"]
-NOTES = ["See you at noon", "Sent the photos", "Call me back later", "Meeting moved to 3 pm",
-         "Thanks for the help", "Where are you now", "Dinner on Friday", "Package delivered"]
+NAMES = [
+    "Alice Johnson",
+    "Bob Martinez",
+    "Carla Weiss",
+    "Daniel Okafor",
+    "Emma Lindqvist",
+    "Farid Haddad",
+    "Grace Chen",
+    "Hugo Moreau",
+    "Irene Rossi",
+    "Jonas Becker",
+]
+NOTES = [
+    "See you at noon",
+    "Sent the photos",
+    "Call me back later",
+    "Meeting moved to 3 pm",
+    "Thanks for the help",
+    "Where are you now",
+    "Dinner on Friday",
+    "Package delivered",
+]
 
 
 @dataclass
@@ -81,8 +140,7 @@ class Painter:
 
     # ---------------------------------------------------------------- primitives
 
-    def text(self, x, y, words, size=42, color=None, weight="Regular", record=True, cls="Text",
-             group=None) -> Box:
+    def text(self, x, y, words, size=42, color=None, weight="Regular", record=True, cls="Text", group=None) -> Box:
         font = self.font(size, weight)
         self.draw.text((x, y), words, font=font, fill=color or self.t["fg"])
         box = Box(*self.draw.textbbox((x, y), words, font=font))
@@ -135,8 +193,9 @@ class Painter:
             self.text(self.px(210), top + self.px(112), note, size=38, color=self.t["dim"], group=group)
             self.icon(self.w - self.px(90), cy, "star", size=64, color=self.t["dim"], group=group)
             self.out.list_items.append(Box(0, top, self.w, top + row))
-            self.draw.line((self.px(210), top + row - 1, self.w, top + row - 1), fill=self.t["line"],
-                           width=max(1, self.px(2)))
+            self.draw.line(
+                (self.px(210), top + row - 1, self.w, top + row - 1), fill=self.t["line"], width=max(1, self.px(2))
+            )
         return y + count * row
 
     def button(self, x, y, label, filled=True, width=360, height=132):
@@ -146,19 +205,22 @@ class Painter:
             self.draw.rounded_rectangle(box.rounded(), radius=self.px(20), fill=self.t["accent"])
             color = self.t["bg"]
         else:
-            self.draw.rounded_rectangle(box.rounded(), radius=self.px(20), outline=self.t["accent"],
-                                        width=max(1, self.px(4)))
+            self.draw.rounded_rectangle(
+                box.rounded(), radius=self.px(20), outline=self.t["accent"], width=max(1, self.px(4))
+            )
             color = self.t["accent"]
         font = self.font(44, "Medium")
-        self.draw.text(((box.x0 + box.x1) / 2, (box.y0 + box.y1) / 2), label.upper(), font=font,
-                       fill=color, anchor="mm")
+        self.draw.text(
+            ((box.x0 + box.x1) / 2, (box.y0 + box.y1) / 2), label.upper(), font=font, fill=color, anchor="mm"
+        )
         self.out.truth.append(Truth("TextButton", Box(box.x0, box.y0, box.x1 + 1, box.y1 + 1), label.upper()))
         return box
 
     def edit_text(self, y, hint):
         x0, x1, h = self.px(48), self.w - self.px(48), self.px(150)
-        self.draw.rounded_rectangle((x0, y, x1, y + h), radius=self.px(12), outline=self.t["dim"],
-                                    width=max(1, self.px(3)))
+        self.draw.rounded_rectangle(
+            (x0, y, x1, y + h), radius=self.px(12), outline=self.t["dim"], width=max(1, self.px(3))
+        )
         font = self.font(44)
         self.draw.text((x0 + self.px(40), y + h / 2), hint, font=font, fill=self.t["dim"], anchor="lm")
         self.out.truth.append(Truth("EditText", Box(x0, y, x1 + 1, y + h + 1), hint))
@@ -174,8 +236,9 @@ class Painter:
         self.draw.rounded_rectangle((x0, ty, x1, ty + th), radius=th // 2, fill=track)
         r = self.px(38)
         cx = x1 - th // 2 if on else x0 + th // 2
-        self.draw.ellipse((cx - r, ty + th // 2 - r, cx + r, ty + th // 2 + r), fill=(250, 250, 250),
-                          outline=self.t["dim"])
+        self.draw.ellipse(
+            (cx - r, ty + th // 2 - r, cx + r, ty + th // 2 + r), fill=(250, 250, 250), outline=self.t["dim"]
+        )
         box = Box(min(x0, cx - r), ty + th // 2 - r, max(x1, cx + r) + 1, ty + th // 2 + r + 1)
         self.out.truth.append(Truth("Switch", box))
         return y + h
@@ -192,13 +255,12 @@ class Painter:
             offset = (self.w - len(letters) * key_w - (len(letters) - 1) * gap) / 2
             for i, letter in enumerate(letters):
                 x = offset + i * (key_w + gap)
-                self.draw.rounded_rectangle((x, y, x + key_w, y + key_h), radius=self.px(12),
-                                            fill=self.t["key"])
-                self.draw.text((x + key_w / 2, y + key_h / 2), letter, font=font, fill=self.t["fg"],
-                               anchor="mm")
+                self.draw.rounded_rectangle((x, y, x + key_w, y + key_h), radius=self.px(12), fill=self.t["key"])
+                self.draw.text((x + key_w / 2, y + key_h / 2), letter, font=font, fill=self.t["fg"], anchor="mm")
         y = top + gap + 3 * (key_h + gap)
-        self.draw.rounded_rectangle((self.w * 0.25, y, self.w * 0.75, y + key_h), radius=self.px(12),
-                                    fill=self.t["key"])
+        self.draw.rounded_rectangle(
+            (self.w * 0.25, y, self.w * 0.75, y + key_h), radius=self.px(12), fill=self.t["key"]
+        )
         self.out.keyboard = Box(0, top, self.w, self.h)
         return top
 

@@ -1,4 +1,5 @@
 """Bad pictures give a clear ImageError or an empty screen, never a crash."""
+
 import io
 
 import numpy as np
@@ -54,8 +55,9 @@ def test_non_rgb_images_are_converted(perception, painted):
         assert "Alice Johnson" in texts
 
 
-@pytest.mark.parametrize("bad", [np.zeros((20, 20, 2), np.uint8), np.zeros((4, 20, 20, 3), np.uint8),
-                                 np.array([["a"] * 20] * 20), None])
+@pytest.mark.parametrize(
+    "bad", [np.zeros((20, 20, 2), np.uint8), np.zeros((4, 20, 20, 3), np.uint8), np.array([["a"] * 20] * 20), None]
+)
 def test_unusable_arrays_are_refused(bad):
     with pytest.raises(ImageError):
         checked_image(bad)

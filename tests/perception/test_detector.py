@@ -1,11 +1,12 @@
 """The `uied` detector on painted screens whose every widget we placed."""
-import pytest
+
 import numpy as np
+import pytest
 from PIL import Image
 
+from periguru.evaluation.scoring import match
 from periguru.geometry import Box
 from periguru.perception.uied import UiedDetector
-from periguru.evaluation.scoring import match
 
 
 def classes_at(found, truth_box, iou=0.5):
@@ -41,7 +42,7 @@ def test_a_page_indicator_is_one_element():
     image = np.full((2340, 1080, 3), 250, np.uint8)
     x = 440
     for width in (52, 21, 21, 21, 21):  # the current page's pill, then dots, 21 px apart
-        image[1000:1021, x:x + width] = (120, 120, 130)
+        image[1000:1021, x : x + width] = (120, 120, 130)
         x += width + 21
     found = UiedDetector().detect(image)
     assert [e.cls for e in found] == ["PageIndicator"]
@@ -55,7 +56,7 @@ def test_a_picture_owns_what_is_drawn_in_it():
     image[500:900, 100:980] = np.broadcast_to(gradient, (400, 880, 3))
     for _ in range(8):  # shapes in the picture
         x, y = int(rng.integers(150, 900)), int(rng.integers(550, 850))
-        image[y:y + 30, x:x + 40] = (250, 200, 40)
+        image[y : y + 30, x : x + 40] = (250, 200, 40)
     found = UiedDetector().detect(image)
     assert [e.cls for e in found] == ["Image"]
     assert found[0].box.iou(Box(100, 500, 980, 900)) > 0.9

@@ -1,6 +1,7 @@
 """The shipped `classifier` icon labeller on screens in themes it never trained on, alone and inside
 the whole perception pipeline; clear errors for a missing or broken model; the phone's ground-truth
 glyph names it learns from; and a tiny real training run whose export the plugin loads."""
+
 import json
 import subprocess
 import sys
@@ -17,8 +18,13 @@ from periguru.sim.runtime.node import walk_all
 from periguru.sim.runtime.phone import Phone
 
 shipped = pytest.mark.skipif(not WEIGHTS.is_file(), reason="no trained model shipped")
-HELD_OUT_SCREENS = [("headlines", "home", "sunset"), ("bazaar", "home", "slate"), ("chirp", "home", "rose"),
-                    ("campus", "home", "grape-dark"), ("pixgram", "home", "forest-dark")]
+HELD_OUT_SCREENS = [
+    ("headlines", "home", "sunset"),
+    ("bazaar", "home", "slate"),
+    ("chirp", "home", "rose"),
+    ("campus", "home", "grape-dark"),
+    ("pixgram", "home", "forest-dark"),
+]
 
 
 def icon_nodes(phone):
@@ -82,8 +88,15 @@ def test_the_pipeline_with_the_classifier_gives_icons_their_labels(classifier_pe
 def test_boxes_at_edges_tiny_or_outside_do_not_crash_and_20_icons_take_little_time(classifier):
     image = Phone("news", theme="rose").screenshot()
     h, w = image.shape[:2]
-    odd = [Box(0, 0, 0, 0), Box(0, 0, 1, 1), Box(w - 3, h - 3, w, h), Box(w - 10, 5, w + 40, 60),
-           Box(-30, -30, 10, 10), Box(w + 5, h + 5, w + 50, h + 50), Box(100, 100, 400, 102)]
+    odd = [
+        Box(0, 0, 0, 0),
+        Box(0, 0, 1, 1),
+        Box(w - 3, h - 3, w, h),
+        Box(w - 10, 5, w + 40, 60),
+        Box(-30, -30, 10, 10),
+        Box(w + 5, h + 5, w + 50, h + 50),
+        Box(100, 100, 400, 102),
+    ]
     elements = [Element(i, "Icon", b) for i, b in enumerate(odd)]
     inner = Element(100, "Icon", Box(10, 250, 70, 310))
     elements.append(Element(99, "ListItem", Box(0, 200, w, 400), children=[inner]))
@@ -120,9 +133,31 @@ def tiny_run(tmp_path_factory):
     out = tmp_path_factory.mktemp("icons") / "weights"
     threads = torch.get_num_threads()
     try:
-        code = trainer.main(["--per-glyph", "2", "--screens", "2", "--val-limit", "2", "--epochs", "1",
-                             "--batch", "32", "--widths", "4", "8", "8", "8", "--threads", "1", "--seed", "3",
-                             "--out", str(out)])
+        code = trainer.main(
+            [
+                "--per-glyph",
+                "2",
+                "--screens",
+                "2",
+                "--val-limit",
+                "2",
+                "--epochs",
+                "1",
+                "--batch",
+                "32",
+                "--widths",
+                "4",
+                "8",
+                "8",
+                "8",
+                "--threads",
+                "1",
+                "--seed",
+                "3",
+                "--out",
+                str(out),
+            ]
+        )
     finally:
         torch.set_num_threads(threads)
     assert code == 0
@@ -157,8 +192,9 @@ def test_a_model_and_class_list_that_disagree_are_refused(tiny_run, tmp_path):
     (tmp_path / "labels.json").write_text(json.dumps(["search", "menu"]))
     with pytest.raises(PluginError, match="without their spoken names; add them with `python -m periguru.training"):
         IconClassifier(model=str(model))
-    (tmp_path / "labels.json").write_text(json.dumps([{"glyph": "search", "spoken": "search"},
-                                                      {"glyph": "", "spoken": ""}]))
+    (tmp_path / "labels.json").write_text(
+        json.dumps([{"glyph": "search", "spoken": "search"}, {"glyph": "", "spoken": ""}])
+    )
     with pytest.raises(PluginError, match="names 2"):
         IconClassifier(model=str(model))
     with pytest.raises(PluginError, match="confidence"):

@@ -1,5 +1,7 @@
 """The soft keyboard, the system bars and the app bar."""
+
 import pytest
+
 from periguru.elements import Element
 from periguru.geometry import Box
 from periguru.perception.chrome import app_bar, nav_bar_top, status_bar_bottom, tab_row
@@ -52,9 +54,13 @@ def test_a_toolbar_becomes_an_upper_task_bar_holding_its_icons(perceived):
 
 
 def test_labels_in_the_band_under_the_toolbar_are_tabs():
-    labels = [el("Text", 79, 269, 137, 321, "Top"), el("Text", 277, 268, 370, 321, "World"),
-              el("Text", 467, 269, 613, 320, "Business"), el("Text", 717, 268, 794, 321, "Tech"),
-              el("Text", 908, 269, 1038, 320, "Science")]
+    labels = [
+        el("Text", 79, 269, 137, 321, "Top"),
+        el("Text", 277, 268, 370, 321, "World"),
+        el("Text", 467, 269, 613, 320, "Business"),
+        el("Text", 717, 268, 794, 321, "Tech"),
+        el("Text", 908, 269, 1038, 320, "Science"),
+    ]
     bottom = tab_row(labels, SIZE, 231)
     assert 350 < bottom < 365
     assert [e.cls for e in labels] == ["TextButton"] * 5

@@ -1,5 +1,6 @@
 """List grouping on real phone screens, one test per way a list used to be missed. Tuning themes
 only: the benchmark's held-out themes stay unseen."""
+
 import pytest
 
 from periguru.evaluation.scoring import match, truths_from_nodes
@@ -33,12 +34,15 @@ def found(items, predicted):
     return len(match(items, predicted, 0.5))
 
 
-@pytest.mark.parametrize("app,screen,theme,opened", [
-    ("campus", "home", "sunset-dark-large", "course"),  # a check icon leading, a bookmark trailing each row
-    ("lingo", "home", "slate-dark-compact", None),      # one row's icon read as text: the others vote it in
-    ("flashcards", "home", "rose-dark", None),          # subtitles of two rows merged: every other row chains
-    ("chirp", "search", "sunset-dark-large", None),     # the search field's icon and a tab's stay out
-])
+@pytest.mark.parametrize(
+    "app,screen,theme,opened",
+    [
+        ("campus", "home", "sunset-dark-large", "course"),  # a check icon leading, a bookmark trailing each row
+        ("lingo", "home", "slate-dark-compact", None),  # one row's icon read as text: the others vote it in
+        ("flashcards", "home", "rose-dark", None),  # subtitles of two rows merged: every other row chains
+        ("chirp", "search", "sunset-dark-large", None),  # the search field's icon and a tab's stay out
+    ],
+)
 @pytest.mark.slow
 def test_every_item_of_a_regular_list_is_found(perception, app, screen, theme, opened):
     items, predicted, _ = perceived_items(perception, shown(app, screen, theme, opened=opened))
@@ -79,12 +83,15 @@ def test_one_row_of_a_grid_and_its_cut_second_row_are_four_cells(perception):
     assert len(items) == 4 and found(items, predicted) == 4
 
 
-@pytest.mark.parametrize("app,screen,theme", [
-    ("shop", "orders", "forest"),                 # one order: icon, title over subtitle, icon
-    ("bazaar", "cart", "slate-dark-compact"),     # one cart line right under a compact toolbar
-    ("bazaar", "cart", "sunset-dark-large"),      # its picture read by OCR as "0"
-    ("headlines", "home", "rose-dark"),           # the lead story's card
-])
+@pytest.mark.parametrize(
+    "app,screen,theme",
+    [
+        ("shop", "orders", "forest"),  # one order: icon, title over subtitle, icon
+        ("bazaar", "cart", "slate-dark-compact"),  # one cart line right under a compact toolbar
+        ("bazaar", "cart", "sunset-dark-large"),  # its picture read by OCR as "0"
+        ("headlines", "home", "rose-dark"),  # the lead story's card
+    ],
+)
 @pytest.mark.slow
 def test_a_list_of_one_is_found_by_its_shape(perception, app, screen, theme):
     items, predicted, _ = perceived_items(perception, shown(app, screen, theme))

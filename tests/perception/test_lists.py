@@ -1,13 +1,14 @@
 """DBSCAN list grouping: rows, grids, votes, and no lists where nothing repeats."""
-import pytest
+
 import numpy as np
+import pytest
 from PIL import Image
 
 from periguru.elements import Element
+from periguru.evaluation.scoring import match
 from periguru.geometry import Box
 from periguru.perception.dbscan_lists import DbscanClusterer
 from periguru.perception.hierarchy import build_tree
-from periguru.evaluation.scoring import match
 
 SIZE = (1080, 2340)
 
@@ -20,8 +21,12 @@ def rows(n=5, top=300, pitch=200):
     out = []
     for i in range(n):
         y = top + i * pitch
-        out += [el("Icon", 48, y + 40, 168, y + 160), el("Text", 210, y + 40, 520, y + 100, f"Name {i}"),
-                el("Text", 210, y + 110, 490, y + 160, f"Note {i}"), el("Icon", 950, y + 70, 1030, y + 130)]
+        out += [
+            el("Icon", 48, y + 40, 168, y + 160),
+            el("Text", 210, y + 40, 520, y + 100, f"Name {i}"),
+            el("Text", 210, y + 110, 490, y + 160, f"Note {i}"),
+            el("Icon", 950, y + 70, 1030, y + 130),
+        ]
     return out
 
 
@@ -64,14 +69,19 @@ def test_a_grid_of_cards_has_one_item_per_cell():
     for row in range(2):
         for col in range(3):
             x, y = 42 + col * 342, 700 + row * 250
-            elements += [el("Block", x, y, x + 311, y + 221), el("Icon", x + 20, y + 30, x + 100, y + 110),
-                         el("Text", x + 20, y + 150, x + 200, y + 200, f"Category {row}{col}")]
+            elements += [
+                el("Block", x, y, x + 311, y + 221),
+                el("Icon", x + 20, y + 30, x + 100, y + 110),
+                el("Text", x + 20, y + 150, x + 200, y + 200, f"Category {row}{col}"),
+            ]
     (lst,) = lists_of(elements)
     assert len(lst.children) == 6
     cells = sorted(lst.children, key=lambda e: (e.box.y0, e.box.x0))
     assert cells[4].box == Box(384, 950, 695, 1171)  # the card itself is the item
-    assert [c.cls for c in cells[4].children] == ["Icon", "Text"] or \
-        sorted(c.cls for c in cells[4].children) == ["Icon", "Text"]
+    assert [c.cls for c in cells[4].children] == ["Icon", "Text"] or sorted(c.cls for c in cells[4].children) == [
+        "Icon",
+        "Text",
+    ]
 
 
 def test_texts_that_merely_share_an_edge_are_no_list():

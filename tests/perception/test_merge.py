@@ -1,4 +1,5 @@
 """Text and widgets into one list: glyphs, misread icons, badges, check boxes, duplicates, labels."""
+
 from periguru.elements import Element
 from periguru.geometry import Box
 from periguru.perception.merge import absorb_labels, drop_duplicates, merge_text_and_widgets

@@ -1,4 +1,5 @@
 """The OCR readers and the text geometry around them."""
+
 import shutil
 
 import numpy as np
@@ -6,10 +7,10 @@ import pytest
 
 from periguru.elements import Element
 from periguru.errors import PluginError
+from periguru.evaluation.scoring import text_errors
 from periguru.geometry import Box
 from periguru.perception.ocr_boxes import clean_text
 from periguru.perception.rapidocr_reader import RapidOcrReader
-from periguru.evaluation.scoring import text_errors
 from periguru.perception.text_boxes import line_box, merge_paragraphs
 from periguru.perception.text_lines import merge_lines
 from periguru.plugins import get_registry
@@ -73,28 +74,34 @@ def test_blank_and_tiny_images_read_nothing(rapidocr):
 
 def test_words_on_one_line_join_and_columns_stay_apart():
     h = 40
-    words = [Element(0, "Text", Box(x, 100, x + w, 100 + h), t) for x, w, t in
-             [(0, 100, "Show"), (115, 90, "online"), (220, 60, "only"), (700, 80, "Off")]]
+    words = [
+        Element(0, "Text", Box(x, 100, x + w, 100 + h), t)
+        for x, w, t in [(0, 100, "Show"), (115, 90, "online"), (220, 60, "only"), (700, 80, "Off")]
+    ]
     lines = merge_lines(words)
-    assert [l.text for l in lines] == ["Show online only", "Off"]
+    assert [line.text for line in lines] == ["Show online only", "Off"]
 
 
 def test_a_line_box_is_the_font_line_not_the_ink():
-    ink_caps = Box(0, 100, 300, 136)   # 'Hello': cap height ink
-    ink_low = Box(0, 100, 300, 147)    # 'Happy': reaches down to the descender
+    ink_caps = Box(0, 100, 300, 136)  # 'Hello': cap height ink
+    ink_low = Box(0, 100, 300, 147)  # 'Happy': reaches down to the descender
     a, b = line_box(ink_caps, "Hello"), line_box(ink_low, "Happy")
     assert a.height == pytest.approx(b.height, rel=0.02)  # same font size, same line
     assert a.y0 < 100 and a.y1 > 136
 
 
 def test_wrapped_lines_of_one_text_become_one_paragraph():
-    lines = [Element(0, "Text", Box(40, 100, 700, 160), "Coral reefs show surprising recovery"),
-             Element(0, "Text", Box(40, 160, 300, 220), "after record heat"),
-             Element(0, "Text", Box(40, 222, 400, 270), "Field Notes · 8 min read")]
+    lines = [
+        Element(0, "Text", Box(40, 100, 700, 160), "Coral reefs show surprising recovery"),
+        Element(0, "Text", Box(40, 160, 300, 220), "after record heat"),
+        Element(0, "Text", Box(40, 222, 400, 270), "Field Notes · 8 min read"),
+    ]
     dark, muted = (30, 30, 30), (110, 110, 110)
     out = merge_paragraphs(lines, [dark, dark, muted])
-    assert [e.text for e in out] == ["Coral reefs show surprising recovery after record heat",
-                                     "Field Notes · 8 min read"]
+    assert [e.text for e in out] == [
+        "Coral reefs show surprising recovery after record heat",
+        "Field Notes · 8 min read",
+    ]
 
 
 def test_icon_glyphs_read_as_chinese_are_dropped_from_latin_text():

@@ -1,5 +1,7 @@
 """Reading order (recursive XY-cut, rows) and the IoA hierarchy, on boxes and on a painted screen."""
+
 import pytest
+
 from periguru.elements import Element
 from periguru.geometry import Box
 from periguru.perception.hierarchy import build_tree
@@ -13,8 +15,13 @@ def el(cls, x0, y0, x1, y1, text=""):
 
 def test_xy_cut_reads_a_row_with_a_two_line_column_like_a_person():
     # icon | title over subtitle | star, then a full-width button below
-    boxes = [Box(0, 0, 100, 100), Box(120, 0, 600, 40), Box(120, 55, 500, 95), Box(900, 20, 960, 80),
-             Box(0, 200, 1000, 260)]
+    boxes = [
+        Box(0, 0, 100, 100),
+        Box(120, 0, 600, 40),
+        Box(120, 55, 500, 95),
+        Box(900, 20, 960, 80),
+        Box(0, 200, 1000, 260),
+    ]
     assert xy_cut_order(boxes) == [0, 1, 2, 3, 4]
     assert rows_order(boxes) == [0, 1, 2, 3, 4]
 
@@ -59,7 +66,7 @@ def test_equal_boxes_nest_by_kind_and_icons_hold_nothing():
 @pytest.mark.slow
 def test_sorters_arrange_a_perceived_screen_consistently(perception, painted):
     screen = perception.perceive(painted.image)
-    flat = [e for e in screen.walk()]
+    flat = list(screen.walk())
     for sorter in (XyCutSorter(), RowsSorter()):
         tree = sorter.arrange([Element(e.id, e.cls, e.box, e.text) for e in flat], (1080, 2340))
         walked = [e.id for root in tree for e in root.walk()]

@@ -1,4 +1,5 @@
 """Perception against the simulated phone's ground truth, on a few screens and themes."""
+
 import json
 import subprocess
 import sys
@@ -11,8 +12,12 @@ from periguru.evaluation.scoring import score_screen, summary, truths_from_nodes
 phone_module = pytest.importorskip("periguru.sim.runtime.phone")
 ROOT = Path(__file__).resolve().parents[2]
 # tuning themes only: the benchmark's held-out themes stay unseen
-SCREENS = [("messages", "home", "ocean"), ("headlines", "home", "dark"), ("bazaar", "home", "light"),
-           ("campus", "explore", "ocean-dark")]
+SCREENS = [
+    ("messages", "home", "ocean"),
+    ("headlines", "home", "dark"),
+    ("bazaar", "home", "light"),
+    ("campus", "explore", "ocean-dark"),
+]
 
 
 def shown(app, screen, theme):
@@ -66,23 +71,51 @@ def test_the_document_of_a_phone_screen_reads_like_the_papers(perception):
 
 @pytest.mark.slow
 def test_the_benchmark_prints_its_figures_as_one_json_line():
-    done = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "perception.py"), "--json", "--apps",
-                           "messages", "--limit", "2", "--no-keyboard"], capture_output=True, text=True,
-                          timeout=300, cwd=ROOT)
+    done = subprocess.run(
+        [
+            sys.executable,
+            str(ROOT / "benchmarks" / "perception.py"),
+            "--json",
+            "--apps",
+            "messages",
+            "--limit",
+            "2",
+            "--no-keyboard",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        cwd=ROOT,
+    )
     assert done.returncode == 0, done.stderr[-2000:]
     result = json.loads(done.stdout.strip().splitlines()[-1])
     assert result["screens"] == 2
-    for key in ("element_precision_50", "element_recall_50", "element_f1_50", "element_f1_75",
-                "ocr_char_accuracy", "list_recall", "list_precision", "order_kendall_tau", "latency_ms_p50", "latency_ms_p95",
-                "stage_ms_p50"):
+    for key in (
+        "element_precision_50",
+        "element_recall_50",
+        "element_f1_50",
+        "element_f1_75",
+        "ocr_char_accuracy",
+        "list_recall",
+        "list_precision",
+        "order_kendall_tau",
+        "latency_ms_p50",
+        "latency_ms_p95",
+        "stage_ms_p50",
+    ):
         assert key in result
     assert 0 < result["element_f1_50"] <= 1 and result["stage_ms_p50"]["ocr"] > 0
 
 
 @pytest.mark.slow
 def test_the_detector_benchmark_scores_both_detectors_at_three_ious():
-    done = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "detector.py"), "--json", "--limit", "2",
-                           "--detectors", "uied"], capture_output=True, text=True, timeout=300, cwd=ROOT)
+    done = subprocess.run(
+        [sys.executable, str(ROOT / "benchmarks" / "detector.py"), "--json", "--limit", "2", "--detectors", "uied"],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        cwd=ROOT,
+    )
     assert done.returncode == 0, done.stderr[-2000:]
     result = json.loads(done.stdout.strip().splitlines()[-1])
     assert result["screens"] == 2 and set(result["uied"]) == {"0.5", "0.75", "0.95", "latency_ms_p50"}

@@ -1,5 +1,6 @@
 """The pipeline's contract: timings, ids in reading order, a screen that survives JSON, and the
 stage plugins (their config files are checked in tests/core/test_config.py)."""
+
 import json
 
 import pytest
@@ -8,10 +9,8 @@ from periguru.plugins import get_registry
 from periguru.screen import Screen
 
 
-
 def test_every_stage_is_timed(perceived):
-    assert set(perceived.timings) >= {"detector", "keyboard", "ocr", "merge", "icon_labeller", "clusterer",
-                                      "sorter"}
+    assert set(perceived.timings) >= {"detector", "keyboard", "ocr", "merge", "icon_labeller", "clusterer", "sorter"}
     assert all(ms >= 0 for ms in perceived.timings.values())
 
 
@@ -19,8 +18,13 @@ def test_ids_are_the_reading_order(perceived):
     walked = [e.id for e in perceived.walk()]
     assert walked == perceived.order == list(range(1, len(walked) + 1))
     texts = [e.text for e in perceived.walk() if e.text]
-    assert texts.index("Contacts") < texts.index("Alice Johnson") < texts.index("Bob Martinez") < \
-        texts.index("Show online only") < texts.index("SEND")
+    assert (
+        texts.index("Contacts")
+        < texts.index("Alice Johnson")
+        < texts.index("Bob Martinez")
+        < texts.index("Show online only")
+        < texts.index("SEND")
+    )
 
 
 def test_a_screen_survives_json(perceived):

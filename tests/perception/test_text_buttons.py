@@ -1,5 +1,6 @@
 """Text or TextButton on real phone screens: tabs at every display size, flat buttons by their
 accent colour, section overlines that share that colour but are no buttons. Tuning themes only."""
+
 import pytest
 
 from periguru.evaluation.scoring import match
@@ -27,10 +28,13 @@ def test_tabs_are_buttons_filling_their_cells_at_any_display_size(perception, th
     assert len(match([t.bounds for t in tabs], buttons, 0.7)) == 3
 
 
-@pytest.mark.parametrize("app,screen,theme", [
-    ("messages", "settings", "sand"),
-    ("headlines", "settings", "grape"),
-])
+@pytest.mark.parametrize(
+    "app,screen,theme",
+    [
+        ("messages", "settings", "sand"),
+        ("headlines", "settings", "grape"),
+    ],
+)
 @pytest.mark.slow
 def test_a_section_overline_in_the_accent_colour_stays_text(perception, app, screen, theme):
     phone, perceived_screen = perceived(perception, app, screen, theme)

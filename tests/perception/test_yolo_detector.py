@@ -1,15 +1,16 @@
 """The shipped yolov5 detector on screens in themes it never trained on, alone and inside the whole
 perception pipeline and the CLI; a missing or broken model file gives a clear error."""
+
 import pytest
 
 from periguru.errors import PluginError
+from periguru.evaluation.scoring import match
 from periguru.geometry import Box
 from periguru.perception.hints import HINTS
-from periguru.evaluation.scoring import match
-from periguru.perception.yolo.classes import CLASSES
 from periguru.perception.yolo import WEIGHTS, Yolov5Detector
-from periguru.training.yolo.data import labels_of
+from periguru.perception.yolo.classes import CLASSES
 from periguru.sim.runtime.phone import Phone
+from periguru.training.yolo.data import labels_of
 
 pytestmark = pytest.mark.skipif(not WEIGHTS.is_file(), reason="no trained model shipped")
 HELD_OUT_SCREENS = [("headlines", "home", "sunset"), ("bazaar", "home", "slate"), ("chirp", "home", "rose")]

@@ -1,5 +1,6 @@
 """The yolov5 trainer's parts on real simulated screens: labels, anchors, target assignment, a short
 real training run whose loss falls, and its ONNX export loaded by the detector plugin."""
+
 import json
 
 import numpy as np
@@ -9,11 +10,11 @@ torch = pytest.importorskip("torch", reason="training needs the [train] extra")
 
 from periguru.perception.yolo import Yolov5Detector  # noqa: E402
 from periguru.perception.yolo.classes import CLASSES  # noqa: E402
+from periguru.sim.runtime.phone import Phone  # noqa: E402
 from periguru.training.yolo import __main__ as trainer  # noqa: E402
 from periguru.training.yolo.anchors import best_possible_recall, fit_anchors  # noqa: E402
 from periguru.training.yolo.data import samples  # noqa: E402
 from periguru.training.yolo.loss import YoloLoss  # noqa: E402
-from periguru.sim.runtime.phone import Phone  # noqa: E402
 
 SIZE = (160, 352)
 
@@ -63,8 +64,10 @@ def test_anchors_reach_almost_every_box(few):
 
 
 def test_a_box_is_learnt_at_its_own_cell_and_by_anchors_of_its_shape():
-    anchors = torch.tensor([[[8, 8], [40, 10], [10, 40]], [[30, 30], [60, 20], [20, 60]],
-                            [[90, 90], [200, 40], [40, 200]]], dtype=torch.float32)
+    anchors = torch.tensor(
+        [[[8, 8], [40, 10], [10, 40]], [[30, 30], [60, 20], [20, 60]], [[90, 90], [200, 40], [40, 200]]],
+        dtype=torch.float32,
+    )
     loss = YoloLoss(anchors, len(CLASSES))
     target = torch.tensor([[0, 0, 52.0, 20.0, 40.0, 10.0]])  # a wide box centred in cell (6, 2) at stride 8
     image, anchor, gj, gi, tbox, tcls = loss._assigned(target, 0, 8, 44, 20)
@@ -77,9 +80,33 @@ def test_a_box_is_learnt_at_its_own_cell_and_by_anchors_of_its_shape():
 @pytest.mark.slow
 def test_a_short_training_run_lowers_the_loss_and_exports_a_model_the_plugin_runs(tmp_path, few):
     out = tmp_path / "weights"
-    code = trainer.main(["--images", "16", "--val", "4", "--epochs", "3", "--batch", "8", "--lr", "0.01",
-                         "--input", str(SIZE[0]), str(SIZE[1]), "--widths", "8", "8", "16", "16", "32",
-                         "--seed", "1", "--out", str(out)])
+    code = trainer.main(
+        [
+            "--images",
+            "16",
+            "--val",
+            "4",
+            "--epochs",
+            "3",
+            "--batch",
+            "8",
+            "--lr",
+            "0.01",
+            "--input",
+            str(SIZE[0]),
+            str(SIZE[1]),
+            "--widths",
+            "8",
+            "8",
+            "16",
+            "16",
+            "32",
+            "--seed",
+            "1",
+            "--out",
+            str(out),
+        ]
+    )
     assert code == 0
     report = json.loads((out / "metrics.json").read_text())
     losses = [h["box"] + h["obj"] + h["cls"] for h in report["history"]]
@@ -91,8 +118,9 @@ def test_a_short_training_run_lowers_the_loss_and_exports_a_model_the_plugin_run
     assert detector.input_size == SIZE
     image = Phone("headlines", theme="ocean").screenshot()
     found = detector.detect(image)
-    assert all(0 <= e.box.x0 <= e.box.x1 <= image.shape[1] and 0 <= e.box.y0 <= e.box.y1 <= image.shape[0]
-               for e in found)
+    assert all(
+        0 <= e.box.x0 <= e.box.x1 <= image.shape[1] and 0 <= e.box.y0 <= e.box.y1 <= image.shape[0] for e in found
+    )
     assert {e.cls for e in found} <= set(CLASSES) - {"Key"} | {"TextButton"}
 
 

@@ -1,4 +1,5 @@
 """Synthetic camera frames shared by the rig-vision tests (rendered once per process)."""
+
 from __future__ import annotations
 
 from functools import lru_cache
@@ -23,6 +24,12 @@ def screenshot(app: str = "news", theme: str = "light"):
 
 
 @lru_cache(maxsize=32)
-def frame(pose: CameraPose = OVER, light: Lighting = EVEN, markers: bool = True, app: str = "news",
-          theme: str = "light", seed: int = 0):
+def frame(
+    pose: CameraPose = OVER,
+    light: Lighting = EVEN,
+    markers: bool = True,
+    app: str = "news",
+    theme: str = "light",
+    seed: int = 0,
+):
     return render_frame(screenshot(app, theme), pose, light, markers=markers, seed=seed)

@@ -1,5 +1,6 @@
 """Rectifier `contour` (no markers needed) on synthetic camera frames: the lit screen inside its bezel
 comes back upright; a frame it cannot be sure of is refused with the reason, never a wrong screen."""
+
 import dataclasses
 
 import numpy as np
@@ -15,9 +16,15 @@ from periguru.screen import Frame
 pytestmark = pytest.mark.slow
 
 
-@pytest.mark.parametrize(("pose", "top", "light"), [
-    (OVER, "image_top", EVEN), (BESIDE, "image_right", UNEVEN), (TURNED, "image_right", EVEN),
-], ids=["over", "beside-uneven", "turned"])
+@pytest.mark.parametrize(
+    ("pose", "top", "light"),
+    [
+        (OVER, "image_top", EVEN),
+        (BESIDE, "image_right", UNEVEN),
+        (TURNED, "image_right", EVEN),
+    ],
+    ids=["over", "beside-uneven", "turned"],
+)
 @pytest.mark.parametrize("markers", [False, True], ids=["bare", "in-case"])
 def test_the_rectified_screen_is_the_screenshot(pose, top, light, markers):
     synthetic = frame(pose, light, markers=markers)

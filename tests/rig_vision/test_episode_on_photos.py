@@ -1,5 +1,6 @@
 """The `periguru` command on photos (camera files + a rectifier): a photo of the phone is perceived
 and acted on; a frame the rectifier refuses ends the episode as an error that says what to do."""
+
 import json
 import shutil
 import subprocess
@@ -16,9 +17,22 @@ pytestmark = [pytest.mark.slow, pytest.mark.skipif(PERIGURU is None, reason="the
 def run(tmp_path, photo: np.ndarray, *overrides):
     Image.fromarray(photo).save(tmp_path / "photo.png")
     out = tmp_path / "run"
-    done = subprocess.run([PERIGURU, "+camera=files", f"camera.path={tmp_path / 'photo.png'}", "camera.loop=true",
-                           "+rectifier=markers", "task.id=news.open_top_story", "llm.name=scripted",
-                           *overrides, f"hydra.run.dir={out}"], capture_output=True, text=True, timeout=600)
+    done = subprocess.run(
+        [
+            PERIGURU,
+            "+camera=files",
+            f"camera.path={tmp_path / 'photo.png'}",
+            "camera.loop=true",
+            "+rectifier=markers",
+            "task.id=news.open_top_story",
+            "llm.name=scripted",
+            *overrides,
+            f"hydra.run.dir={out}",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
     return json.loads((out / "episode.json").read_text()), done
 
 

@@ -1,5 +1,6 @@
 """Camera `files`: photos of a phone, from a file, a folder or a glob, in order and upright, then
 through a rectifier as a camera frame would go."""
+
 import numpy as np
 import pytest
 from PIL import Image
@@ -58,12 +59,15 @@ def test_exif_orientation_is_applied(tmp_path):
     assert upright[:10].mean() > 200 and upright[-10:].mean() < 60  # the band is now at the top
 
 
-@pytest.mark.parametrize("make", [
-    lambda p: str(p / "missing"),
-    lambda p: str(p),                 # an empty folder
-    lambda p: str(p / "*.png"),       # a glob that matches nothing
-    lambda p: "",
-])
+@pytest.mark.parametrize(
+    "make",
+    [
+        lambda p: str(p / "missing"),
+        lambda p: str(p),  # an empty folder
+        lambda p: str(p / "*.png"),  # a glob that matches nothing
+        lambda p: "",
+    ],
+)
 def test_a_path_without_images_is_a_clear_error(tmp_path, make):
     with pytest.raises(PluginError, match="image"):
         FilesCamera(make(tmp_path))

@@ -1,5 +1,6 @@
 """Rectifier `markers` on synthetic camera frames: the screen comes back where it belongs, and bad
 frames are refused with the reason."""
+
 import dataclasses
 
 import cv2
@@ -25,9 +26,15 @@ def rectified(synthetic, **params):
     return image, corner_errors_px(quad.homography, synthetic.screen_corners, quad.size)
 
 
-@pytest.mark.parametrize(("pose", "light", "min_ssim"), [
-    (BESIDE, Lighting(), 0.9), (TURNED, UNEVEN, 0.85), (OVER, Lighting(), 0.85),
-], ids=["beside", "turned-uneven", "over"])
+@pytest.mark.parametrize(
+    ("pose", "light", "min_ssim"),
+    [
+        (BESIDE, Lighting(), 0.9),
+        (TURNED, UNEVEN, 0.85),
+        (OVER, Lighting(), 0.85),
+    ],
+    ids=["beside", "turned-uneven", "over"],
+)
 @pytest.mark.parametrize("theme", ["light", "dark"])
 def test_the_rectified_screen_is_the_screenshot(pose, light, min_ssim, theme):
     image, errors = rectified(frame(pose, light, theme=theme))

@@ -1,6 +1,7 @@
 """Both rectifiers on real MuJoCo camera frames of the rig (periguru-mujoco), at a small resolution:
 the screen comes back where the scene put it, and bad frames (dark, glare, half a phone, no phone)
 are refused with the reason."""
+
 import math
 import os
 
@@ -62,12 +63,16 @@ def test_the_rig_camera_frame_rectifies_to_the_screenshot(default_rig, rectifier
     assert ssim(image, default_rig.phone.screenshot()) >= 0.8
 
 
-@pytest.mark.parametrize(("changes", "reasons"), [
-    ({"camera__exposure_ev": -7.0}, {"dark"}),
-    ({"light__glare_at": [0.5, 0.5], "light__glare_radius": 0.12, "light__glare_strength": 1.0}, {"glare"}),
-    ({"camera__look_at": [0.0, -0.09, 0.012]}, {"partial"}),
-    ({"camera__look_at": [0.0, -0.25, 0.012]}, {"no_phone"}),
-], ids=["dark", "glare", "half", "none"])
+@pytest.mark.parametrize(
+    ("changes", "reasons"),
+    [
+        ({"camera__exposure_ev": -7.0}, {"dark"}),
+        ({"light__glare_at": [0.5, 0.5], "light__glare_radius": 0.12, "light__glare_strength": 1.0}, {"glare"}),
+        ({"camera__look_at": [0.0, -0.09, 0.012]}, {"partial"}),
+        ({"camera__look_at": [0.0, -0.25, 0.012]}, {"no_phone"}),
+    ],
+    ids=["dark", "glare", "half", "none"],
+)
 @pytest.mark.parametrize("name", ["markers", "contour"])
 def test_bad_rig_frames_are_refused(changes, reasons, name):
     rig = rig_with(**changes)

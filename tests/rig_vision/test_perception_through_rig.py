@@ -1,6 +1,7 @@
 """Perception through the camera: a real MuJoCo frame of the rig, rectified, finds about the elements
 the screenshot gives; and the two pieces that make it so — the rectifiers' denoising before the warp
 and uied's rejection of specks (noise, texture) — each on its own."""
+
 import os
 
 import numpy as np
@@ -19,8 +20,7 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 
 def default_perception() -> Perception:
     registry = get_registry()
-    names = {"detector": "uied", "ocr": "rapidocr", "icon_labeller": "none", "clusterer": "dbscan",
-             "sorter": "xycut"}
+    names = {"detector": "uied", "ocr": "rapidocr", "icon_labeller": "none", "clusterer": "dbscan", "sorter": "xycut"}
     return Perception(*(registry.create(stage, {"name": name}) for stage, name in names.items()))
 
 

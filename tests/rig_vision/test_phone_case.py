@@ -1,4 +1,5 @@
 """The printed holder plate: every marker where PhoneCase says, readable by OpenCV's detector."""
+
 import cv2
 import numpy as np
 

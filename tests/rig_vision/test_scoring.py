@@ -1,4 +1,5 @@
 """The scores the rig benchmark reports: SSIM and corner error behave as their definitions say."""
+
 import cv2
 import numpy as np
 import pytest

@@ -1,4 +1,5 @@
 """Fixtures for the simulated-phone tests."""
+
 import pytest
 import sim_helpers
 

@@ -1,4 +1,5 @@
 """Helpers for the simulated-phone tests: real phones, real touches, no mocks."""
+
 from __future__ import annotations
 
 from pathlib import Path

@@ -1,4 +1,5 @@
 """The `screenshot` camera hands over the phone's own pixels."""
+
 import numpy as np
 import pytest
 

@@ -1,4 +1,5 @@
 """The `direct` actuator: actions become touches on the phone, with clear feedback when they can't."""
+
 import pytest
 from sim_helpers import find
 
@@ -61,7 +62,7 @@ def test_text_types_on_the_keyboard_and_refuses_what_it_cannot_type():
 
 
 def test_snapping_moves_a_near_miss_onto_the_nearest_interactive_element():
-    near_miss = Point(1075, 150)            # right of the toolbar's cart icon, on nothing clickable
+    near_miss = Point(1075, 150)  # right of the toolbar's cart icon, on nothing clickable
     phone = Phone("shop")
     outcome = actuator_for(phone, snap_to_interactive=False).perform(Tap(near_miss), perceived())
     assert not outcome.ok and "touched nothing" in outcome.feedback and outcome.reason == "touched_nothing"

@@ -1,4 +1,5 @@
 """The examples in docs/app-spec.md load, and their tasks replay as pixel touches."""
+
 from periguru.sim.tasks.replay import replay
 
 
@@ -9,8 +10,7 @@ def test_the_example_app_loads(notes_app):
 
 
 def test_every_example_task_is_false_at_start_and_solved_by_its_reference(notes_tasks):
-    assert [t.id for t in notes_tasks] == ["notes.open_second", "notes.pin_trip", "notes.search_milk",
-                                           "notes.sync_off"]
+    assert [t.id for t in notes_tasks] == ["notes.open_second", "notes.pin_trip", "notes.search_milk", "notes.sync_off"]
     for task in notes_tasks:
         phone = task.new_phone(theme="ocean-dark", size=(720, 1600), seed=5)
         assert not task.is_solved(phone), task.id
@@ -21,7 +21,8 @@ def test_the_task_format_block_loads_and_replays(notes_app):
     from sim_helpers import doc_block
 
     from periguru.sim.tasks import load_task_text
-    task, = load_task_text(doc_block("Task file"), "notes_tasks.yaml", app=notes_app)
+
+    (task,) = load_task_text(doc_block("Task file"), "notes_tasks.yaml", app=notes_app)
     task.spec = notes_app
     phone = task.new_phone()
     assert phone.theme_name == "dark" and phone.state["current"]["id"] == "n2"

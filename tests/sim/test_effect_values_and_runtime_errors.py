@@ -1,5 +1,6 @@
 """Effect values (expression, record literal or template) and what a spec mistake that only shows on a
 running phone says."""
+
 import pytest
 from sim_helpers import find, tap_node
 
@@ -12,30 +13,36 @@ from periguru.sim.spec.model import Const
 KNOWN = frozenset({"item", "posts", "qty", "n", "draft"})
 
 
-@pytest.mark.parametrize("raw, kind", [
-    ("item.id", Expr),
-    ("{'id': item.id, 'qty': qty}", Expr),
-    ("[{'id': 'p9', 'text': draft}] + posts", Expr),
-    ("{'a': {'b': qty}}", Expr),
-    ("{item.id}", Template),
-    ("Order {n} placed", Template),
-    ("{ {'id': item.id} }", Template),
-    ("{'yes' if qty else 'no'}", Template),
-    (3, Const),
-    ({"id": "a1"}, Const),
-])
+@pytest.mark.parametrize(
+    "raw, kind",
+    [
+        ("item.id", Expr),
+        ("{'id': item.id, 'qty': qty}", Expr),
+        ("[{'id': 'p9', 'text': draft}] + posts", Expr),
+        ("{'a': {'b': qty}}", Expr),
+        ("{item.id}", Template),
+        ("Order {n} placed", Template),
+        ("{ {'id': item.id} }", Template),
+        ("{'yes' if qty else 'no'}", Template),
+        (3, Const),
+        ({"id": "a1"}, Const),
+    ],
+)
 def test_which_strings_are_expressions_and_which_templates(raw, kind):
     assert type(compile_value(raw, "t.yaml", 1, KNOWN)) is kind
 
 
-@pytest.mark.parametrize("raw, value", [
-    ("{'id': item.id, 'qty': qty}", {"id": "x1", "qty": 2}),
-    ("{ {'id': item.id, 'qty': qty} }", {"id": "x1", "qty": 2}),
-    ("[{'id': 'p9'}] + posts", [{"id": "p9"}, {"id": "p1"}]),
-    ("{item.id}", "x1"),
-    ("{qty}", 2),
-    ("Order {n} placed", "Order 7 placed"),
-])
+@pytest.mark.parametrize(
+    "raw, value",
+    [
+        ("{'id': item.id, 'qty': qty}", {"id": "x1", "qty": 2}),
+        ("{ {'id': item.id, 'qty': qty} }", {"id": "x1", "qty": 2}),
+        ("[{'id': 'p9'}] + posts", [{"id": "p9"}, {"id": "p1"}]),
+        ("{item.id}", "x1"),
+        ("{qty}", 2),
+        ("Order {n} placed", "Order 7 placed"),
+    ],
+)
 def test_values_evaluate_to_records_lists_and_text(raw, value):
     ns = {"item": {"id": "x1"}, "qty": 2, "posts": [{"id": "p1"}], "n": 7, "draft": ""}
     assert compile_value(raw, "t.yaml", 1, KNOWN).evaluate(ns) == value
@@ -109,6 +116,7 @@ def test_an_unknown_icon_from_a_template_names_the_screen():
 
 def test_every_screen_of_every_app_renders_from_its_initial_state():
     from periguru.sim.spec.apps import app_ids, get_app
+
     for app in app_ids():
         for screen in get_app(app).screens:
             assert Phone(app, start=screen, size=(720, 1600)).hierarchy(), f"{app}/{screen}"
@@ -123,7 +131,9 @@ def test_the_news_article_screen_renders_without_an_article():
 
 def test_predicates_read_data_that_phone_state_leaves_out():
     from periguru.sim.tasks import load_task_text
-    task, = load_task_text("""\
+
+    (task,) = load_task_text(
+        """\
 app: news
 tasks:
   - id: news.data_check
@@ -132,7 +142,9 @@ tasks:
     success: "screen == 'settings' and len(articles) > 3"
     solution:
       - tap: {desc: Settings}
-""", "t.yaml")
+""",
+        "t.yaml",
+    )
     phone = Phone("news", start="settings")
     assert task.is_solved(phone)
     assert "articles" not in phone.state and "articles" in phone.app.data

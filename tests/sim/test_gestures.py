@@ -1,4 +1,5 @@
 """Touch semantics: tap, long press, drag by the distance swiped, fling, edge back, carousels."""
+
 from sim_helpers import find, tap_node
 
 from periguru.sim.runtime.gestures import TouchEvent, classify, swipe_events
@@ -24,8 +25,13 @@ def test_a_short_press_taps_and_a_long_press_opens_the_menu():
     phone.touch([TouchEvent("down", item.x, item.y, 0.0), TouchEvent("up", item.x, item.y, 0.3)])
     assert phone.screen_name == "article"
     phone.back()
-    phone.touch([TouchEvent("down", item.x, item.y, 0.0), TouchEvent("move", item.x + 3, item.y, 0.3),
-                 TouchEvent("up", item.x + 3, item.y, 0.6)])
+    phone.touch(
+        [
+            TouchEvent("down", item.x, item.y, 0.0),
+            TouchEvent("move", item.x + 3, item.y, 0.3),
+            TouchEvent("up", item.x + 3, item.y, 0.6),
+        ]
+    )
     assert phone.screen_name == "home" and phone.state["modal"] == "article_menu"
 
 

@@ -1,4 +1,5 @@
 """The soft keyboard: it opens on focus and types what its keys are tapped for."""
+
 import pytest
 from sim_helpers import find, tap_node
 from sim_helpers import type_text as type_keys

@@ -1,5 +1,6 @@
 """Layout details on real rendered screens: meta text beside trailing buttons, characters the theme's
 font lacks, icons in grids, subtitles in large toolbars."""
+
 import numpy as np
 import pytest
 from sim_helpers import all_nodes, find
@@ -101,6 +102,7 @@ def test_characters_missing_from_the_font_are_drawn_from_dejavu(theme):
         # more ink than an outlined one.
         assert a.shape == b.shape and a.sum() - b.sum() > 150 * stars, theme
     from periguru.sim.render.canvas import TextOp
+
     size = next(op.size for op in phone.layout().ops if isinstance(op, TextOp) and op.lines == ("★★★",))
     width = fonts.font("dejavu", "regular", size).getlength("★★★")
     assert abs(find(phone, id="full").bounds.width - width) <= 2
@@ -108,10 +110,16 @@ def test_characters_missing_from_the_font_are_drawn_from_dejavu(theme):
 
 def test_text_runs_split_only_where_the_font_lacks_a_glyph():
     assert fonts.runs("roboto", "regular", "Plain text, 12 €") == ((False, "Plain text, 12 €"),)
-    assert fonts.runs("roboto", "medium", "4.5 ★ → ok") == ((False, "4.5 "), (True, "★"), (False, " "),
-                                                           (True, "→"), (False, " ok"))
+    assert fonts.runs("roboto", "medium", "4.5 ★ → ok") == (
+        (False, "4.5 "),
+        (True, "★"),
+        (False, " "),
+        (True, "→"),
+        (False, " ok"),
+    )
     assert fonts.text_width("roboto", "regular", 30, "a★") == pytest.approx(
-        fonts.font("roboto", "regular", 30).getlength("a") + fonts.font("dejavu", "regular", 30).getlength("★"))
+        fonts.font("roboto", "regular", 30).getlength("a") + fonts.font("dejavu", "regular", 30).getlength("★")
+    )
 
 
 def test_grid_items_show_their_icon():
@@ -130,6 +138,7 @@ def test_grid_items_show_their_icon():
 
 def test_a_grid_item_rejects_what_it_cannot_show():
     from periguru.sim.errors import SpecError
+
     text = PLAIN.replace("      - type: list\n        id: short", "      - type: grid\n        id: short", 1)
     with pytest.raises(SpecError, match="unknown key 'meta'"):
         load_app_text(text, "plain.yaml")

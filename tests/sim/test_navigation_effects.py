@@ -1,5 +1,6 @@
 """Leaving screens from effects, closing pop-ups with their keyboard, tasks that start deeper in an
 app (a back stack, values set from expressions) and in their own theme."""
+
 import pytest
 from sim_helpers import find, tap_node, type_text
 
@@ -155,7 +156,7 @@ tasks:
 
 
 def test_a_task_can_start_on_a_back_stack_with_values_set_from_data():
-    task, = load_task_text(BACK_TASK, "extra_tasks.yaml")
+    (task,) = load_task_text(BACK_TASK, "extra_tasks.yaml")
     assert task.start == ["home", "article"]
     phone = task.new_phone()
     assert phone.state["stack"] == ["home", "article"]
@@ -167,17 +168,17 @@ def test_a_task_can_start_on_a_back_stack_with_values_set_from_data():
 
 
 def test_a_one_step_back_task_holds_at_another_size_and_theme():
-    task, = load_task_text(BACK_TASK, "extra_tasks.yaml")
+    (task,) = load_task_text(BACK_TASK, "extra_tasks.yaml")
     phone = task.new_phone(theme="sand-compact", size=(720, 1600), seed=3)
     assert not task.is_solved(phone) and replay(task, phone)
 
 
 def test_a_task_has_its_own_theme_unless_the_caller_picks_one():
-    task, = load_task_text(BACK_TASK, "extra_tasks.yaml")
+    (task,) = load_task_text(BACK_TASK, "extra_tasks.yaml")
     assert task.theme == "ocean-dark" and task.to_dict()["theme"] == "ocean-dark"
     assert task.new_phone().theme_name == "ocean-dark"
     assert task.new_phone(theme="light").theme_name == "light"
-    plain, = load_task_text(BACK_TASK.replace("    theme: ocean-dark\n", ""), "extra_tasks.yaml")
+    (plain,) = load_task_text(BACK_TASK.replace("    theme: ocean-dark\n", ""), "extra_tasks.yaml")
     assert plain.theme is None and plain.new_phone().theme_name == "light"
 
 
@@ -188,15 +189,26 @@ def test_generated_tasks_are_plain_tasks_with_a_theme():
         assert task.new_phone().theme_name == task.theme
 
 
-@pytest.mark.parametrize("old, new, line, words", [
-    ("start: [home, article]", "start: [home, articel]", 7, "no screen 'articel'"),
-    ("start: [home, article]", "start: []", 7, "start is a screen name or a list"),
-    ("set: {current: \"find(articles, 'a2')\"}", "set: {currant: \"find(articles, 'a2')\"}", 8,
-     "'currant' is not a state variable"),
-    ("set: {current: \"find(articles, 'a2')\"}", "set: {current: \"find(articels, 'a2')\"}", 8,
-     "unknown name 'articels'"),
-    ("theme: ocean-dark", "theme: neon", 9, "unknown theme 'neon'"),
-])
+@pytest.mark.parametrize(
+    "old, new, line, words",
+    [
+        ("start: [home, article]", "start: [home, articel]", 7, "no screen 'articel'"),
+        ("start: [home, article]", "start: []", 7, "start is a screen name or a list"),
+        (
+            "set: {current: \"find(articles, 'a2')\"}",
+            "set: {currant: \"find(articles, 'a2')\"}",
+            8,
+            "'currant' is not a state variable",
+        ),
+        (
+            "set: {current: \"find(articles, 'a2')\"}",
+            "set: {current: \"find(articels, 'a2')\"}",
+            8,
+            "unknown name 'articels'",
+        ),
+        ("theme: ocean-dark", "theme: neon", 9, "unknown theme 'neon'"),
+    ],
+)
 def test_start_set_and_theme_mistakes_name_the_line(old, new, line, words):
     assert old in BACK_TASK
     with pytest.raises(SpecError) as info:

@@ -1,4 +1,5 @@
 """What the phone does with touches: navigation, back order, pop-ups, drawers, toasts, state."""
+
 from sim_helpers import find, tap_node
 
 from periguru.sim.runtime.phone import Phone

@@ -1,5 +1,6 @@
 """Every task's predicate is false at the start and true after its reference solution, replayed as
 pixel touches through the `direct` actuator — at the default look and under other themes and sizes."""
+
 import pytest
 
 from periguru.sim.tasks import file_tasks
@@ -7,8 +8,12 @@ from periguru.sim.tasks.replay import replay
 from periguru.sim.tasks.suites import load_suite
 
 FILE_TASKS = file_tasks()
-LOOKS = [("dark-large", (1080, 2340)), ("grape-dark-compact", (720, 1600)), ("sand", (720, 1600)),
-         ("slate-dark-compact", (1080, 2340))]
+LOOKS = [
+    ("dark-large", (1080, 2340)),
+    ("grape-dark-compact", (720, 1600)),
+    ("sand", (720, 1600)),
+    ("slate-dark-compact", (1080, 2340)),
+]
 
 
 def test_there_are_tasks_in_both_suites():
@@ -28,7 +33,7 @@ def test_reference_solution_solves_the_task(task):
 @pytest.mark.parametrize("index", range(len(LOOKS)))
 def test_reference_solutions_hold_under_other_looks(index):
     theme, size = LOOKS[index]
-    for task in FILE_TASKS[index::len(LOOKS)]:
+    for task in FILE_TASKS[index :: len(LOOKS)]:
         phone = task.new_phone(theme=theme, size=size, seed=index + 1)
         assert not task.is_solved(phone), task.id
         assert replay(task, phone), f"{task.id} under {theme} {size}"
@@ -37,6 +42,7 @@ def test_reference_solutions_hold_under_other_looks(index):
 def test_reference_steps_name_ground_truth_nodes():
     from periguru.sim.tasks import get_task
     from periguru.sim.tasks.replay import perform
+
     task = get_task("news.search_mars")
     phone = task.new_phone()
     kinds = []

@@ -1,4 +1,5 @@
 """Rendering: real phone-sized pixels, deterministic for a seed and a theme, different across looks."""
+
 import numpy as np
 import pytest
 from sim_helpers import all_nodes, find
@@ -68,13 +69,23 @@ def test_a_bad_theme_or_size_is_a_clear_error():
 
 def test_ground_truth_classes_are_the_element_classes():
     from periguru.elements import ELEMENT_CLASSES
+
     seen = set()
     for app in ("news", "shop"):
         nodes = all_nodes(Phone(app))
         assert {n.vins for n in nodes} - {""} <= set(ELEMENT_CLASSES)
         seen |= {n.vins for n in nodes}
-    assert {"Text", "Icon", "Image", "List", "ListItem", "UpperTaskBar", "EditText", "PageIndicator",
-            "TextButton"} <= seen
+    assert {
+        "Text",
+        "Icon",
+        "Image",
+        "List",
+        "ListItem",
+        "UpperTaskBar",
+        "EditText",
+        "PageIndicator",
+        "TextButton",
+    } <= seen
 
 
 def test_only_what_is_on_screen_is_in_the_ground_truth():

@@ -1,4 +1,5 @@
 """A malformed app or task file fails with the file, the line and what is wrong."""
+
 import pytest
 from sim_helpers import doc_block
 
@@ -36,17 +37,20 @@ def test_the_reference_app_loads():
     assert list(app.screens) == ["home", "other"]
 
 
-@pytest.mark.parametrize("old, new, line, words", [
-    ("{type: text, text:", "{type: txet, text:", 11, "unknown widget type 'txet'"),
-    ("icon: search,", "icon: serch,", 9, "unknown icon 'serch'"),
-    ("{go: other}", "{go: elsewhere}", 9, "unknown screen 'elsewhere'"),
-    ("var: on}", "var: power}", 12, "'power' is not a state variable"),
-    ('"Hello {query}"', '"Hello {qurey}"', 11, "unknown name 'qurey'"),
-    ('"Hello {query}"', '"Hello {query"', 11, "unclosed '{'"),
-    ("label: Power,", "lable: Power,", 12, "unknown key 'lable'"),
-    ("start: home", "start: hom", 3, "unknown screen 'hom'"),
-    ("  home:\n    toolbar", "  home:\n    tolbar", 9, "unknown key 'tolbar'"),
-])
+@pytest.mark.parametrize(
+    "old, new, line, words",
+    [
+        ("{type: text, text:", "{type: txet, text:", 11, "unknown widget type 'txet'"),
+        ("icon: search,", "icon: serch,", 9, "unknown icon 'serch'"),
+        ("{go: other}", "{go: elsewhere}", 9, "unknown screen 'elsewhere'"),
+        ("var: on}", "var: power}", 12, "'power' is not a state variable"),
+        ('"Hello {query}"', '"Hello {qurey}"', 11, "unknown name 'qurey'"),
+        ('"Hello {query}"', '"Hello {query"', 11, "unclosed '{'"),
+        ("label: Power,", "lable: Power,", 12, "unknown key 'lable'"),
+        ("start: home", "start: hom", 3, "unknown screen 'hom'"),
+        ("  home:\n    toolbar", "  home:\n    tolbar", 9, "unknown key 'tolbar'"),
+    ],
+)
 def test_mistakes_name_the_line_and_the_problem(old, new, line, words):
     assert old in APP
     error = error_of(APP.replace(old, new, 1))
@@ -98,15 +102,18 @@ tasks:
 """
 
 
-@pytest.mark.parametrize("old, new, line, words", [
-    ("kind: single", "kind: multi", 5, "at least two steps"),
-    ("kind: single", "kind: singel", 5, "kind is single or multi"),
-    ("screen == 'note'", "scren == 'note'", 6, "unknown name 'scren'"),
-    ("- tap: {list: notes, index: 1}", "- tap: {lst: notes}", 8, "unknown selector key 'lst'"),
-    ("- tap: {list: notes, index: 1}", "- swipe: left", 8, "unknown step 'swipe'"),
-    ("id: notes.open_second", "id: open_second", 3, "a task id is <app>.<name>"),
-    ("    solution:", "    optimal_steps: 3\n    solution:", 7, "optimal_steps is 3 but the solution has 1"),
-])
+@pytest.mark.parametrize(
+    "old, new, line, words",
+    [
+        ("kind: single", "kind: multi", 5, "at least two steps"),
+        ("kind: single", "kind: singel", 5, "kind is single or multi"),
+        ("screen == 'note'", "scren == 'note'", 6, "unknown name 'scren'"),
+        ("- tap: {list: notes, index: 1}", "- tap: {lst: notes}", 8, "unknown selector key 'lst'"),
+        ("- tap: {list: notes, index: 1}", "- swipe: left", 8, "unknown step 'swipe'"),
+        ("id: notes.open_second", "id: open_second", 3, "a task id is <app>.<name>"),
+        ("    solution:", "    optimal_steps: 3\n    solution:", 7, "optimal_steps is 3 but the solution has 1"),
+    ],
+)
 def test_task_file_mistakes(notes_app, old, new, line, words):
     assert old in TASKS
     with pytest.raises(SpecError) as info:

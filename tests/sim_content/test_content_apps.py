@@ -1,4 +1,5 @@
 """Every app loads, and its start screen renders in every theme, deterministically."""
+
 from __future__ import annotations
 
 import numpy as np

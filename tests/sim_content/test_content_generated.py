@@ -1,5 +1,6 @@
 """The generated suite: at least 64 single-screen tasks on procedural screens, varied and seeded,
 each solved by its reference solution in its own theme."""
+
 from __future__ import annotations
 
 import os
@@ -48,11 +49,20 @@ def test_same_seed_same_tasks_other_seed_other_tasks():
 
 @pytest.mark.slow
 def test_generation_does_not_depend_on_the_process_hash_seed():
-    code = ("from periguru.sim.generated import make_tasks; "
-            "print([(t.instruction, t.theme, t.success.source) for t in make_tasks(16, seed=3)])")
-    outputs = {subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,
-                              env={**os.environ, "PYTHONHASHSEED": str(hash_seed)}).stdout
-               for hash_seed in (1, 2)}
+    code = (
+        "from periguru.sim.generated import make_tasks; "
+        "print([(t.instruction, t.theme, t.success.source) for t in make_tasks(16, seed=3)])"
+    )
+    outputs = {
+        subprocess.run(
+            [sys.executable, "-c", code],
+            capture_output=True,
+            text=True,
+            check=True,
+            env={**os.environ, "PYTHONHASHSEED": str(hash_seed)},
+        ).stdout
+        for hash_seed in (1, 2)
+    }
     assert len(outputs) == 1 and len(outputs.pop()) > 100
 
 

@@ -1,5 +1,6 @@
 """The 36 single-step and 36 multi-step tasks: counts, lengths, coverage, and that every
 reference solution, replayed as touches through the `direct` actuator, solves its task."""
+
 from __future__ import annotations
 
 import statistics
@@ -13,7 +14,7 @@ from periguru.sim.tasks.replay import replay
 SINGLE = load_suite("single")
 MULTI = load_suite("multi")
 TASKS = SINGLE + MULTI
-EXTRA = load_suite("extra")          # more tasks on the same apps, outside the paper's 36 + 36
+EXTRA = load_suite("extra")  # more tasks on the same apps, outside the paper's 36 + 36
 REQUIRED_TAGS = ("list", "icon", "ordinal", "text", "scroll", "long_press", "back", "popup")
 
 

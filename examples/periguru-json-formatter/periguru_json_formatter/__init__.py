@@ -1,4 +1,5 @@
 """A formatter that gives the LLM the screen as compact JSON: the whole plugin is this file."""
+
 import json
 
 from periguru import hookimpl
@@ -22,8 +23,10 @@ class JsonFormatter:
 
     def render(self, screen, history):
         document = [self._element(root) for root in screen.elements]
-        return PromptParts(screen_text=json.dumps(document, indent=self.indent),
-                           legend="Here id is the \"id\" of an element in the JSON above.")
+        return PromptParts(
+            screen_text=json.dumps(document, indent=self.indent),
+            legend='Here id is the "id" of an element in the JSON above.',
+        )
 
 
 @hookimpl

@@ -2,6 +2,7 @@
 (`python -m periguru.training.icons`, see weights/TRAINING.md), run by onnxruntime. Every
 `Icon` gets the spoken name of its glyph ("shopping cart"), as weights/labels.json gives it, when
 the network is sure enough."""
+
 from __future__ import annotations
 
 import json
@@ -23,7 +24,7 @@ CONVERT = "python -m periguru.training.icons.labels"
 
 @dataclass(frozen=True)
 class IconClass:
-    glyph: str   # the Material Icons name, "" for "not an icon"
+    glyph: str  # the Material Icons name, "" for "not an icon"
     spoken: str  # what a screen reader says for it ("shopping cart")
 
 
@@ -33,12 +34,18 @@ def read_labels(path: Path) -> list[IconClass]:
     except (OSError, ValueError) as exc:
         raise PluginError(f"icon_labeller 'classifier': cannot read the class names {path}: {exc}") from None
     if isinstance(raw, list) and raw and all(isinstance(item, str) for item in raw):
-        raise PluginError(f"icon_labeller 'classifier': {path} lists glyph names without their spoken names; "
-                          f"add them with `{CONVERT} {path}`")
-    if not isinstance(raw, list) or not all(isinstance(item, dict) and isinstance(item.get("glyph"), str)
-                                            and isinstance(item.get("spoken"), str) for item in raw):
-        raise PluginError(f"icon_labeller 'classifier': {path} must be a JSON list of "
-                          '{"glyph": ..., "spoken": ...} objects, one per class of the model')
+        raise PluginError(
+            f"icon_labeller 'classifier': {path} lists glyph names without their spoken names; "
+            f"add them with `{CONVERT} {path}`"
+        )
+    if not isinstance(raw, list) or not all(
+        isinstance(item, dict) and isinstance(item.get("glyph"), str) and isinstance(item.get("spoken"), str)
+        for item in raw
+    ):
+        raise PluginError(
+            f"icon_labeller 'classifier': {path} must be a JSON list of "
+            '{"glyph": ..., "spoken": ...} objects, one per class of the model'
+        )
     return [IconClass(item["glyph"], item["spoken"]) for item in raw]
 
 
@@ -46,8 +53,10 @@ class IconClassifier:
     def __init__(self, model: str = "", confidence: float = 0.5):
         path = Path(model).expanduser() if model else WEIGHTS
         if not path.is_file():
-            raise PluginError(f"icon_labeller 'classifier': no model file at {path}; train one with "
-                              "`python -m periguru.training.icons` or set icon_labeller.model")
+            raise PluginError(
+                f"icon_labeller 'classifier': no model file at {path}; train one with "
+                "`python -m periguru.training.icons` or set icon_labeller.model"
+            )
         if not 0 <= confidence <= 1:
             raise PluginError(f"icon_labeller 'classifier': confidence must lie in [0, 1], got {confidence}")
         self.session = model_session(str(path), "icon_labeller 'classifier'", threads=1)  # a few dozen 32x32 crops
@@ -56,8 +65,10 @@ class IconClassifier:
         self.input_name, self.side = node.name, int(node.shape[-1])
         outputs = self.session.get_outputs()[0].shape[-1]
         if outputs != len(self.classes):
-            raise PluginError(f"icon_labeller 'classifier': the model has {outputs} classes but "
-                              f"{path.with_name(LABELS_FILE)} names {len(self.classes)}")
+            raise PluginError(
+                f"icon_labeller 'classifier': the model has {outputs} classes but "
+                f"{path.with_name(LABELS_FILE)} names {len(self.classes)}"
+            )
         self.confidence = confidence
 
     def label(self, image: np.ndarray, elements: list[Element]) -> list[Element]:

@@ -1,6 +1,7 @@
 """What the icon classifier sees of an icon: its box (and a margin) as a small square map of how far
 each pixel's colour is from the background, so that a dark glyph on white and a light glyph on a
 coloured bar look alike. Training and the plugin both use this one function."""
+
 from __future__ import annotations
 
 import math
@@ -11,7 +12,7 @@ import numpy as np
 from ...geometry import Box
 
 INPUT_SIDE = 32
-MARGIN = 0.1        # of the box's long side, on every side, so that the border is background
+MARGIN = 0.1  # of the box's long side, on every side, so that the border is background
 MIN_CONTRAST = 40.0  # colour distance (0..441) below which a crop is treated as flat
 
 
@@ -39,6 +40,6 @@ def _square(values: np.ndarray, side: int) -> np.ndarray:
     long = max(h, w)
     square = np.zeros((long, long), np.float32)
     top, left = (long - h) // 2, (long - w) // 2
-    square[top:top + h, left:left + w] = values
+    square[top : top + h, left : left + w] = values
     interpolation = cv2.INTER_AREA if long > side else cv2.INTER_LINEAR
     return cv2.resize(square, (side, side), interpolation=interpolation)

@@ -3,6 +3,7 @@
 Gradient binarisation, connected components, separators dropped, pieces merged (strokes of an
 icon, letters of a word), components nested, then each named by geometry. It works on a copy
 `work_width` pixels wide and every threshold is a share of the screen width."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -13,33 +14,42 @@ from ...errors import PluginError
 from ..icon_boxes import ICON_PAD, icon_box
 from .classify import Rules, classify
 from .components import Component, components, is_separator
-from .edges import edge_map, without_bar_tops, work_copy
 from .dots import page_indicators
+from .edges import edge_map, without_bar_tops, work_copy
 from .grouping import merge_pieces, nest
 from .shape import fill_ratio
-
 
 BAR_DEPTH = 0.008  # of the width (~3 dp): flat rows under the top edge of a bar or a keyboard
 
 
 class UiedDetector:
-    def __init__(self, work_width: int = 540, min_step: int = 10, min_side: float = 0.006,
-                 merge_gap: float = 0.006, icon_max: float = 0.14, text_max_height: float = 0.07,
-                 field_max_height: float = 0.17, icon_pad: float = ICON_PAD):
+    def __init__(
+        self,
+        work_width: int = 540,
+        min_step: int = 10,
+        min_side: float = 0.006,
+        merge_gap: float = 0.006,
+        icon_max: float = 0.14,
+        text_max_height: float = 0.07,
+        field_max_height: float = 0.17,
+        icon_pad: float = ICON_PAD,
+    ):
         if work_width < 64:
             raise PluginError(f"detector 'uied': work_width must be at least 64 px, got {work_width}")
         self.work_width, self.min_step = work_width, min_step
         self.min_side, self.merge_gap, self.icon_pad = min_side, merge_gap, icon_pad
-        self.rules = Rules(icon_max=icon_max, text_max_height=text_max_height,
-                           field_max_height=field_max_height, min_step=min_step)
+        self.rules = Rules(
+            icon_max=icon_max, text_max_height=text_max_height, field_max_height=field_max_height, min_step=min_step
+        )
 
     def detect(self, image: np.ndarray) -> list[Element]:
         small, scale = work_copy(image, self.work_width)
         width = float(small.shape[1])
         edges = edge_map(small, self.min_step)
         cut = without_bar_tops(edges, small, max(2, round(BAR_DEPTH * width)))
-        parts = [c for c in components(cut, self.min_side * width)
-                 if not is_separator(c.box, width, thin=0.004 * width + 1)]
+        parts = [
+            c for c in components(cut, self.min_side * width) if not is_separator(c.box, width, thin=0.004 * width + 1)
+        ]
         parts = merge_pieces(parts, self.merge_gap * width, self.rules.icon_max * width)
         indicators, parts = page_indicators(parts, 0.03 * width, 0.01 * width)
         found = [self._element("PageIndicator", c, edges, scale, image) for c in indicators]
@@ -54,8 +64,7 @@ class UiedDetector:
                 todo.extend(comp.inside)
         return found
 
-    def _element(self, cls: str, comp: Component, edges: np.ndarray, scale: float,
-                 image: np.ndarray) -> Element:
+    def _element(self, cls: str, comp: Component, edges: np.ndarray, scale: float, image: np.ndarray) -> Element:
         box = comp.box
         if cls == "Icon" and not (comp.inside and fill_ratio(edges, box) >= 0.9):
             box = icon_box(box, self.icon_pad)  # a glyph's ink, not a shape with exact edges (a key, a FAB)

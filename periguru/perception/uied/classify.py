@@ -1,6 +1,7 @@
 """Name a component by its geometry: size, aspect, what it encloses and how it is laid out inside.
 
 All sizes are shares of the screen width, so the rules hold at any resolution."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -15,14 +16,14 @@ from .shape import fill_ratio, glyph_like, peak_step, shading_share
 
 @dataclass(frozen=True)
 class Rules:
-    icon_max: float = 0.14        # the largest icon side
+    icon_max: float = 0.14  # the largest icon side
     text_max_height: float = 0.07  # a line of glyphs is at most this tall
     field_max_height: float = 0.17  # buttons and text fields are at most this tall
     screen_share_max: float = 0.4  # a component covering more of the screen is a background
-    shading: float = 0.1          # pictures change softly over this share of their flat parts
-    min_step: int = 10            # the edge threshold the edge map was made with
-    speck_max: float = 0.03       # a lone component this small (a share of the width) ...
-    speck_step: int = 80          # ... whose ink steps less than this is a speck, not an icon
+    shading: float = 0.1  # pictures change softly over this share of their flat parts
+    min_step: int = 10  # the edge threshold the edge map was made with
+    speck_max: float = 0.03  # a lone component this small (a share of the width) ...
+    speck_step: int = 80  # ... whose ink steps less than this is a speck, not an icon
 
 
 def _side_by_side(pieces: list[Box], height: float) -> bool:
@@ -30,8 +31,7 @@ def _side_by_side(pieces: list[Box], height: float) -> bool:
     tall = sorted((p for p in pieces if p.height >= 0.4 * height), key=lambda p: p.x0)
     if len(tall) < 2:
         return False
-    stacked = sum(1 for a, b in zip(tall, tall[1:])
-                  if min(a.x1, b.x1) - max(a.x0, b.x0) > 0.5 * min(a.width, b.width))
+    stacked = sum(1 for a, b in zip(tall, tall[1:]) if min(a.x1, b.x1) - max(a.x0, b.x0) > 0.5 * min(a.width, b.width))
     return stacked <= len(tall) // 3
 
 
@@ -75,18 +75,26 @@ def _switch(comp: Component, edges: np.ndarray, width: float) -> bool:
 def _check_box(comp: Component, edges: np.ndarray, width: float) -> bool:
     box = comp.box
     side, aspect = max(box.width, box.height), box.width / max(box.height, 1.0)
-    return (0.8 <= aspect <= 1.25 and 0.03 * width <= side <= 0.065 * width and len(comp.inside) <= 1
-            and fill_ratio(edges, box) >= 0.9)
+    return (
+        0.8 <= aspect <= 1.25
+        and 0.03 * width <= side <= 0.065 * width
+        and len(comp.inside) <= 1
+        and fill_ratio(edges, box) >= 0.9
+    )
 
 
-def classify(comp: Component, image: np.ndarray, edges: np.ndarray, screen_area: float,
-             rules: Rules) -> tuple[str | None, bool]:
+def classify(
+    comp: Component, image: np.ndarray, edges: np.ndarray, screen_area: float, rules: Rules
+) -> tuple[str | None, bool]:
     """(class, whether its insides belong to it); class None: a container whose insides stand alone."""
     box, width = comp.box, float(image.shape[1])
     if box.area > rules.screen_share_max * screen_area:
         return None, False
-    if not comp.inside and max(box.width, box.height) <= rules.speck_max * width \
-            and peak_step(image, box) < rules.speck_step:
+    if (
+        not comp.inside
+        and max(box.width, box.height) <= rules.speck_max * width
+        and peak_step(image, box) < rules.speck_step
+    ):
         # a grain of a camera's noise, a photo's texture or a blurred divider's fragment: what a
         # phone renders this small (a glyph, a dot) steps far more from its background
         return None, True
@@ -100,11 +108,18 @@ def classify(comp: Component, image: np.ndarray, edges: np.ndarray, screen_area:
     fill = fill_ratio(edges, box)
     if comp.inside:
         texts = _children_text(comp, width, rules)
-        if side > rules.icon_max * width and fill >= 0.75 and \
-                shading_share(image, edges, box, rules.min_step) >= rules.shading:
+        if (
+            side > rules.icon_max * width
+            and fill >= 0.75
+            and shading_share(image, edges, box, rules.min_step) >= rules.shading
+        ):
             return "Image", True  # a picture, maybe with a caption over it
-        if box.height <= rules.field_max_height * width and fill >= 0.8 and aspect >= 1.6 \
-                and (texts or len(comp.inside) >= 2):
+        if (
+            box.height <= rules.field_max_height * width
+            and fill >= 0.8
+            and aspect >= 1.6
+            and (texts or len(comp.inside) >= 2)
+        ):
             # a label (and an icon) on a block: they stand alone until OCR has read the label
             return _text_bearing_class(box, comp.inside, width), False
         if len(comp.inside) == 1 and not texts and aspect >= 1.5 and box.height <= 0.12 * width:

@@ -1,4 +1,5 @@
 """Connected components of the edge map, as boxes with what the classifier needs to know."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -13,7 +14,7 @@ from ...geometry import Box
 class Component:
     box: Box
     pieces: list[Box] = field(default_factory=list)  # the connected components merged into it
-    inside: list["Component"] = field(default_factory=list)
+    inside: list[Component] = field(default_factory=list)
 
 
 def components(edges: np.ndarray, min_side: float) -> list[Component]:

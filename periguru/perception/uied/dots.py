@@ -1,4 +1,5 @@
 """Page indicators: a short row of small dots (one of them maybe a wider pill), evenly spaced."""
+
 from __future__ import annotations
 
 from statistics import median
@@ -20,8 +21,15 @@ def page_indicators(parts: list[Component], max_side: float, pad: float) -> tupl
     dots = sorted((c for c in parts if _dot(c, max_side)), key=lambda c: (c.box.center.y, c.box.x0))
     rows: list[list[Component]] = []
     for dot in dots:
-        row = next((r for r in rows if abs(r[-1].box.center.y - dot.box.center.y) <= 0.25 * dot.box.height
-                    and abs(r[-1].box.height - dot.box.height) <= 0.3 * dot.box.height), None)
+        row = next(
+            (
+                r
+                for r in rows
+                if abs(r[-1].box.center.y - dot.box.center.y) <= 0.25 * dot.box.height
+                and abs(r[-1].box.height - dot.box.height) <= 0.3 * dot.box.height
+            ),
+            None,
+        )
         (row.append(dot) if row else rows.append([dot]))
     found, used = [], set()
     for row in rows:

@@ -1,4 +1,5 @@
 """Gradient binarisation: a pixel is an edge where any colour channel jumps to its neighbour."""
+
 from __future__ import annotations
 
 import cv2
@@ -57,6 +58,6 @@ def without_bar_tops(edges: np.ndarray, image: np.ndarray, depth: int) -> np.nda
         return edges
     out = edges.copy()
     for y in tops:  # only where the page meets the bar: what the bar cuts keeps its outline
-        page = (np.abs(image[y - 3].astype(np.int16) - image[y - 3, 0]).max(axis=1) <= 3)
-        out[max(0, y - 2):y + 1, page] = 0
+        page = np.abs(image[y - 3].astype(np.int16) - image[y - 3, 0]).max(axis=1) <= 3
+        out[max(0, y - 2) : y + 1, page] = 0
     return out

@@ -1,4 +1,5 @@
 """Merging the pieces of one thing (strokes of an icon, letters of a word) and nesting things."""
+
 from __future__ import annotations
 
 from ...geometry import Box
@@ -52,7 +53,8 @@ def nest(parts: list[Component], holds: float = 0.9) -> list[Component]:
         comp.inside = []
     top = []
     for i, comp in enumerate(ordered):
-        parent = next((p for p in ordered[i + 1:] if p.box.area > comp.box.area and p.box.ioa(comp.box) >= holds),
-                      None)
+        parent = next(
+            (p for p in ordered[i + 1 :] if p.box.area > comp.box.area and p.box.ioa(comp.box) >= holds), None
+        )
         (parent.inside if parent else top).append(comp)
     return top

@@ -1,5 +1,6 @@
 """Shape and texture of a component: how much of its box its outline encloses (~1 for a button,
 0.79 for a circle, low for text), whether it is a one-colour glyph, whether it is shaded like a picture."""
+
 from __future__ import annotations
 
 import cv2
@@ -59,7 +60,7 @@ def peak_step(image: np.ndarray, box: Box) -> int:
     """The largest jump in grey levels between a pixel's neighbours inside the box (the edge map's
     measure): a rendered glyph's ink against its background, or a grain of noise's faint one."""
     x0, y0, x1, y1 = (int(v) for v in box.rounded())
-    crop = image[max(0, y0 - 1):y1 + 1, max(0, x0 - 1):x1 + 1].astype(np.int16)
+    crop = image[max(0, y0 - 1) : y1 + 1, max(0, x0 - 1) : x1 + 1].astype(np.int16)
     if crop.shape[0] < 3 or crop.shape[1] < 3:
         return 0
     dx = np.abs(crop[1:-1, 2:] - crop[1:-1, :-2]).max()

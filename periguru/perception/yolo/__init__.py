@@ -1,5 +1,6 @@
 """Detector `yolov5`: a YOLOv5-family network trained here on the simulated phone's screens
 (`python -m periguru.training.yolo`, see weights/TRAINING.md), run by onnxruntime."""
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -22,18 +23,24 @@ class Yolov5Detector:
     def __init__(self, model: str = "", confidence: float = CONFIDENCE, overlap: float = OVERLAP):
         path = Path(model).expanduser() if model else WEIGHTS
         if not path.is_file():
-            raise PluginError(f"detector 'yolov5': no model file at {path}; train one with "
-                              "`python -m periguru.training.yolo` or set detector.model")
+            raise PluginError(
+                f"detector 'yolov5': no model file at {path}; train one with "
+                "`python -m periguru.training.yolo` or set detector.model"
+            )
         if not 0 < confidence < 1 or not 0 < overlap <= 1:
-            raise PluginError("detector 'yolov5': confidence must lie in (0, 1) and overlap in (0, 1], "
-                              f"got {confidence} and {overlap}")
+            raise PluginError(
+                "detector 'yolov5': confidence must lie in (0, 1) and overlap in (0, 1], "
+                f"got {confidence} and {overlap}"
+            )
         self.session = model_session(str(path), "detector 'yolov5'")
         shape = self.session.get_inputs()[0].shape  # (1, 3, height, width)
         self.input_size = (int(shape[3]), int(shape[2]))
         classes = int(self.session.get_outputs()[0].shape[-1]) - 5
         if not 1 <= classes <= len(CLASSES):
-            raise PluginError(f"detector 'yolov5': {path} predicts {classes} classes; this version knows "
-                              f"{len(CLASSES)} ({', '.join(CLASSES)})")
+            raise PluginError(
+                f"detector 'yolov5': {path} predicts {classes} classes; this version knows "
+                f"{len(CLASSES)} ({', '.join(CLASSES)})"
+            )
         self.confidence, self.overlap = confidence, overlap
 
     def detect(self, image: np.ndarray) -> list[Element]:

@@ -1,12 +1,23 @@
 """What the `yolov5` detector learns to find: the phone's atomic widgets, named as the rest of
 perception names them, and list items as `Block` hints (as `uied` marks cards) for list grouping.
 Groups (lists, toolbars, the keyboard) are built later from these."""
+
 from __future__ import annotations
 
 from ..hints import BLOCK
 
-CLASSES = ("Text", "Icon", "Image", "TextButton", "EditText", "Switch", "CheckedTextView",
-           "PageIndicator", "Key", BLOCK)
+CLASSES = (
+    "Text",
+    "Icon",
+    "Image",
+    "TextButton",
+    "EditText",
+    "Switch",
+    "CheckedTextView",
+    "PageIndicator",
+    "Key",
+    BLOCK,
+)
 # A keyboard key is found as a key (its own look) but reported as what perception expects of it.
 REPORTED_AS = {"Key": "TextButton"}
 _SYSTEM_BAR_CLASSES = {"android.widget.TextView": "Text", "android.widget.ImageView": "Icon"}

@@ -1,5 +1,6 @@
 """From the network's decoded rows to boxes: score = objectness x class, a threshold, then one NMS
 over all classes (a widget is one thing, not a Text and a TextButton at once)."""
+
 from __future__ import annotations
 
 import cv2

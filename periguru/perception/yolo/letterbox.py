@@ -1,4 +1,5 @@
 """The detector's view of a screen: scaled to fit its input, padded at the right and bottom."""
+
 from __future__ import annotations
 
 import cv2

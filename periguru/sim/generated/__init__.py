@@ -7,6 +7,7 @@ paper's 64 RICO tasks), each with its own layout, content and theme, all from a 
 
 `make_tasks(count, seed)` builds other sizes and seeds.
 """
+
 from __future__ import annotations
 
 from ..tasks.loader import Task

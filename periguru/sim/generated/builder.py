@@ -1,5 +1,6 @@
 """What a generated screen is built into: widgets (plain app-spec dicts), state, data, pop-ups, and
 the tasks one could ask about them (`Candidate`s)."""
+
 from __future__ import annotations
 
 import random
@@ -12,6 +13,7 @@ from . import content as C
 class Candidate:
     """A task one could ask on this screen. `reveal`, if set, is a selector the task maker scrolls
     into view (down the body) before the steps, so the reference solution scrolls explicitly."""
+
     kind: str
     instruction: str
     success: str
@@ -30,7 +32,7 @@ class ScreenBuilder:
     body: list = field(default_factory=list)
     used: set = field(default_factory=set)
     counter: int = 0
-    titles: list = field(default_factory=list)   # screen titles that suit the first content section
+    titles: list = field(default_factory=list)  # screen titles that suit the first content section
 
     def suggest_titles(self, *titles: str) -> None:
         if not self.titles:

@@ -1,5 +1,6 @@
 """Generated lists and grids of records (mail, contacts, songs, files, places, articles, recipes,
 products, photos, apps), with the tasks they allow: ordinal, named, trailing icon, long press, scroll."""
+
 from __future__ import annotations
 
 from . import content as C
@@ -12,8 +13,9 @@ def _list_records(b: ScreenBuilder, kind: str, n: int) -> tuple[list[dict], dict
     times = ["9:41", "8:15", "Yesterday", "Mon", "Sun", "12 May", "3 May", "28 Apr"]
     if kind == "mail":
         names = people(b, n)
-        records = [{"title": names[i], "subtitle": rng.choice(C.SUBJECTS), "meta": times[i % len(times)]}
-                   for i in range(n)]
+        records = [
+            {"title": names[i], "subtitle": rng.choice(C.SUBJECTS), "meta": times[i % len(times)]} for i in range(n)
+        ]
         return records, {"avatar": "avatar:{item.title}"}, ("email", "star_border", "Star", "Star")
     if kind == "contact":
         names = sorted(people(b, n))
@@ -21,29 +23,70 @@ def _list_records(b: ScreenBuilder, kind: str, n: int) -> tuple[list[dict], dict
         return records, {"avatar": "avatar:{item.title}"}, ("contact", "call", "Call", "Call")
     if kind == "song":
         titles = b.pick(C.SONGS, n)
-        records = [{"title": t, "subtitle": rng.choice(C.ARTISTS), "meta": f"{rng.randint(2, 5)}:{rng.randint(10, 59)}",
-                    "image": f"art:{t}"} for t in titles]
+        records = [
+            {
+                "title": t,
+                "subtitle": rng.choice(C.ARTISTS),
+                "meta": f"{rng.randint(2, 5)}:{rng.randint(10, 59)}",
+                "image": f"art:{t}",
+            }
+            for t in titles
+        ]
         return records, {"image": "{item.image}"}, ("song", "download", "Download", "Download")
     if kind == "file":
         titles = b.pick(C.FILES, n)
-        icons = {"pdf": "picture_as_pdf", "zip": "folder_zip", "jpg": "image", "png": "image", "mp4": "movie",
-                 "xlsx": "table_chart", "pptx": "slideshow", "m3u": "audio_file", "txt": "text_snippet"}
-        records = [{"title": t, "subtitle": f"{rng.randint(1, 90) / 10} MB · {rng.choice(times)}",
-                    "icon": icons.get(t.rsplit('.', 1)[-1], "description")} for t in titles]
+        icons = {
+            "pdf": "picture_as_pdf",
+            "zip": "folder_zip",
+            "jpg": "image",
+            "png": "image",
+            "mp4": "movie",
+            "xlsx": "table_chart",
+            "pptx": "slideshow",
+            "m3u": "audio_file",
+            "txt": "text_snippet",
+        }
+        records = [
+            {
+                "title": t,
+                "subtitle": f"{rng.randint(1, 90) / 10} MB · {rng.choice(times)}",
+                "icon": icons.get(t.rsplit(".", 1)[-1], "description"),
+            }
+            for t in titles
+        ]
         return records, {"icon": "{item.icon}"}, ("file", "delete_outline", "Delete", "Delete")
     if kind == "place":
         titles = b.pick(C.PLACES, n)
-        records = [{"title": t, "subtitle": f"{rng.randint(2, 40) / 10} km · Open until {rng.randint(17, 23)}:00",
-                    "meta": f"{rng.randint(36, 50) / 10} stars"} for t in titles]
+        records = [
+            {
+                "title": t,
+                "subtitle": f"{rng.randint(2, 40) / 10} km · Open until {rng.randint(17, 23)}:00",
+                "meta": f"{rng.randint(36, 50) / 10} stars",
+            }
+            for t in titles
+        ]
         return records, {"icon": "place"}, ("place", "directions", "Directions", "Get directions to")
     if kind == "article":
         titles = b.pick(C.ARTICLES, n)
-        records = [{"title": t, "subtitle": f"{rng.choice(['Daily Post', 'Metro', 'The Review', 'Science Now'])}"
-                    f" · {rng.randint(3, 15)} min read", "image": f"photo:{t}"} for t in titles]
+        records = [
+            {
+                "title": t,
+                "subtitle": f"{rng.choice(['Daily Post', 'Metro', 'The Review', 'Science Now'])}"
+                f" · {rng.randint(3, 15)} min read",
+                "image": f"photo:{t}",
+            }
+            for t in titles
+        ]
         return records, {"image": "{item.image}"}, ("article", "bookmark_border", "Bookmark", "Bookmark")
     titles = b.pick(C.RECIPES, n)
-    records = [{"title": t, "subtitle": f"{rng.randint(10, 60)} min · {rng.choice(['Easy', 'Medium', 'Hard'])}",
-                "image": f"food:{t}"} for t in titles]
+    records = [
+        {
+            "title": t,
+            "subtitle": f"{rng.randint(10, 60)} min · {rng.choice(['Easy', 'Medium', 'Hard'])}",
+            "image": f"food:{t}",
+        }
+        for t in titles
+    ]
     return records, {"image": "{item.image}"}, ("recipe", "favorite_border", "Favourite", "Save")
 
 
@@ -70,32 +113,77 @@ def list_section(b: ScreenBuilder, long: bool = False) -> None:
     if has_trailing:
         item["trailing"] = {"icon": t_icon, "desc": t_desc, "on_tap": [{"toggle_in": {marked: "{item.id}"}}]}
     if rng.random() < 0.5:
-        b.body.append({"type": "text", "text": rng.choice([f"{noun.title()}s", "Recent", "All", "Suggested"]),
-                       "style": "title"})
+        b.body.append(
+            {"type": "text", "text": rng.choice([f"{noun.title()}s", "Recent", "All", "Suggested"]), "style": "title"}
+        )
     b.data[f"{lid}_items"] = records
-    b.body.append({"type": "list", "id": lid, "items": f"{lid}_items", "style": style, "divider": rng.random() < 0.6,
-                   "item": item, "on_tap": [{"set": {"opened": "item.id"}}],
-                   "on_long_press": [{"set": {"selected": "item.id"}}]})
+    b.body.append(
+        {
+            "type": "list",
+            "id": lid,
+            "items": f"{lid}_items",
+            "style": style,
+            "divider": rng.random() < 0.6,
+            "item": item,
+            "on_tap": [{"set": {"opened": "item.id"}}],
+            "on_long_press": [{"set": {"selected": "item.id"}}],
+        }
+    )
     visible = min(3, n - 1)
     i = rng.randint(0, visible)
-    b.add(Candidate("ordinal", f"Open the {C.ORDINALS[i]} {noun} in the list", f"opened == '{records[i]['id']}'",
-                    [{"tap": {"list": lid, "index": i}}], ["list", "ordinal"]))
+    b.add(
+        Candidate(
+            "ordinal",
+            f"Open the {C.ORDINALS[i]} {noun} in the list",
+            f"opened == '{records[i]['id']}'",
+            [{"tap": {"list": lid, "index": i}}],
+            ["list", "ordinal"],
+        )
+    )
     j = rng.randint(0, visible)
-    b.add(Candidate("named", f"Open the {noun} \"{records[j]['title']}\"", f"opened == '{records[j]['id']}'",
-                    [{"tap": {"list": lid, "has_text": records[j]["title"]}}], ["list"]))
+    b.add(
+        Candidate(
+            "named",
+            f'Open the {noun} "{records[j]["title"]}"',
+            f"opened == '{records[j]['id']}'",
+            [{"tap": {"list": lid, "has_text": records[j]["title"]}}],
+            ["list"],
+        )
+    )
     k = rng.randint(0, visible)
-    b.add(Candidate("long_press", f"Select the {noun} \"{records[k]['title']}\" (press and hold it)",
-                    f"selected == '{records[k]['id']}'",
-                    [{"long_press": {"list": lid, "has_text": records[k]["title"]}}], ["list", "long_press"]))
+    b.add(
+        Candidate(
+            "long_press",
+            f'Select the {noun} "{records[k]["title"]}" (press and hold it)',
+            f"selected == '{records[k]['id']}'",
+            [{"long_press": {"list": lid, "has_text": records[k]["title"]}}],
+            ["list", "long_press"],
+        )
+    )
     if has_trailing:
         m = rng.randint(0, visible)
-        b.add(Candidate("trailing", f"{t_verb} the {C.ORDINALS[m]} {noun}", f"'{records[m]['id']}' in {marked}",
-                        [{"tap": {"desc": t_desc, "within": {"list": lid, "index": m}}}], ["icon", "list", "ordinal"]))
+        b.add(
+            Candidate(
+                "trailing",
+                f"{t_verb} the {C.ORDINALS[m]} {noun}",
+                f"'{records[m]['id']}' in {marked}",
+                [{"tap": {"desc": t_desc, "within": {"list": lid, "index": m}}}],
+                ["icon", "list", "ordinal"],
+            )
+        )
     if long:
         z = rng.randint(n - 4, n - 1)
         target = {"list": lid, "has_text": records[z]["title"]}
-        b.add(Candidate("scroll", f"Open the {noun} \"{records[z]['title']}\"", f"opened == '{records[z]['id']}'",
-                        [{"tap": target}], ["list", "scroll"], reveal=target))
+        b.add(
+            Candidate(
+                "scroll",
+                f'Open the {noun} "{records[z]["title"]}"',
+                f"opened == '{records[z]['id']}'",
+                [{"tap": target}],
+                ["list", "scroll"],
+                reveal=target,
+            )
+        )
 
 
 def grid_section(b: ScreenBuilder) -> None:
@@ -109,8 +197,16 @@ def grid_section(b: ScreenBuilder) -> None:
     if kind == "product":
         chosen = b.pick(C.PRODUCTS, n)
         records = [{"title": t, "subtitle": f"${p:.2f}", "image": img} for t, img, p in chosen]
-        item = {"image": "{item.image}", "title": "{item.title}", "subtitle": "{item.subtitle}",
-                "trailing": {"icon": "favorite_border", "desc": "Favourite", "on_tap": [{"toggle_in": {marked: "{item.id}"}}]}}
+        item = {
+            "image": "{item.image}",
+            "title": "{item.title}",
+            "subtitle": "{item.subtitle}",
+            "trailing": {
+                "icon": "favorite_border",
+                "desc": "Favourite",
+                "on_tap": [{"toggle_in": {marked: "{item.id}"}}],
+            },
+        }
         noun = "product"
     elif kind == "photo":
         chosen = b.pick(C.PHOTOS, n)
@@ -126,16 +222,45 @@ def grid_section(b: ScreenBuilder) -> None:
         r["id"] = f"{gid}_{i}"
     b.suggest_titles(*C.GRID_TITLES[kind])
     b.data[f"{gid}_items"] = records
-    b.body.append({"type": "grid", "id": gid, "columns": columns, "items": f"{gid}_items", "item": item,
-                   "on_tap": [{"set": {"opened": "item.id"}}], "on_long_press": [{"set": {"selected": "item.id"}}]})
+    b.body.append(
+        {
+            "type": "grid",
+            "id": gid,
+            "columns": columns,
+            "items": f"{gid}_items",
+            "item": item,
+            "on_tap": [{"set": {"opened": "item.id"}}],
+            "on_long_press": [{"set": {"selected": "item.id"}}],
+        }
+    )
     i = rng.randint(0, min(len(records) - 1, columns + 1))
-    b.add(Candidate("ordinal", f"Open the {C.ORDINALS[i]} {noun} in the grid", f"opened == '{records[i]['id']}'",
-                    [{"tap": {"list": gid, "index": i}}], ["list", "ordinal"]))
+    b.add(
+        Candidate(
+            "ordinal",
+            f"Open the {C.ORDINALS[i]} {noun} in the grid",
+            f"opened == '{records[i]['id']}'",
+            [{"tap": {"list": gid, "index": i}}],
+            ["list", "ordinal"],
+        )
+    )
     j = rng.randint(0, min(len(records) - 1, columns + 1))
-    b.add(Candidate("named", f"Open the {noun} \"{records[j]['title']}\"", f"opened == '{records[j]['id']}'",
-                    [{"tap": {"list": gid, "has_text": records[j]["title"]}}], ["list"]))
+    b.add(
+        Candidate(
+            "named",
+            f'Open the {noun} "{records[j]["title"]}"',
+            f"opened == '{records[j]['id']}'",
+            [{"tap": {"list": gid, "has_text": records[j]["title"]}}],
+            ["list"],
+        )
+    )
     if kind == "product":
         k = rng.randint(0, columns - 1)
-        b.add(Candidate("trailing", f"Add the {C.ORDINALS[k]} product to your favourites",
-                        f"'{records[k]['id']}' in {marked}",
-                        [{"tap": {"desc": "Favourite", "within": {"list": gid, "index": k}}}], ["icon", "list", "ordinal"]))
+        b.add(
+            Candidate(
+                "trailing",
+                f"Add the {C.ORDINALS[k]} product to your favourites",
+                f"'{records[k]['id']}' in {marked}",
+                [{"tap": {"desc": "Favourite", "within": {"list": gid, "index": k}}}],
+                ["icon", "list", "ordinal"],
+            )
+        )

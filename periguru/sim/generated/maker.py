@@ -5,6 +5,7 @@ long presses, pop-ups, tabs, drawers and toggles evenly. A candidate is kept onl
 solution, replayed as touches on its own theme, solves it (and its predicate is false at the start);
 scrolls are added in front of a step whose target starts below the fold.
 """
+
 from __future__ import annotations
 
 import random
@@ -16,20 +17,38 @@ from ..tasks.loader import Task, build_task
 from .builder import Candidate
 from .screens import generate_screen
 
-KINDS = ("icon", "ordinal", "toggle", "text", "named", "tabs", "long_press", "trailing", "popup", "scroll",
-         "drawer", "bottom_nav", "fab", "button", "chips", "drawer_item")
+KINDS = (
+    "icon",
+    "ordinal",
+    "toggle",
+    "text",
+    "named",
+    "tabs",
+    "long_press",
+    "trailing",
+    "popup",
+    "scroll",
+    "drawer",
+    "bottom_nav",
+    "fab",
+    "button",
+    "chips",
+    "drawer_item",
+)
 MAX_SCREENS_PER_TASK = 60
 MAX_REVEAL_SCROLLS = 6
 
 
 def _resolved_scroll(number: int):
     from ..tasks.replay import ResolvedStep
+
     return ResolvedStep(number, "scroll", None, direction="down")
 
 
 def _reveal_scrolls(task: Task, selector: dict) -> int | None:
     """How many swipes down bring the selector's node fully into view, or None."""
     from ..tasks.replay import perform, reached
+
     phone = task.new_phone()
     for scrolls in range(MAX_REVEAL_SCROLLS + 1):
         if reached(phone, selector):
@@ -40,6 +59,7 @@ def _reveal_scrolls(task: Task, selector: dict) -> int | None:
 
 def _solves(task: Task) -> bool:
     from ..tasks.replay import replay
+
     phone = task.new_phone()
     if task.is_solved(phone):
         return False
@@ -51,10 +71,16 @@ def _solves(task: Task) -> bool:
 
 def _task(app, candidate: Candidate, index: int, theme: str, steps: list) -> Task:
     """A task on a generated one-screen app, shown in its own theme unless a caller picks another."""
-    raw = {"id": f"{app.id}.{candidate.kind}", "instruction": candidate.instruction,
-           "kind": "single" if len(steps) == 1 else "multi", "suite": "generated",
-           "tags": sorted(set(candidate.tags) | {"generated"}), "theme": theme,
-           "success": candidate.success, "solution": steps}
+    raw = {
+        "id": f"{app.id}.{candidate.kind}",
+        "instruction": candidate.instruction,
+        "kind": "single" if len(steps) == 1 else "multi",
+        "suite": "generated",
+        "tags": sorted(set(candidate.tags) | {"generated"}),
+        "theme": theme,
+        "success": candidate.success,
+        "solution": steps,
+    }
     task = build_task(raw, app, f"<generated task {index}>", 0)
     task.spec = app
     return task
@@ -83,8 +109,11 @@ def make_task(index: int, seed: int = 0) -> Task:
                 if scrolls == 0:
                     continue
                 # the last swipe names its target, so that other sizes and densities scroll on to it
-                steps = [{"scroll": "down"}] * (scrolls - 1) + [
-                    {"scroll": {"direction": "down", "until": candidate.reveal}}] + steps
+                steps = (
+                    [{"scroll": "down"}] * (scrolls - 1)
+                    + [{"scroll": {"direction": "down", "until": candidate.reveal}}]
+                    + steps
+                )
             task = _task(app, candidate, index, theme, steps)
             if _solves(task):
                 return task

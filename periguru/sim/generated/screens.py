@@ -1,5 +1,6 @@
 """A procedural screen: a random layout recipe (toolbar, tabs, sections, bottom bar, FAB, drawer,
 overflow menu) filled with random content, as a one-screen app spec plus the tasks it allows."""
+
 from __future__ import annotations
 
 import random
@@ -38,12 +39,21 @@ def _toolbar(b: ScreenBuilder, title: str, chrome: set) -> dict:
             b.add(Candidate("icon", ask, f"last == {icon!r}", [{"tap": {"desc": desc}}], ["icon"]))
     if "overflow" in chrome:
         options = b.pick(C.MENU_OPTIONS, rng.randint(3, 5))
-        b.modals["overflow"] = {"style": "menu", "options": [
-            {"label": label, "on_tap": b.action(value)} for label, value in options]}
+        b.modals["overflow"] = {
+            "style": "menu",
+            "options": [{"label": label, "on_tap": b.action(value)} for label, value in options],
+        }
         actions.append({"icon": "more_vert", "desc": "More options", "on_tap": [{"open": "overflow"}]})
         label, value = rng.choice(options)
-        b.add(Candidate("popup", f"Use the menu to {label[0].lower() + label[1:]}", f"last == {value!r}",
-                        [{"tap": {"desc": "More options"}}, {"tap": {"text": label}}], ["icon", "popup"]))
+        b.add(
+            Candidate(
+                "popup",
+                f"Use the menu to {label[0].lower() + label[1:]}",
+                f"last == {value!r}",
+                [{"tap": {"desc": "More options"}}, {"tap": {"text": label}}],
+                ["icon", "popup"],
+            )
+        )
     if actions:
         toolbar["actions"] = actions
     return toolbar
@@ -51,25 +61,70 @@ def _toolbar(b: ScreenBuilder, title: str, chrome: set) -> dict:
 
 def _drawer(b: ScreenBuilder, title: str) -> dict:
     rng = b.rng
-    labels = rng.choice([["Inbox", "Starred", "Sent", "Drafts", "Trash"], ["Home", "Library", "Downloads", "Settings"],
-                         ["Dashboard", "Reports", "Team", "Billing", "Help"], ["Explore", "Saved", "Trips", "Account"]])
+    labels = rng.choice(
+        [
+            ["Inbox", "Starred", "Sent", "Drafts", "Trash"],
+            ["Home", "Library", "Downloads", "Settings"],
+            ["Dashboard", "Reports", "Team", "Billing", "Help"],
+            ["Explore", "Saved", "Trips", "Account"],
+        ]
+    )
     items = []
     for label in labels:
         value = label.lower()
-        items.append({"icon": {"inbox": "inbox", "starred": "star_border", "sent": "send", "drafts": "drafts",
-                               "trash": "delete_outline", "home": "home", "library": "library_books",
-                               "downloads": "download", "settings": "settings", "dashboard": "dashboard",
-                               "reports": "insights", "team": "group", "billing": "credit_card", "help": "help_outline",
-                               "explore": "explore", "saved": "bookmark_border", "trips": "flight",
-                               "account": "account_circle"}[value],
-                      "label": label, "on_tap": b.action(f"drawer:{value}")})
-    b.add(Candidate("drawer", "Open the navigation menu", "drawer",
-                    [{"tap": {"desc": "Open navigation drawer"}}], ["icon", "drawer"]))
+        items.append(
+            {
+                "icon": {
+                    "inbox": "inbox",
+                    "starred": "star_border",
+                    "sent": "send",
+                    "drafts": "drafts",
+                    "trash": "delete_outline",
+                    "home": "home",
+                    "library": "library_books",
+                    "downloads": "download",
+                    "settings": "settings",
+                    "dashboard": "dashboard",
+                    "reports": "insights",
+                    "team": "group",
+                    "billing": "credit_card",
+                    "help": "help_outline",
+                    "explore": "explore",
+                    "saved": "bookmark_border",
+                    "trips": "flight",
+                    "account": "account_circle",
+                }[value],
+                "label": label,
+                "on_tap": b.action(f"drawer:{value}"),
+            }
+        )
+    b.add(
+        Candidate(
+            "drawer",
+            "Open the navigation menu",
+            "drawer",
+            [{"tap": {"desc": "Open navigation drawer"}}],
+            ["icon", "drawer"],
+        )
+    )
     label = rng.choice(labels[1:])
-    b.add(Candidate("drawer_item", f"Go to {label} using the side menu", f"last == 'drawer:{label.lower()}'",
-                    [{"tap": {"desc": "Open navigation drawer"}}, {"tap": {"text": label}}], ["icon", "drawer"]))
-    return {"header": {"title": title, "subtitle": f"{rng.choice(C.FIRST).lower()}@example.com",
-                       "avatar": f"avatar:{title}"}, "items": items}
+    b.add(
+        Candidate(
+            "drawer_item",
+            f"Go to {label} using the side menu",
+            f"last == 'drawer:{label.lower()}'",
+            [{"tap": {"desc": "Open navigation drawer"}}, {"tap": {"text": label}}],
+            ["icon", "drawer"],
+        )
+    )
+    return {
+        "header": {
+            "title": title,
+            "subtitle": f"{rng.choice(C.FIRST).lower()}@example.com",
+            "avatar": f"avatar:{title}",
+        },
+        "items": items,
+    }
 
 
 def _tabs(b: ScreenBuilder) -> dict:
@@ -122,6 +177,15 @@ def generate_screen(rng: random.Random, app_id: str, dark: bool = False) -> tupl
         screen["fab"] = _fab(b)
     if not dark and recipe in ("form", "signup", "player", "profile") and rng.random() < 0.4:
         screen["background"] = f"pattern:{app_id}"
-    app = {"id": app_id, "name": title, "domain": "other", "color": rng.choice(C.COLORS), "start": "main",
-           "data": b.data, "state": b.state, "modals": b.modals, "screens": {"main": screen}}
+    app = {
+        "id": app_id,
+        "name": title,
+        "domain": "other",
+        "color": rng.choice(C.COLORS),
+        "start": "main",
+        "data": b.data,
+        "state": b.state,
+        "modals": b.modals,
+        "screens": {"main": screen},
+    }
     return app, b.candidates

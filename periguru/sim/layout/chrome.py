@@ -1,5 +1,6 @@
 """The frame around an app's body: status bar, toolbar, tabs, bottom navigation, FAB, and the
 system navigation bar (Back, Home, Recents)."""
+
 from __future__ import annotations
 
 from ...geometry import Box
@@ -10,7 +11,7 @@ from .context import LayoutContext
 from .widgets import draw_badge, handler, icon_button
 
 STATUS_DP, TOOLBAR_DP, LARGE_TOOLBAR_DP, TABS_DP, BOTTOM_NAV_DP, NAV_BAR_DP = 24, 64, 112, 48, 80, 48
-LARGE_SUBTITLE_DP = 24     # a large toolbar grows by this with a subtitle under its headline
+LARGE_SUBTITLE_DP = 24  # a large toolbar grows by this with a subtitle under its headline
 SYSTEM_UI = "com.android.systemui"
 BATTERY_ICONS = ("battery_3_bar", "battery_4_bar", "battery_5_bar", "battery_6_bar", "battery_full")
 
@@ -28,8 +29,9 @@ def status_bar(ctx: LayoutContext, transparent: bool = False) -> float:
     with ctx.canvas.parent(node):
         m = ctx.measure(f"{hour}:{minute:02d}", "label")
         tb = ctx.draw_text(m, ctx.px(20), (h - m.height) / 2, color)
-        ctx.canvas.node(Node("android.widget.TextView", "", tb, text=" ".join(m.lines),
-                             resource_id=f"{SYSTEM_UI}:id/clock"))
+        ctx.canvas.node(
+            Node("android.widget.TextView", "", tb, text=" ".join(m.lines), resource_id=f"{SYSTEM_UI}:id/clock")
+        )
         s = ctx.px(16)
         x = ctx.width - ctx.px(20)
         pm = ctx.measure(f"{battery}%", "caption")
@@ -62,8 +64,9 @@ def toolbar(ctx: LayoutContext, spec: dict | None, y: float, transparent: bool =
         ctx.canvas.rect(box, t.background)
     ctx.canvas.blocker(box)
     fg = t.on_surface if not transparent else (255, 255, 255)
-    node = ctx.canvas.node(Node("androidx.appcompat.widget.Toolbar", "UpperTaskBar", box,
-                                resource_id=ctx.resource_id("toolbar")))
+    node = ctx.canvas.node(
+        Node("androidx.appcompat.widget.Toolbar", "UpperTaskBar", box, resource_id=ctx.resource_id("toolbar"))
+    )
     row_cy = y + ctx.px(TOOLBAR_DP) / 2
     with ctx.canvas.parent(node):
         left = ctx.px(16)
@@ -105,22 +108,31 @@ def toolbar(ctx: LayoutContext, spec: dict | None, y: float, transparent: bool =
                     tb = ctx.draw_text(m, 0, ty, fg, ctx.width, "center")
                 else:
                     tb = ctx.draw_text(m, left, ty, fg)
-            ctx.canvas.node(Node("android.widget.TextView", "Text", tb, text=title,
-                                 resource_id=ctx.resource_id("toolbar_title")))
+            ctx.canvas.node(
+                Node("android.widget.TextView", "Text", tb, text=title, resource_id=ctx.resource_id("toolbar_title"))
+            )
             if sm:
                 color = t.muted if not transparent else fg
                 if style == "center":
                     sb = ctx.draw_text(sm, 0, ty + m.height, color, ctx.width, "center")
                 else:
                     sb = ctx.draw_text(sm, tb.x0, ty + m.height, color)
-                ctx.canvas.node(Node("android.widget.TextView", "Text", sb, text=subtitle,
-                                     resource_id=ctx.resource_id("toolbar_subtitle")))
+                ctx.canvas.node(
+                    Node(
+                        "android.widget.TextView",
+                        "Text",
+                        sb,
+                        text=subtitle,
+                        resource_id=ctx.resource_id("toolbar_subtitle"),
+                    )
+                )
     return h
 
 
 def _const(value):
     """A fixed value where the spec expects an expression or template."""
     from ..spec.model import Const
+
     return Const(value)
 
 
@@ -144,8 +156,9 @@ def tabs(ctx: LayoutContext, spec: dict | None, y: float) -> float:
     offset = 0.0 if fixed else min(max(0.0, ctx.state.scroll_of(key)), max(0.0, extent - ctx.width))
     if not fixed:
         ctx.canvas.scroll_areas.append(ScrollArea(key, box, "x", extent, offset))
-    node = ctx.canvas.node(Node("android.widget.HorizontalScrollView", "", box, scrollable=not fixed,
-                                resource_id=ctx.resource_id("tabs")))
+    node = ctx.canvas.node(
+        Node("android.widget.HorizontalScrollView", "", box, scrollable=not fixed, resource_id=ctx.resource_id("tabs"))
+    )
     x = -offset
     with ctx.canvas.clipped(box), ctx.canvas.parent(node):
         for item, m, w in zip(spec["items"], measured, widths):
@@ -153,13 +166,24 @@ def tabs(ctx: LayoutContext, spec: dict | None, y: float) -> float:
             tb = ctx.draw_text(m, x, y + (h - m.height) / 2, t.primary if selected else t.muted, w, "center")
             cell = Box(x, y, x + w, y + h)
             if selected:
-                ctx.canvas.rect(Box(tb.x0 - ctx.px(2), box.y1 - ctx.px(3), tb.x1 + ctx.px(2), box.y1), t.primary,
-                                ctx.px(1.5))
-            effects = [Effect("set", {spec["var"]: _const(item["value"])})] + \
-                (item.get("on_tap") or []) + (spec.get("on_tap") or [])
+                ctx.canvas.rect(
+                    Box(tb.x0 - ctx.px(2), box.y1 - ctx.px(3), tb.x1 + ctx.px(2), box.y1), t.primary, ctx.px(1.5)
+                )
+            effects = (
+                [Effect("set", {spec["var"]: _const(item["value"])})]
+                + (item.get("on_tap") or [])
+                + (spec.get("on_tap") or [])
+            )
             tap = handler(ctx, effects)
-            tab = Node("android.widget.TextView", "TextButton", cell, text=" ".join(m.lines), selected=selected,
-                       clickable=True, on_tap=tap)
+            tab = Node(
+                "android.widget.TextView",
+                "TextButton",
+                cell,
+                text=" ".join(m.lines),
+                selected=selected,
+                clickable=True,
+                on_tap=tap,
+            )
             ctx.canvas.node(tab)
             ctx.canvas.target(cell, tap, None, tab)
             x += w
@@ -174,8 +198,14 @@ def bottom_nav(ctx: LayoutContext, spec: dict | None, bottom: float) -> float:
     box = Box(0, bottom - h, ctx.width, bottom)
     ctx.canvas.rect(box, t.surface_variant)
     ctx.canvas.blocker(box)
-    node = ctx.canvas.node(Node("com.google.android.material.bottomnavigation.BottomNavigationView", "", box,
-                                resource_id=ctx.resource_id("bottom_navigation")))
+    node = ctx.canvas.node(
+        Node(
+            "com.google.android.material.bottomnavigation.BottomNavigationView",
+            "",
+            box,
+            resource_id=ctx.resource_id("bottom_navigation"),
+        )
+    )
     items = spec["items"]
     w = ctx.width / len(items)
     current_var = ctx.ns.get(spec["var"]) if spec.get("var") else None
@@ -194,16 +224,26 @@ def bottom_nav(ctx: LayoutContext, spec: dict | None, bottom: float) -> float:
             effects += item.get("on_tap") or []
             tap = handler(ctx, effects)
             label = ctx.text_of(item["label"])
-            cell_node = ctx.canvas.node(Node("android.widget.FrameLayout", "", cell, clickable=tap is not None,
-                                             selected=selected, content_desc=label, on_tap=tap))
+            cell_node = ctx.canvas.node(
+                Node(
+                    "android.widget.FrameLayout",
+                    "",
+                    cell,
+                    clickable=tap is not None,
+                    selected=selected,
+                    content_desc=label,
+                    on_tap=tap,
+                )
+            )
             if tap:
                 ctx.canvas.target(cell, tap, None, cell_node)
             cx = cell.center.x
             iy = box.y0 + ctx.px(12)
             with ctx.canvas.parent(cell_node):
                 if selected:
-                    ctx.canvas.rect(Box(cx - ctx.px(32), iy, cx + ctx.px(32), iy + ctx.px(32)), t.primary_container,
-                                    ctx.px(16))
+                    ctx.canvas.rect(
+                        Box(cx - ctx.px(32), iy, cx + ctx.px(32), iy + ctx.px(32)), t.primary_container, ctx.px(16)
+                    )
                 s = ctx.px(24)
                 ib = Box(cx - s / 2, iy + ctx.px(4), cx + s / 2, iy + ctx.px(4) + s)
                 name = ctx.text_of(item["icon"])
@@ -238,9 +278,17 @@ def fab(ctx: LayoutContext, spec: dict | None, bottom: float) -> None:
         ctx.draw_text(m, gx + g + ctx.px(12), box.center.y - m.height / 2, t.on_primary_container)
     tap = handler(ctx, spec.get("on_tap"))
     desc = ctx.text_of(spec.get("desc")) if spec.get("desc") is not None else (label or icon.replace("_", " "))
-    node = Node("android.widget.Button" if m else "android.widget.ImageButton", "TextButton" if m else "Icon",
-                box, text=label, content_desc=desc, clickable=tap is not None, on_tap=tap,
-                resource_id=ctx.resource_id("fab"), icon=icon)
+    node = Node(
+        "android.widget.Button" if m else "android.widget.ImageButton",
+        "TextButton" if m else "Icon",
+        box,
+        text=label,
+        content_desc=desc,
+        clickable=tap is not None,
+        on_tap=tap,
+        resource_id=ctx.resource_id("fab"),
+        icon=icon,
+    )
     ctx.canvas.node(node)
     if tap:
         ctx.canvas.target(box, tap, None, node)
@@ -252,8 +300,9 @@ def nav_bar(ctx: LayoutContext) -> float:
     box = Box(0, ctx.height - h, ctx.width, ctx.height)
     ctx.canvas.rect(box, t.nav_bar)
     ctx.canvas.blocker(box)
-    node = ctx.canvas.node(Node("android.widget.FrameLayout", "", box,
-                                resource_id=f"{SYSTEM_UI}:id/navigation_bar_frame"))
+    node = ctx.canvas.node(
+        Node("android.widget.FrameLayout", "", box, resource_id=f"{SYSTEM_UI}:id/navigation_bar_frame")
+    )
     color = t.muted
     s = ctx.px(9)
     line = max(2.0, ctx.px(1.6))
@@ -266,14 +315,23 @@ def nav_bar(ctx: LayoutContext) -> float:
             elif name == "home":
                 ctx.canvas.shape("ellipse", ((cx - s, cy - s), (cx + s, cy + s)), color, line)
             else:
-                ctx.canvas.shape("rectangle", ((cx - s * 0.85, cy - s * 0.85), (cx + s * 0.85, cy + s * 0.85)),
-                                 color, line)
+                ctx.canvas.shape(
+                    "rectangle", ((cx - s * 0.85, cy - s * 0.85), (cx + s * 0.85, cy + s * 0.85)), color, line
+                )
             cell = Box(cx - ctx.px(36), box.y0, cx + ctx.px(36), box.y1)
-            tap = (lambda n=name: ctx.ctl.system(n))
+            tap = lambda n=name: ctx.ctl.system(n)
             desc = {"back": "Back", "home": "Home", "recents": "Overview"}[name]
-            button = ctx.canvas.node(Node("android.widget.ImageView", "", Box(cx - s - ctx.px(4), cy - s - ctx.px(4),
-                                                                              cx + s + ctx.px(4), cy + s + ctx.px(4)),
-                                          content_desc=desc, resource_id=f"{SYSTEM_UI}:id/{name}",
-                                          clickable=True, on_tap=tap, hit=cell))
+            button = ctx.canvas.node(
+                Node(
+                    "android.widget.ImageView",
+                    "",
+                    Box(cx - s - ctx.px(4), cy - s - ctx.px(4), cx + s + ctx.px(4), cy + s + ctx.px(4)),
+                    content_desc=desc,
+                    resource_id=f"{SYSTEM_UI}:id/{name}",
+                    clickable=True,
+                    on_tap=tap,
+                    hit=cell,
+                )
+            )
             ctx.canvas.target(cell, tap, None, button)
     return h

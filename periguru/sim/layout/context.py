@@ -1,5 +1,6 @@
 """What every layout function needs: the theme, the pixel scale, the canvas, the state and the
 controller that touch handlers call back into (the phone)."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -13,11 +14,20 @@ from ..spec.model import AppSpec
 
 # style: (size in sp, weight, line height in sp)
 TEXT_STYLES = {
-    "display": (32, "regular", 40), "headline": (24, "regular", 32), "title": (20, "medium", 28),
-    "toolbar": (22, "regular", 28), "subtitle": (16, "medium", 24), "body": (15, "regular", 22),
-    "body_small": (14, "regular", 20), "label": (14, "medium", 20), "caption": (12, "regular", 16),
-    "item_title": (16, "regular", 24), "item_title_bold": (16, "medium", 22),
-    "overline": (11, "medium", 16), "key": (22, "regular", 28), "nav_label": (12, "medium", 16),
+    "display": (32, "regular", 40),
+    "headline": (24, "regular", 32),
+    "title": (20, "medium", 28),
+    "toolbar": (22, "regular", 28),
+    "subtitle": (16, "medium", 24),
+    "body": (15, "regular", 22),
+    "body_small": (14, "regular", 20),
+    "label": (14, "medium", 20),
+    "caption": (12, "regular", 16),
+    "item_title": (16, "regular", 24),
+    "item_title_bold": (16, "medium", 22),
+    "overline": (11, "medium", 16),
+    "key": (22, "regular", 28),
+    "nav_label": (12, "medium", 16),
 }
 
 
@@ -46,8 +56,18 @@ class Measured:
 
 
 class LayoutContext:
-    def __init__(self, app: AppSpec, theme: Theme, width: int, height: int, seed: int,
-                 canvas: Canvas, state, controller: Controller, namespace: dict):
+    def __init__(
+        self,
+        app: AppSpec,
+        theme: Theme,
+        width: int,
+        height: int,
+        seed: int,
+        canvas: Canvas,
+        state,
+        controller: Controller,
+        namespace: dict,
+    ):
         self.app, self.theme, self.width, self.height, self.seed = app, theme, width, height, seed
         self.canvas, self.state, self.ctl, self.ns = canvas, state, controller, namespace
         self.dp = width / 411.43 * theme.density
@@ -64,8 +84,9 @@ class LayoutContext:
             weight = "bold"
         return self.theme.font, weight, max(6, round(size * self.dp)), line * self.dp
 
-    def measure(self, text: str, style: str = "body", width: float = 1e9, max_lines: int = 0,
-                bold: bool = False) -> Measured:
+    def measure(
+        self, text: str, style: str = "body", width: float = 1e9, max_lines: int = 0, bold: bool = False
+    ) -> Measured:
         family, weight, size, line = self.style(style, bold)
         text = "" if text is None else str(text)
         if style == "overline":
@@ -74,12 +95,10 @@ class LayoutContext:
         widest = max((fonts.text_width(family, weight, size, ln) for ln in lines), default=0.0)
         return Measured(lines, line * len(lines), min(widest, width), family, weight, size, line)
 
-    def draw_text(self, m: Measured, x: float, y: float, color, width: float | None = None,
-                  align: str = "left") -> Box:
+    def draw_text(self, m: Measured, x: float, y: float, color, width: float | None = None, align: str = "left") -> Box:
         """Draw measured text; returns the tight box of the ink area (for ground truth)."""
         width = m.width if width is None else width
-        self.canvas.text(TextOp(x, y, m.lines, m.family, m.weight, m.size, m.line_height, color,
-                                width, align))
+        self.canvas.text(TextOp(x, y, m.lines, m.family, m.weight, m.size, m.line_height, color, width, align))
         if align == "center":
             x0 = x + (width - m.width) / 2
         elif align == "right":

@@ -1,4 +1,5 @@
 """Layout of the repeated widgets: lists (vertical and horizontal), grids, chips and carousels."""
+
 from __future__ import annotations
 
 from ...geometry import Box
@@ -11,7 +12,7 @@ from .widgets import draw_badge, handler, icon_button, make_node, page_dots
 
 PAD_DP = 16
 GRID_ICON_BAND_DP = 44  # a grid item's icon (when it has no image) and the space around it
-TRAILING_DP = 40        # from the right padding to the left edge of a trailing button's touch area
+TRAILING_DP = 40  # from the right padding to the left edge of a trailing button's touch area
 
 
 def items_of(ctx: LayoutContext, widget: Widget, ns: dict) -> list[dict]:
@@ -22,8 +23,8 @@ def items_of(ctx: LayoutContext, widget: Widget, ns: dict) -> list[dict]:
         records = []
     if not isinstance(records, list):
         from ..errors import SpecError
-        raise SpecError(f"`{p['items'].source}` gave {type(records).__name__}, not a list", widget.file,
-                        widget.line)
+
+        raise SpecError(f"`{p['items'].source}` gave {type(records).__name__}, not a list", widget.file, widget.line)
     shown = []
     for record in records:
         if p.get("filter") is not None and not ctx.truth(p["filter"], {**ns, "item": record}):
@@ -43,10 +44,19 @@ def _item_node(ctx, widget, box: Box, ins: dict, cls: str = "android.widget.Line
     context = {"item": ins["item"], "index": ins["index"]}
     tap = handler(ctx, p.get("on_tap"), context)
     long_press = handler(ctx, p.get("on_long_press"), context)
-    node = Node(cls, "ListItem", box, clickable=tap is not None, long_clickable=long_press is not None,
-                list_id=p.get("id") or "", index=ins["index"], key=f"{widget.key}#{ins['index']}",
-                resource_id=ctx.resource_id(f"{p['id']}_item") if p.get("id") else "",
-                on_tap=tap, on_long_press=long_press)
+    node = Node(
+        cls,
+        "ListItem",
+        box,
+        clickable=tap is not None,
+        long_clickable=long_press is not None,
+        list_id=p.get("id") or "",
+        index=ins["index"],
+        key=f"{widget.key}#{ins['index']}",
+        resource_id=ctx.resource_id(f"{p['id']}_item") if p.get("id") else "",
+        on_tap=tap,
+        on_long_press=long_press,
+    )
     ctx.canvas.node(node)
     if tap or long_press:
         ctx.canvas.target(box, tap, long_press, node)
@@ -56,8 +66,9 @@ def _item_node(ctx, widget, box: Box, ins: dict, cls: str = "android.widget.Line
 def _text_node(ctx, m, x, y, color, width=None, align="left", text: str | None = None) -> Node:
     """Draw measured text; the node carries the full text even when the lines were ellipsized."""
     box = ctx.draw_text(m, x, y, color, width, align)
-    return ctx.canvas.node(Node("android.widget.TextView", "Text", box,
-                                text=text if text is not None else " ".join(m.lines)))
+    return ctx.canvas.node(
+        Node("android.widget.TextView", "Text", box, text=text if text is not None else " ".join(m.lines))
+    )
 
 
 def _leading(ctx, item: dict, ins: dict, x: float, cy: float, size_dp: float, kind_hint: str) -> float:
@@ -92,11 +103,21 @@ def _badge_text(ctx, item, ins) -> str:
 
 # ---------------------------------------------------------------- vertical lists
 
+
 def _list_node(ctx, widget, android_class: str, bounds: Box, **extra) -> Node:
     """The ground-truth node of a list or grid; its items become its children."""
     list_id = widget.props.get("id")
-    return ctx.canvas.node(Node(android_class, "List", bounds, resource_id=ctx.resource_id(list_id),
-                                key=widget.key, list_id=list_id or "", **extra))
+    return ctx.canvas.node(
+        Node(
+            android_class,
+            "List",
+            bounds,
+            resource_id=ctx.resource_id(list_id),
+            key=widget.key,
+            list_id=list_id or "",
+            **extra,
+        )
+    )
 
 
 def place_list(ctx, widget, x, y, width, ns):
@@ -113,7 +134,7 @@ def place_list(ctx, widget, x, y, width, ns):
         divider = p.get("divider", style != "card")
         for i, ins in enumerate(rows):
             if style == "card":
-                y += (ctx.px(12) if i else ctx.px(4))
+                y += ctx.px(12) if i else ctx.px(4)
                 y += _card_item(ctx, widget, ins, x + ctx.px(PAD_DP), y, width - 2 * ctx.px(PAD_DP))
             else:
                 y += _row_item(ctx, widget, ins, x, y, width, style)
@@ -236,8 +257,13 @@ def _card_item(ctx, widget, ins, x, y, width) -> float:
     node = _item_node(ctx, widget, box, ins)
     if not ctx.canvas.visible(box):
         return h
-    ctx.canvas.rect(box, t.surface_variant if not t.dark else t.surface, ctx.radius(16),
-                    outline=t.divider, outline_width=max(1, ctx.px(1)))
+    ctx.canvas.rect(
+        box,
+        t.surface_variant if not t.dark else t.surface,
+        ctx.radius(16),
+        outline=t.divider,
+        outline_width=max(1, ctx.px(1)),
+    )
     with ctx.canvas.parent(node):
         if image:
             ib = Box(x, y, x + width, y + image_h)
@@ -259,6 +285,7 @@ def _card_item(ctx, widget, ins, x, y, width) -> float:
 
 # ---------------------------------------------------------------- horizontal lists
 
+
 def _scroll_offset(ctx, key: str) -> float:
     return ctx.state.scroll_of(key)
 
@@ -278,8 +305,7 @@ def _horizontal_list(ctx, widget, x, y, width, ns):
     extent = 2 * pad + len(rows) * cell_w + max(0, len(rows) - 1) * gap
     offset = min(max(0.0, _scroll_offset(ctx, widget.key)), max(0.0, extent - width))
     ctx.canvas.scroll_areas.append(ScrollArea(widget.key, viewport, "x", extent, offset))
-    node = _list_node(ctx, widget, "androidx.recyclerview.widget.RecyclerView", viewport,
-                      scrollable=extent > width)
+    node = _list_node(ctx, widget, "androidx.recyclerview.widget.RecyclerView", viewport, scrollable=extent > width)
     with ctx.canvas.clipped(viewport), ctx.canvas.parent(node):
         cx = x + pad - offset
         for ins, m in zip(rows, title_m):
@@ -296,13 +322,22 @@ def _horizontal_list(ctx, widget, x, y, width, ns):
                         ctx.canvas.image(pb, _item_text(ctx, item, "image", ins), "rounded", ctx.radius(12))
                     ctx.canvas.node(Node("android.widget.ImageView", "Image", pb))
                     if m.lines:
-                        _text_node(ctx, m, cx, y + pic_h + ctx.px(6), t.on_surface, cell_w,
-                                   "center" if avatars else "left", text=_item_text(ctx, item, "title", ins))
+                        _text_node(
+                            ctx,
+                            m,
+                            cx,
+                            y + pic_h + ctx.px(6),
+                            t.on_surface,
+                            cell_w,
+                            "center" if avatars else "left",
+                            text=_item_text(ctx, item, "title", ins),
+                        )
             cx += cell_w + gap
     return h
 
 
 # ---------------------------------------------------------------- grids
+
 
 def place_grid(ctx, widget, x, y, width, ns):
     t = ctx.theme
@@ -318,7 +353,7 @@ def place_grid(ctx, widget, x, y, width, ns):
         if not rows:
             return _empty(ctx, widget, x, y, width, ns, node)
         for start in range(0, len(rows), cols):
-            chunk = rows[start:start + cols]
+            chunk = rows[start : start + cols]
             measured = []
             for ins in chunk:
                 tm = ctx.measure(_item_text(ctx, item, "title", ins), "body_small", cell_w - ctx.px(16), 2)
@@ -343,8 +378,9 @@ def place_grid(ctx, widget, x, y, width, ns):
                             s = ctx.px(32)
                             ib = Box(cx + ctx.px(8), y + ctx.px(12), cx + ctx.px(8) + s, y + ctx.px(12) + s)
                             ctx.canvas.icon(ib, name, t.primary)
-                            ctx.canvas.node(Node("android.widget.ImageView", "Icon", ib,
-                                                 content_desc=spoken_name(name), icon=name))
+                            ctx.canvas.node(
+                                Node("android.widget.ImageView", "Icon", ib, content_desc=spoken_name(name), icon=name)
+                            )
                     elif image_h:
                         ib = Box(cx, y, cx + cell_w, y + image_h)
                         ctx.canvas.image(ib, _item_text(ctx, item, "image", ins), "top_rounded", ctx.radius(12))
@@ -371,6 +407,7 @@ def place_grid(ctx, widget, x, y, width, ns):
 
 # ---------------------------------------------------------------- chips
 
+
 def place_chips(ctx, widget, x, y, width, ns):
     t = ctx.theme
     p = widget.props
@@ -390,8 +427,11 @@ def place_chips(ctx, widget, x, y, width, ns):
         if selected:
             ctx.canvas.rect(box, t.primary_container, ctx.radius(8))
             s = ctx.px(18)
-            ctx.canvas.icon(Box(cx + ctx.px(8), cy + (h - s) / 2, cx + ctx.px(8) + s, cy + (h + s) / 2), "check",
-                            t.on_primary_container)
+            ctx.canvas.icon(
+                Box(cx + ctx.px(8), cy + (h - s) / 2, cx + ctx.px(8) + s, cy + (h + s) / 2),
+                "check",
+                t.on_primary_container,
+            )
             tx = cx + ctx.px(34)
         else:
             ctx.canvas.rect(box, t.background, ctx.radius(8), outline=t.outline, outline_width=max(1, ctx.px(1)))
@@ -404,9 +444,19 @@ def place_chips(ctx, widget, x, y, width, ns):
                 ctx.ctl.set_var(p["var"], value)
             if extra:
                 extra()
-        node = Node("com.google.android.material.chip.Chip", "TextButton", box, text=label, checkable=True,
-                    checked=selected, selected=selected, clickable=True, on_tap=tap,
-                    hit=Box(box.x0, box.y0 - ctx.px(8), box.x1, box.y1 + ctx.px(8)))
+
+        node = Node(
+            "com.google.android.material.chip.Chip",
+            "TextButton",
+            box,
+            text=label,
+            checkable=True,
+            checked=selected,
+            selected=selected,
+            clickable=True,
+            on_tap=tap,
+            hit=Box(box.x0, box.y0 - ctx.px(8), box.x1, box.y1 + ctx.px(8)),
+        )
         ctx.canvas.node(node)
         ctx.canvas.target(node.hit, tap, None, node)
         cx += w + gap
@@ -415,19 +465,30 @@ def place_chips(ctx, widget, x, y, width, ns):
 
 # ---------------------------------------------------------------- carousels
 
+
 def _pages(ctx, widget, ns) -> list[dict]:
     p = widget.props
     if p.get("pages") is not None:
-        return [{**ns, "item": {"image": ctx.text_of(page["image"], ns),
-                                "title": ctx.text_of(page.get("title"), ns)}, "index": i}
-                for i, page in enumerate(p["pages"])]
+        return [
+            {
+                **ns,
+                "item": {"image": ctx.text_of(page["image"], ns), "title": ctx.text_of(page.get("title"), ns)},
+                "index": i,
+            }
+            for i, page in enumerate(p["pages"])
+        ]
     item = p.get("item", {})
     out = []
     for ins in items_of(ctx, widget, ns):
         record = dict(ins["item"]) if isinstance(ins["item"], dict) else {"value": ins["item"]}
         record.setdefault("image", "")
-        out.append({**ins, "shown_image": ctx.text_of(item.get("image"), ins) or record.get("image", ""),
-                    "shown_title": ctx.text_of(item.get("title"), ins) or record.get("title", "")})
+        out.append(
+            {
+                **ins,
+                "shown_image": ctx.text_of(item.get("image"), ins) or record.get("image", ""),
+                "shown_title": ctx.text_of(item.get("title"), ins) or record.get("title", ""),
+            }
+        )
     return out
 
 
@@ -445,12 +506,12 @@ def place_carousel(ctx, widget, x, y, width, ns):
     image = ins.get("shown_image", ins["item"].get("image", ""))
     title = ins.get("shown_title", ins["item"].get("title", ""))
     box = Box(x + pad, y, x + width - pad, y + h)
-    ctx.canvas.scroll_areas.append(ScrollArea(widget.key, box, "x", width * len(pages), current * width,
-                                              "carousel", len(pages), var))
+    ctx.canvas.scroll_areas.append(
+        ScrollArea(widget.key, box, "x", width * len(pages), current * width, "carousel", len(pages), var)
+    )
     ctx.canvas.image(box, image, "rounded", ctx.radius(16))
     context = {"item": ins["item"], "index": current}
-    node = make_node(ctx, widget, "android.widget.ImageView", "Image", box, ns, context=context,
-                     desc=title)
+    node = make_node(ctx, widget, "android.widget.ImageView", "Image", box, ns, context=context, desc=title)
     if not node.content_desc:
         node.content_desc = title
     if title:

@@ -1,4 +1,5 @@
 """What lies over the app: the side drawer, pop-ups, the soft keyboard and toasts."""
+
 from __future__ import annotations
 
 from ...geometry import Box
@@ -22,13 +23,23 @@ def drawer(ctx: LayoutContext, spec: dict, top: float, bottom: float) -> None:
     panel = Box(0, top, w, bottom)
     ctx.canvas.rect(panel, t.surface, ctx.radius(16), corners=(False, True, True, False))
     ctx.canvas.blocker(panel)
-    node = ctx.canvas.node(Node("com.google.android.material.navigation.NavigationView", "Drawer", panel,
-                                resource_id=ctx.resource_id("navigation_drawer")))
+    node = ctx.canvas.node(
+        Node(
+            "com.google.android.material.navigation.NavigationView",
+            "Drawer",
+            panel,
+            resource_id=ctx.resource_id("navigation_drawer"),
+        )
+    )
     y = top + ctx.px(24)
     pad = ctx.px(28)
     with ctx.canvas.parent(node):
         header = spec.get("header") or {}
-        picture = ctx.text_of(header.get("avatar") or header.get("image")) if (header.get("avatar") or header.get("image")) else ""
+        picture = (
+            ctx.text_of(header.get("avatar") or header.get("image"))
+            if (header.get("avatar") or header.get("image"))
+            else ""
+        )
         if picture:
             s = ctx.px(56)
             box = Box(pad, y, pad + s, y + s)
@@ -57,8 +68,20 @@ def drawer(ctx: LayoutContext, spec: dict, top: float, bottom: float) -> None:
             tap = lambda effects=effects: ctx.ctl.run(effects)
             icon = ctx.text_of(item["icon"]) if item.get("icon") is not None else None
             colors = (t.on_primary_container, t.on_primary_container) if selected else (t.muted, t.on_surface)
-            _icon_and_label_row(ctx, row, tap, pad, w - pad, icon, label, "label", colors,
-                                "android.widget.CheckedTextView", ctx.resource_id(item.get("id")), selected)
+            _icon_and_label_row(
+                ctx,
+                row,
+                tap,
+                pad,
+                w - pad,
+                icon,
+                label,
+                "label",
+                colors,
+                "android.widget.CheckedTextView",
+                ctx.resource_id(item.get("id")),
+                selected,
+            )
             y += h
 
 
@@ -69,8 +92,9 @@ def modal(ctx: LayoutContext, name: str, spec: dict, context: dict, top: float, 
     dismissable = spec.get("dismissable", True)
     area = Box(0, top, ctx.width, bottom)
     ctx.canvas.rect(Box(0, 0, ctx.width, ctx.height), t.scrim, alpha=SCRIM_ALPHA)
-    ctx.canvas.target(Box(0, 0, ctx.width, ctx.height),
-                      (lambda: ctx.ctl.run([Effect("close")])) if dismissable else None, None, None)
+    ctx.canvas.target(
+        Box(0, 0, ctx.width, ctx.height), (lambda: ctx.ctl.run([Effect("close")])) if dismissable else None, None, None
+    )
     if style == "sheet":
         w, pad = ctx.width, ctx.px(24)
     elif style == "menu":
@@ -81,6 +105,7 @@ def modal(ctx: LayoutContext, name: str, spec: dict, context: dict, top: float, 
     surface = t.surface if t.dark else (255, 255, 255) if not t.dark else t.surface
     # Lay the content out in a scratch pass to know the height, then for real.
     from .widgets import scratch
+
     trial = scratch(ctx)
     height = _modal_content(trial, spec, ns, x0, 0, w, pad, style)
     if style == "sheet":
@@ -90,23 +115,29 @@ def modal(ctx: LayoutContext, name: str, spec: dict, context: dict, top: float, 
     box = Box(x0, y0, x0 + w, y0 + height)
     radius = ctx.radius(4) if style == "menu" else ctx.radius(28)
     corners = (True, True, False, False) if style == "sheet" else (True, True, True, True)
-    ctx.canvas.rect(Box(box.x0, box.y0 + ctx.px(2), box.x1, box.y1 + ctx.px(3)), (0, 0, 0), radius, alpha=0.15,
-                    corners=corners)
+    ctx.canvas.rect(
+        Box(box.x0, box.y0 + ctx.px(2), box.x1, box.y1 + ctx.px(3)), (0, 0, 0), radius, alpha=0.15, corners=corners
+    )
     ctx.canvas.rect(box, surface, radius, corners=corners)
     ctx.canvas.blocker(box)
-    node = ctx.canvas.node(Node("android.widget.FrameLayout", "Modal", box, resource_id="android:id/content",
-                                key=f"modal/{name}"))
+    node = ctx.canvas.node(
+        Node("android.widget.FrameLayout", "Modal", box, resource_id="android:id/content", key=f"modal/{name}")
+    )
     with ctx.canvas.parent(node):
         _modal_content(ctx, spec, ns, x0, y0, w, pad, style)
 
 
-def _modal_content(ctx: LayoutContext, spec: dict, ns: dict, x0: float, y0: float, w: float, pad: float,
-                   style: str) -> float:
+def _modal_content(
+    ctx: LayoutContext, spec: dict, ns: dict, x0: float, y0: float, w: float, pad: float, style: str
+) -> float:
     t = ctx.theme
     y = y0 + (ctx.px(8) if style == "menu" else pad)
     if style == "sheet":
-        ctx.canvas.rect(Box(x0 + w / 2 - ctx.px(16), y0 + ctx.px(12), x0 + w / 2 + ctx.px(16), y0 + ctx.px(16)),
-                        t.outline, ctx.px(2))
+        ctx.canvas.rect(
+            Box(x0 + w / 2 - ctx.px(16), y0 + ctx.px(12), x0 + w / 2 + ctx.px(16), y0 + ctx.px(16)),
+            t.outline,
+            ctx.px(2),
+        )
         y += ctx.px(4)
     inner = w - 2 * max(pad, ctx.px(16) if style == "menu" else pad)
     tx = x0 + max(pad, ctx.px(16) if style == "menu" else pad)
@@ -127,12 +158,28 @@ def _modal_content(ctx: LayoutContext, spec: dict, ns: dict, x0: float, y0: floa
     context = {k: ns[k] for k in ("item", "index") if k in ns}
     for option in spec.get("options") or []:
         h = ctx.px(48 if style == "menu" else 52)
-        row = Box(x0 + (0 if style == "menu" else pad - ctx.px(8)), y, x0 + w - (0 if style == "menu" else pad - ctx.px(8)), y + h)
+        row = Box(
+            x0 + (0 if style == "menu" else pad - ctx.px(8)),
+            y,
+            x0 + w - (0 if style == "menu" else pad - ctx.px(8)),
+            y + h,
+        )
         label = ctx.text_of(option["label"], ns)
-        tap = (lambda option=option: ctx.ctl.choose(option.get("on_tap") or [], context))
+        tap = lambda option=option: ctx.ctl.choose(option.get("on_tap") or [], context)
         icon = ctx.text_of(option["icon"], ns) if option.get("icon") is not None else None
-        _icon_and_label_row(ctx, row, tap, tx, x0 + w - ctx.px(16), icon, label, "item_title", (t.muted, t.on_surface),
-                            "android.widget.TextView", ctx.resource_id(option.get("id")))
+        _icon_and_label_row(
+            ctx,
+            row,
+            tap,
+            tx,
+            x0 + w - ctx.px(16),
+            icon,
+            label,
+            "item_title",
+            (t.muted, t.on_surface),
+            "android.widget.TextView",
+            ctx.resource_id(option.get("id")),
+        )
         y += h
     buttons = spec.get("buttons") or []
     if buttons:
@@ -153,9 +200,18 @@ def _modal_content(ctx: LayoutContext, spec: dict, ns: dict, x0: float, y0: floa
             else:
                 fg = t.primary
             ctx.draw_text(m, box.x0, box.center.y - m.height / 2, fg, bw, "center")
-            tap = (lambda button=button: ctx.ctl.choose(button.get("on_tap") or [], context))
-            bnode = ctx.canvas.node(Node("android.widget.Button", "TextButton", box, text=label, clickable=True,
-                                         on_tap=tap, resource_id=ctx.resource_id(button.get("id"))))
+            tap = lambda button=button: ctx.ctl.choose(button.get("on_tap") or [], context)
+            bnode = ctx.canvas.node(
+                Node(
+                    "android.widget.Button",
+                    "TextButton",
+                    box,
+                    text=label,
+                    clickable=True,
+                    on_tap=tap,
+                    resource_id=ctx.resource_id(button.get("id")),
+                )
+            )
             ctx.canvas.target(Box(box.x0, box.y0 - ctx.px(4), box.x1, box.y1 + ctx.px(4)), tap, None, bnode)
             x -= bw + ctx.px(8)
         y += h
@@ -163,12 +219,33 @@ def _modal_content(ctx: LayoutContext, spec: dict, ns: dict, x0: float, y0: floa
     return y - y0
 
 
-def _icon_and_label_row(ctx: LayoutContext, row: Box, tap, x: float, right: float, icon: str | None, label: str,
-                        style: str, colors: tuple, label_class: str, resource_id: str, selected: bool = False) -> None:
+def _icon_and_label_row(
+    ctx: LayoutContext,
+    row: Box,
+    tap,
+    x: float,
+    right: float,
+    icon: str | None,
+    label: str,
+    style: str,
+    colors: tuple,
+    label_class: str,
+    resource_id: str,
+    selected: bool = False,
+) -> None:
     """One tappable row of a drawer or a pop-up menu: an optional icon, then its label up to `right`."""
     icon_color, text_color = colors
-    row_node = ctx.canvas.node(Node("android.widget.LinearLayout", "", row, clickable=True, selected=selected,
-                                    resource_id=resource_id, on_tap=tap))
+    row_node = ctx.canvas.node(
+        Node(
+            "android.widget.LinearLayout",
+            "",
+            row,
+            clickable=True,
+            selected=selected,
+            resource_id=resource_id,
+            on_tap=tap,
+        )
+    )
     ctx.canvas.target(row, tap, None, row_node)
     with ctx.canvas.parent(row_node):
         if icon is not None:
@@ -189,8 +266,14 @@ def keyboard(ctx: LayoutContext, bottom: float) -> Box:
     ctx.canvas.rect(box, t.keyboard)
     ctx.canvas.blocker(box)
     state = ctx.state.keyboard
-    node = ctx.canvas.node(Node("android.inputmethodservice.KeyboardView", "Keyboard", box,
-                                resource_id="com.google.android.inputmethod.latin:id/keyboard_view"))
+    node = ctx.canvas.node(
+        Node(
+            "android.inputmethodservice.KeyboardView",
+            "Keyboard",
+            box,
+            resource_id="com.google.android.inputmethod.latin:id/keyboard_view",
+        )
+    )
     gap = ctx.px(3)
     with ctx.canvas.parent(node):
         for key in keyboard_keys(ctx.width, box.y0, ctx.dp, state.page, state.shift):
@@ -203,8 +286,11 @@ def keyboard(ctx: LayoutContext, bottom: float) -> Box:
                 color = t.primary_container
             ctx.canvas.rect(face, color, ctx.px(6))
             fg = t.on_primary if key.code == "enter" else t.key_text
-            icon = {"shift": "keyboard_capslock" if state.shift else "keyboard_arrow_up",
-                    "backspace": "backspace", "enter": "keyboard_return"}.get(key.code)
+            icon = {
+                "shift": "keyboard_capslock" if state.shift else "keyboard_arrow_up",
+                "backspace": "backspace",
+                "enter": "keyboard_return",
+            }.get(key.code)
             if icon:
                 s = ctx.px(24)
                 c = face.center
@@ -212,11 +298,27 @@ def keyboard(ctx: LayoutContext, bottom: float) -> Box:
             elif key.label:
                 m = ctx.measure(key.label, "label" if len(key.label) > 1 else "key")
                 ctx.draw_text(m, face.x0, face.center.y - m.height / 2, fg, face.width, "center")
-            tap = (lambda code=key.code: ctx.ctl.press_key(code))
-            desc = {"space": "Space", "shift": "Shift", "backspace": "Delete", "enter": "Enter",
-                    "symbols": "Symbols", "letters": "Letters"}.get(key.code, "")
-            knode = ctx.canvas.node(Node("android.inputmethodservice.Keyboard$Key", "", face, text=key.label,
-                                         content_desc=desc or key.label, clickable=True, on_tap=tap, hit=key.box))
+            tap = lambda code=key.code: ctx.ctl.press_key(code)
+            desc = {
+                "space": "Space",
+                "shift": "Shift",
+                "backspace": "Delete",
+                "enter": "Enter",
+                "symbols": "Symbols",
+                "letters": "Letters",
+            }.get(key.code, "")
+            knode = ctx.canvas.node(
+                Node(
+                    "android.inputmethodservice.Keyboard$Key",
+                    "",
+                    face,
+                    text=key.label,
+                    content_desc=desc or key.label,
+                    clickable=True,
+                    on_tap=tap,
+                    hit=key.box,
+                )
+            )
             ctx.canvas.target(key.box, tap, None, knode)
     return box
 

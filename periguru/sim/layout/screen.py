@@ -1,5 +1,6 @@
 """One whole screen: chrome, the scrolled body and the overlays, as a `Layout` the painter draws
 and the phone hit-tests."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -28,8 +29,9 @@ class Layout:
     keyboard: Box | None = None
 
 
-def layout_screen(app: AppSpec, theme: Theme, size: tuple[int, int], seed: int, state: PhoneState,
-                  controller) -> Layout:
+def layout_screen(
+    app: AppSpec, theme: Theme, size: tuple[int, int], seed: int, state: PhoneState, controller
+) -> Layout:
     width, height = size
     canvas = Canvas(width, height)
     ctx = LayoutContext(app, theme, width, height, seed, canvas, state, controller, state.namespace())
@@ -75,8 +77,16 @@ def _body(ctx: LayoutContext, screen, viewport: Box) -> None:
     start_ops, start_targets, start_areas = len(canvas.ops), len(canvas.targets), len(canvas.scroll_areas)
     for attempt in range(2):
         with canvas.clipped(viewport), canvas.parent(node):
-            content = place_stack(ctx, screen.body, 0, viewport.y0 + ctx.px(BODY_GAP_DP) - offset, ctx.width,
-                                  ctx.ns, BODY_GAP_DP, BODY_PAD_DP)
+            content = place_stack(
+                ctx,
+                screen.body,
+                0,
+                viewport.y0 + ctx.px(BODY_GAP_DP) - offset,
+                ctx.width,
+                ctx.ns,
+                BODY_GAP_DP,
+                BODY_PAD_DP,
+            )
         extent = content + ctx.px(BODY_GAP_DP) + bottom_pad
         max_offset = max(0.0, extent - viewport.height)
         if offset <= max_offset + 0.5 or attempt == 1:

@@ -1,5 +1,6 @@
 """Layout of the body widgets: each `place_*` draws one widget at (x, y) within a width, adds its
 ground-truth node and touch targets, and returns the height it took."""
+
 from __future__ import annotations
 
 from ...geometry import Box
@@ -16,6 +17,7 @@ BODY_GAP_DP = 8
 
 # ---------------------------------------------------------------- helpers shared by all widgets
 
+
 def handler(ctx: LayoutContext, effects, context: dict | None = None):
     if not effects:
         return None
@@ -26,9 +28,19 @@ def handler(ctx: LayoutContext, effects, context: dict | None = None):
 _FROM_WIDGET = object()
 
 
-def make_node(ctx: LayoutContext, widget: Widget | None, cls: str, vins: str, box: Box, ns: dict,
-              text: str = "", context: dict | None = None, hit: Box | None = None,
-              on_tap=_FROM_WIDGET, **flags) -> Node:
+def make_node(
+    ctx: LayoutContext,
+    widget: Widget | None,
+    cls: str,
+    vins: str,
+    box: Box,
+    ns: dict,
+    text: str = "",
+    context: dict | None = None,
+    hit: Box | None = None,
+    on_tap=_FROM_WIDGET,
+    **flags,
+) -> Node:
     """A node for a widget; its on_tap / on_long_press (or the given on_tap, None for none) make it
     interactive."""
     props = widget.props if widget is not None else {}
@@ -36,10 +48,21 @@ def make_node(ctx: LayoutContext, widget: Widget | None, cls: str, vins: str, bo
     flags.pop("desc", None)
     tap = handler(ctx, props.get("on_tap"), context) if on_tap is _FROM_WIDGET else on_tap
     long_press = handler(ctx, props.get("on_long_press"), context) if flags.get("enabled", True) else None
-    node = Node(cls=cls, vins=vins, bounds=box, text=text, content_desc=desc,
-                resource_id=ctx.resource_id(props.get("id")), key=widget.key if widget else "",
-                clickable=tap is not None, long_clickable=long_press is not None,
-                on_tap=tap, on_long_press=long_press, hit=hit, **flags)
+    node = Node(
+        cls=cls,
+        vins=vins,
+        bounds=box,
+        text=text,
+        content_desc=desc,
+        resource_id=ctx.resource_id(props.get("id")),
+        key=widget.key if widget else "",
+        clickable=tap is not None,
+        long_clickable=long_press is not None,
+        on_tap=tap,
+        on_long_press=long_press,
+        hit=hit,
+        **flags,
+    )
     ctx.canvas.node(node)
     if tap is not None or long_press is not None:
         ctx.canvas.target(hit or box, tap, long_press, node)
@@ -64,8 +87,17 @@ def is_visible(ctx: LayoutContext, widget: Widget, ns: dict) -> bool:
 
 # ---------------------------------------------------------------- stacking
 
-def place_stack(ctx: LayoutContext, widgets: list[Widget], x: float, y: float, width: float, ns: dict,
-                gap_dp: float = BODY_GAP_DP, inset_dp: float = 0) -> float:
+
+def place_stack(
+    ctx: LayoutContext,
+    widgets: list[Widget],
+    x: float,
+    y: float,
+    width: float,
+    ns: dict,
+    gap_dp: float = BODY_GAP_DP,
+    inset_dp: float = 0,
+) -> float:
     """Widgets top to bottom; full-bleed ones (lists, grids ...) ignore the inset."""
     top, first = y, True
     for widget in widgets:
@@ -86,11 +118,13 @@ def place(ctx: LayoutContext, widget: Widget, x: float, y: float, width: float, 
     if not is_visible(ctx, widget, ns):
         return 0.0
     from . import lists
+
     function = PLACERS.get(widget.type) or getattr(lists, f"place_{widget.type}")
     return function(ctx, widget, x, y, width, ns)
 
 
 # ---------------------------------------------------------------- leaf widgets
+
 
 def place_text(ctx, widget, x, y, width, ns):
     p = widget.props
@@ -128,15 +162,32 @@ def place_icon(ctx, widget, x, y, width, ns):
     box = Box(cx - size / 2, cy - size / 2, cx + size / 2, cy + size / 2)
     ctx.canvas.icon(box, name, ctx.theme.color(p.get("color", "default")))
     hit = Box(x, y, x + outer, y + outer)
-    node = make_node(ctx, widget, "android.widget.ImageButton" if clickable else "android.widget.ImageView",
-                     "Icon", box, ns, hit=hit, icon=name)
+    node = make_node(
+        ctx,
+        widget,
+        "android.widget.ImageButton" if clickable else "android.widget.ImageView",
+        "Icon",
+        box,
+        ns,
+        hit=hit,
+        icon=name,
+    )
     if not node.content_desc:
         node.content_desc = spoken_name(name)
     return outer
 
 
-def icon_button(ctx: LayoutContext, spec: dict, cx: float, cy: float, ns: dict, color=None,
-                size_dp: float = 24, resource: str | None = None, on_tap=None) -> Node | None:
+def icon_button(
+    ctx: LayoutContext,
+    spec: dict,
+    cx: float,
+    cy: float,
+    ns: dict,
+    color=None,
+    size_dp: float = 24,
+    resource: str | None = None,
+    on_tap=None,
+) -> Node | None:
     """A toolbar-style icon button centred at (cx, cy): 24 dp glyph, 48 dp touch target."""
     if spec.get("visible") is not None and not ctx.truth(spec["visible"], ns):
         return None
@@ -147,9 +198,17 @@ def icon_button(ctx: LayoutContext, spec: dict, cx: float, cy: float, ns: dict, 
     desc = ctx.text_of(spec.get("desc"), ns) if spec.get("desc") is not None else spoken_name(name)
     tap = on_tap or handler(ctx, spec.get("on_tap"), ns_context(ns))
     hit = Box(cx - target / 2, cy - target / 2, cx + target / 2, cy + target / 2)
-    node = Node("android.widget.ImageButton", "Icon", box, content_desc=desc,
-                resource_id=ctx.resource_id(spec.get("id") or resource), clickable=tap is not None,
-                on_tap=tap, hit=hit, icon=name)
+    node = Node(
+        "android.widget.ImageButton",
+        "Icon",
+        box,
+        content_desc=desc,
+        resource_id=ctx.resource_id(spec.get("id") or resource),
+        clickable=tap is not None,
+        on_tap=tap,
+        hit=hit,
+        icon=name,
+    )
     ctx.canvas.node(node)
     if tap is not None:
         ctx.canvas.target(hit, tap, None, node)
@@ -195,12 +254,16 @@ def _button(ctx, widget, x, y, width, ns, style):
     enabled = ctx.truth(p.get("enabled"), ns, True)
     t = ctx.theme
     h = ctx.px(40)
-    w = width if p.get("full_width") else min(width, _button_width(ctx, label, icon)
-                                               - (ctx.px(24) if style == "text" else 0))
+    w = (
+        width
+        if p.get("full_width")
+        else min(width, _button_width(ctx, label, icon) - (ctx.px(24) if style == "text" else 0))
+    )
     box = Box(x, y + ctx.px(4), x + w, y + ctx.px(4) + h)
     fg = {"filled": t.on_primary, "danger": (255, 255, 255), "tonal": t.on_primary_container}.get(style, t.primary)
     if not enabled and style in ("filled", "danger", "tonal"):
         from ..render.themes import mix
+
         ctx.canvas.rect(box, mix(t.background, t.on_surface, 0.12), h / 2 * min(1.0, t.corner))
         style = "disabled"
     if style == "filled":
@@ -210,10 +273,12 @@ def _button(ctx, widget, x, y, width, ns, style):
     elif style == "tonal":
         ctx.canvas.rect(box, t.primary_container, h / 2 * min(1.0, t.corner))
     elif style == "outlined":
-        ctx.canvas.rect(box, t.background, h / 2 * min(1.0, t.corner), outline=t.outline,
-                        outline_width=max(1, ctx.px(1)))
+        ctx.canvas.rect(
+            box, t.background, h / 2 * min(1.0, t.corner), outline=t.outline, outline_width=max(1, ctx.px(1))
+        )
     if not enabled:
         from ..render.themes import mix
+
         fg = mix(t.background, t.on_surface, 0.38)
     m = ctx.measure(label, "label", w)
     content = m.width + (ctx.px(26) if icon else 0)
@@ -224,9 +289,19 @@ def _button(ctx, widget, x, y, width, ns, style):
         cx += ctx.px(26)
     ctx.draw_text(m, cx, box.center.y - m.height / 2, fg)
     tap = handler(ctx, p.get("on_tap"), ns_context(ns)) if enabled else None
-    make_node(ctx, widget, "android.widget.Button", "TextButton", box, ns, text=label,
-              context=ns_context(ns), on_tap=tap, enabled=enabled,
-              hit=Box(box.x0, y, box.x1, y + ctx.px(48)))
+    make_node(
+        ctx,
+        widget,
+        "android.widget.Button",
+        "TextButton",
+        box,
+        ns,
+        text=label,
+        context=ns_context(ns),
+        on_tap=tap,
+        enabled=enabled,
+        hit=Box(box.x0, y, box.x1, y + ctx.px(48)),
+    )
     return ctx.px(48)
 
 
@@ -246,6 +321,7 @@ def place_text_field(ctx, widget, x, y, width, ns):
     shown = "•" * len(value) if p.get("password") else value
     if not multiline:  # one line shows the end of the value: measure no more than a line can hold
         from ..render.fonts import MAX_LINE_CHARS
+
         shown = shown[-MAX_LINE_CHARS:]
     m = ctx.measure(shown, "body", text_w, 0 if multiline else 1) if shown else None
     if multiline:
@@ -254,15 +330,26 @@ def place_text_field(ctx, widget, x, y, width, ns):
         h = ctx.px(48 if style == "search" else 56)
     box = Box(x, y, x + width, y + h)
     if style == "search":
-        ctx.canvas.rect(box, t.surface_variant, h / 2 * min(1.0, t.corner),
-                        outline=t.primary if focused else None, outline_width=ctx.px(2) if focused else 0)
+        ctx.canvas.rect(
+            box,
+            t.surface_variant,
+            h / 2 * min(1.0, t.corner),
+            outline=t.primary if focused else None,
+            outline_width=ctx.px(2) if focused else 0,
+        )
     elif style == "filled":
         ctx.canvas.rect(box, t.surface_variant, ctx.radius(4), corners=(True, True, False, False))
-        ctx.canvas.rect(Box(x, box.y1 - ctx.px(2 if focused else 1), box.x1, box.y1),
-                        t.primary if focused else t.outline)
+        ctx.canvas.rect(
+            Box(x, box.y1 - ctx.px(2 if focused else 1), box.x1, box.y1), t.primary if focused else t.outline
+        )
     else:
-        ctx.canvas.rect(box, t.background, ctx.radius(4), outline=t.primary if focused else t.outline,
-                        outline_width=ctx.px(2 if focused else 1))
+        ctx.canvas.rect(
+            box,
+            t.background,
+            ctx.radius(4),
+            outline=t.primary if focused else t.outline,
+            outline_width=ctx.px(2 if focused else 1),
+        )
     if icon:
         s = ctx.px(24)
         cy = y + (h / 2 if not multiline else ctx.px(28))
@@ -271,9 +358,11 @@ def place_text_field(ctx, widget, x, y, width, ns):
     if m is not None:
         if not multiline:
             from ..render import fonts
-            keep = fonts.largest_fitting(len(shown), lambda k: fonts.text_width(
-                m.family, m.weight, m.size, shown[len(shown) - k:]) <= text_w)  # the longest tail that fits
-            m = ctx.measure(shown[len(shown) - keep:], "body", text_w + 1, 1)
+
+            keep = fonts.largest_fitting(
+                len(shown), lambda k: fonts.text_width(m.family, m.weight, m.size, shown[len(shown) - k :]) <= text_w
+            )  # the longest tail that fits
+            m = ctx.measure(shown[len(shown) - keep :], "body", text_w + 1, 1)
         ctx.draw_text(m, text_x, line_y, t.on_surface)
         end_x = text_x + (ctx.measure(m.lines[-1], "body").width if m.lines else 0)
         end_y = line_y + (len(m.lines) - 1) * m.line_height
@@ -284,10 +373,25 @@ def place_text_field(ctx, widget, x, y, width, ns):
         end_x, end_y = text_x, line_y
     if focused:
         ctx.canvas.rect(Box(end_x + ctx.px(1), end_y + ctx.px(1), end_x + ctx.px(3), end_y + ctx.px(21)), t.primary)
-    info = {"var": p["var"], "on_submit": p.get("on_submit"), "multiline": multiline,
-            "id": p.get("id") or "", "context": ns_context(ns)}
-    make_node(ctx, widget, "android.widget.EditText", "EditText", box, ns, text=value, hint=hint,
-              focused=focused, on_tap=lambda: ctx.ctl.focus(widget.key, info))
+    info = {
+        "var": p["var"],
+        "on_submit": p.get("on_submit"),
+        "multiline": multiline,
+        "id": p.get("id") or "",
+        "context": ns_context(ns),
+    }
+    make_node(
+        ctx,
+        widget,
+        "android.widget.EditText",
+        "EditText",
+        box,
+        ns,
+        text=value,
+        hint=hint,
+        focused=focused,
+        on_tap=lambda: ctx.ctl.focus(widget.key, info),
+    )
     return h
 
 
@@ -306,6 +410,7 @@ def _toggle(ctx, p, ns):
             ctx.ctl.toggle_var(name)
             if extra:
                 extra()
+
         return tap
     return handler(ctx, p.get("on_tap"), ns_context(ns))
 
@@ -319,16 +424,28 @@ def place_checkbox(ctx, widget, x, y, width, ns):
     box = Box(bx, by, bx + s, by + s)
     if checked:
         ctx.canvas.rect(box, t.primary, ctx.px(2))
-        ctx.canvas.icon(Box(bx + ctx.px(1), by + ctx.px(1), bx + s - ctx.px(1), by + s - ctx.px(1)), "check", t.on_primary)
+        ctx.canvas.icon(
+            Box(bx + ctx.px(1), by + ctx.px(1), bx + s - ctx.px(1), by + s - ctx.px(1)), "check", t.on_primary
+        )
     else:
         ctx.canvas.rect(box, t.background, ctx.px(2), outline=t.muted, outline_width=ctx.px(2))
     label = ctx.text_of(p.get("label"), ns)
     m = ctx.measure(label, "body", width - ctx.px(40), 2)
     tb = ctx.draw_text(m, x + ctx.px(36), y + (h - m.height) / 2, t.on_surface) if label else box
     bounds = Box(box.x0, min(box.y0, tb.y0), max(box.x1, tb.x1), max(box.y1, tb.y1))
-    make_node(ctx, widget, "android.widget.CheckBox", "CheckedTextView", bounds, ns, text=label,
-              checkable=True, checked=checked, on_tap=_toggle(ctx, p, ns),
-              hit=Box(x, y, max(bounds.x1, x + ctx.px(48)), y + h))
+    make_node(
+        ctx,
+        widget,
+        "android.widget.CheckBox",
+        "CheckedTextView",
+        bounds,
+        ns,
+        text=label,
+        checkable=True,
+        checked=checked,
+        on_tap=_toggle(ctx, p, ns),
+        hit=Box(x, y, max(bounds.x1, x + ctx.px(48)), y + h),
+    )
     return h
 
 
@@ -347,14 +464,26 @@ def place_switch(ctx, widget, x, y, width, ns):
         ctx.canvas.rect(track, t.primary, th / 2)
         d = ctx.px(24)
         cx = track.x1 - th / 2
-        ctx.canvas.rect(Box(cx - d / 2, track.center.y - d / 2, cx + d / 2, track.center.y + d / 2), t.on_primary, d / 2)
+        ctx.canvas.rect(
+            Box(cx - d / 2, track.center.y - d / 2, cx + d / 2, track.center.y + d / 2), t.on_primary, d / 2
+        )
     else:
         ctx.canvas.rect(track, t.surface_variant, th / 2, outline=t.outline, outline_width=ctx.px(2))
         d = ctx.px(16)
         cx = track.x0 + th / 2
         ctx.canvas.rect(Box(cx - d / 2, track.center.y - d / 2, cx + d / 2, track.center.y + d / 2), t.outline, d / 2)
-    node = make_node(ctx, widget, "android.widget.Switch", "Switch", track, ns, checkable=True, checked=checked,
-                     on_tap=_toggle(ctx, p, ns), hit=Box(x, y, x + width, y + h))
+    node = make_node(
+        ctx,
+        widget,
+        "android.widget.Switch",
+        "Switch",
+        track,
+        ns,
+        checkable=True,
+        checked=checked,
+        on_tap=_toggle(ctx, p, ns),
+        hit=Box(x, y, x + width, y + h),
+    )
     if not node.content_desc:
         node.content_desc = label
     return h
@@ -382,8 +511,7 @@ def page_dots(ctx, widget, x, y, width, count, current, ns) -> float:
         ctx.canvas.rect(Box(cx, top, cx + w, top + d), t.primary if i == current else t.outline, d / 2)
         cx += w + gap
     box = Box(x0 - ctx.px(4), top - ctx.px(4), cx - gap + ctx.px(4), top + d + ctx.px(4))
-    make_node(ctx, widget, "android.view.View", "PageIndicator", box, ns,
-              desc=f"Page {current + 1} of {count}")
+    make_node(ctx, widget, "android.view.View", "PageIndicator", box, ns, desc=f"Page {current + 1} of {count}")
     return h
 
 
@@ -397,6 +525,7 @@ def place_spacer(ctx, widget, x, y, width, ns):
 
 
 # ---------------------------------------------------------------- containers
+
 
 def natural_width(ctx: LayoutContext, widget: Widget, ns: dict) -> float | None:
     """The width a widget wants in a row, or None when it should share the free width."""
@@ -462,12 +591,20 @@ def place_card(ctx, widget, x, y, width, ns):
     tap = handler(ctx, p.get("on_tap"), ns_context(ns))
     long_press = handler(ctx, p.get("on_long_press"), ns_context(ns))
     clickable = tap is not None or long_press is not None
-    node = ctx.canvas.node(Node(
-        "android.widget.LinearLayout" if clickable else "android.widget.FrameLayout",
-        "ListItem" if clickable else "", Box(x, y, x + width, y + 1), key=widget.key,
-        content_desc=ctx.text_of(p.get("desc"), ns), resource_id=ctx.resource_id(p.get("id")),
-        clickable=tap is not None, long_clickable=long_press is not None, on_tap=tap,
-        on_long_press=long_press))
+    node = ctx.canvas.node(
+        Node(
+            "android.widget.LinearLayout" if clickable else "android.widget.FrameLayout",
+            "ListItem" if clickable else "",
+            Box(x, y, x + width, y + 1),
+            key=widget.key,
+            content_desc=ctx.text_of(p.get("desc"), ns),
+            resource_id=ctx.resource_id(p.get("id")),
+            clickable=tap is not None,
+            long_clickable=long_press is not None,
+            on_tap=tap,
+            on_long_press=long_press,
+        )
+    )
     with ctx.canvas.parent(node):
         inner = place_stack(ctx, widget.children, x + pad, y + pad, width - 2 * pad, ns, 8)
     h = inner + 2 * pad
@@ -482,8 +619,18 @@ def place_card(ctx, widget, x, y, width, ns):
 
 
 PLACERS = {
-    "text": place_text, "image": place_image, "icon": place_icon, "text_button": place_text_button,
-    "button": place_button, "text_field": place_text_field, "checkbox": place_checkbox,
-    "switch": place_switch, "page_indicator": place_page_indicator, "divider": place_divider,
-    "spacer": place_spacer, "row": place_row, "column": place_column, "card": place_card,
+    "text": place_text,
+    "image": place_image,
+    "icon": place_icon,
+    "text_button": place_text_button,
+    "button": place_button,
+    "text_field": place_text_field,
+    "checkbox": place_checkbox,
+    "switch": place_switch,
+    "page_indicator": place_page_indicator,
+    "divider": place_divider,
+    "spacer": place_spacer,
+    "row": place_row,
+    "column": place_column,
+    "card": place_card,
 }

@@ -4,6 +4,7 @@ An element id becomes the centre of that element in the *perceived* screen; a po
 With `snap_to_interactive` the point moves onto the nearest interactive ground-truth node, as the
 paper's Plan SR does, so that a well-chosen element never fails on a few pixels.
 """
+
 from __future__ import annotations
 
 from ... import hookimpl
@@ -22,12 +23,21 @@ MAX_TEXT_CHARS = 500  # one Text() types at most this many keys
 class DirectActuator:
     simulated = True  # nothing it touches is real: the guard applies guard.simulated
 
-    def __init__(self, session=None, snap_to_interactive: bool = True, tap_hold_s: float = 0.08,
-                 long_press_s: float = 0.8, swipe_s: float = 0.4, scroll_fraction: float = 0.5):
+    def __init__(
+        self,
+        session=None,
+        snap_to_interactive: bool = True,
+        tap_hold_s: float = 0.08,
+        long_press_s: float = 0.8,
+        swipe_s: float = 0.4,
+        scroll_fraction: float = 0.5,
+    ):
         phone = getattr(session, "phone", None)
         if phone is None:
-            raise PluginError("the direct actuator drives the simulated phone, and this run has none: run a "
-                              "simulated task (task.id=...), or pick an actuator for a real phone")
+            raise PluginError(
+                "the direct actuator drives the simulated phone, and this run has none: run a "
+                "simulated task (task.id=...), or pick an actuator for a real phone"
+            )
         if not 0.1 <= scroll_fraction <= 0.9:
             raise PluginError(f"scroll_fraction must be between 0.1 and 0.9, not {scroll_fraction}")
         self.phone = phone
@@ -60,8 +70,10 @@ class DirectActuator:
     def _point_of(self, target, screen: Screen) -> Point:
         """Where on the phone to touch; BadTargetError or NoElementError when the target is not one."""
         if isinstance(target, Cell):
-            raise BadTargetError("a grid cell is not something the actuator can touch: the grid formatter must turn "
-                                 f"cell {target.index} into a point first")
+            raise BadTargetError(
+                "a grid cell is not something the actuator can touch: the grid formatter must turn "
+                f"cell {target.index} into a point first"
+            )
         if isinstance(target, Point):
             point_on_screen(target, screen.width, screen.height)
             sx, sy = self._scale(screen)
@@ -85,8 +97,9 @@ class DirectActuator:
             return point
         best = min(boxes, key=lambda b: b.distance_to(point))
         inset = min(4 * self.phone.dp, best.width / 2, best.height / 2)
-        return Point(min(max(point.x, best.x0 + inset), best.x1 - inset),
-                     min(max(point.y, best.y0 + inset), best.y1 - inset))
+        return Point(
+            min(max(point.x, best.x0 + inset), best.x1 - inset), min(max(point.y, best.y0 + inset), best.y1 - inset)
+        )
 
     def _press(self, action, screen: Screen) -> Outcome:
         long = isinstance(action, LongPress)
@@ -104,8 +117,13 @@ class DirectActuator:
         where = Point(round(x, 1), round(y, 1))
         if self.phone.last_hit is None:
             what = "long press" if long else "tap"
-            return Outcome(False, f"the {what} at ({x:.0f}, {y:.0f}) touched nothing that responds", where,
-                           changed=self.phone.version != before, reason="touched_nothing")
+            return Outcome(
+                False,
+                f"the {what} at ({x:.0f}, {y:.0f}) touched nothing that responds",
+                where,
+                changed=self.phone.version != before,
+                reason="touched_nothing",
+            )
         if self.phone.version == before:
             return Outcome(True, "nothing changed on the screen", where, changed=False, reason="nothing_changed")
         return Outcome(True, "", where, changed=True)
@@ -113,8 +131,12 @@ class DirectActuator:
     # ------------------------------------------------------------------ typing
     def _type(self, text: str, screen: Screen) -> Outcome:
         if len(text) > MAX_TEXT_CHARS:  # each key is a touch and a new layout: bounded, and said
-            return Outcome(False, f"cannot type {len(text)} characters at once: at most {MAX_TEXT_CHARS} "
-                           f"per Text()", changed=False, reason="cannot_type")
+            return Outcome(
+                False,
+                f"cannot type {len(text)} characters at once: at most {MAX_TEXT_CHARS} per Text()",
+                changed=False,
+                reason="cannot_type",
+            )
         if not self.phone.keyboard_visible:
             return Outcome(False, "no keyboard on screen: tap a text field first", changed=False, reason="no_keyboard")
         try:
@@ -126,9 +148,14 @@ class DirectActuator:
         for code in plan_typing(text, self.phone.keyboard_page, self.phone.keyboard_shift):
             key = find_key(self.phone.keyboard_keys(), code)
             if key is None:
-                return Outcome(False, "the keyboard closed while typing" if not self.phone.keyboard_visible
-                               else f"no key for {code!r} on the keyboard",
-                               changed=self.phone.version != before, reason="cannot_type")
+                return Outcome(
+                    False,
+                    "the keyboard closed while typing"
+                    if not self.phone.keyboard_visible
+                    else f"no key for {code!r} on the keyboard",
+                    changed=self.phone.version != before,
+                    reason="cannot_type",
+                )
             c = key.box.center
             self.phone.touch(tap_events(c.x, c.y, hold=self.tap_hold_s))
             last = Point(round(c.x, 1), round(c.y, 1))
@@ -166,8 +193,14 @@ class DirectActuator:
         phone.touch(swipe_events(start.x, start.y, end.x, end.y, self.swipe_s))
         moved = phone.version != before
         feedback = "" if moved else f"nothing moved: the screen cannot scroll {action.direction} here"
-        return Outcome(True, feedback, Point(round(start.x, 1), round(start.y, 1)),
-                       Point(round(end.x, 1), round(end.y, 1)), changed=moved, reason="" if moved else "cannot_scroll")
+        return Outcome(
+            True,
+            feedback,
+            Point(round(start.x, 1), round(start.y, 1)),
+            Point(round(end.x, 1), round(end.y, 1)),
+            changed=moved,
+            reason="" if moved else "cannot_scroll",
+        )
 
 
 @hookimpl

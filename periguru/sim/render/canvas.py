@@ -3,6 +3,7 @@
 Layout code writes into a `Canvas`; the painter turns its operations into pixels. Clipping (a
 scrolled body, a horizontal list) is a stack: every operation and node remembers the clip in force.
 """
+
 from __future__ import annotations
 
 from collections.abc import Callable
@@ -24,7 +25,7 @@ class Rect:
     alpha: float = 1.0
     outline: RGB | None = None
     outline_width: float = 0.0
-    corners: tuple = (True, True, True, True)   # top-left, top-right, bottom-right, bottom-left
+    corners: tuple = (True, True, True, True)  # top-left, top-right, bottom-right, bottom-left
     clip: Box | None = None
 
 
@@ -63,10 +64,11 @@ class ImageOp:
 @dataclass(slots=True)
 class ShapeOp:
     """A polygon or an ellipse outline / fill (navigation-bar symbols, radio dots, shadows)."""
-    kind: str              # polygon | ellipse
+
+    kind: str  # polygon | ellipse
     points: tuple
     color: RGB
-    width: float = 0.0     # 0 = filled
+    width: float = 0.0  # 0 = filled
     clip: Box | None = None
 
 
@@ -74,8 +76,8 @@ class ShapeOp:
 class ScrollArea:
     key: str
     viewport: Box
-    axis: str            # "y" or "x"
-    extent: float        # content length along the axis
+    axis: str  # "y" or "x"
+    extent: float  # content length along the axis
     offset: float
     kind: str = "scroll"  # scroll | carousel
     pages: int = 0
@@ -90,6 +92,7 @@ class ScrollArea:
 @dataclass
 class Target:
     """A region that takes touches, in drawing order. A blocker has no handler but stops touches."""
+
     box: Box
     on_tap: Callable | None = None
     on_long_press: Callable | None = None
@@ -147,7 +150,7 @@ class Canvas:
             self.ops.append(op)
 
     def icon(self, box: Box, name: str, color: RGB) -> None:
-        icon_char(name)          # an unknown name (from a template) fails here, while the screen is laid out
+        icon_char(name)  # an unknown name (from a template) fails here, while the screen is laid out
         self.add(IconOp(box, name, color))
 
     def image(self, box: Box, image: str, shape: str = "rect", radius: float = 0.0) -> None:

@@ -3,6 +3,7 @@
 Pillow draws a missing character as the font's empty box (.notdef) and cannot say which characters
 a font covers; this reads the Unicode subtables (formats 4 and 12) directly.
 """
+
 from __future__ import annotations
 
 import struct
@@ -17,7 +18,7 @@ def _table(data: bytes, tag: bytes) -> bytes:
     for i in range(count):
         name, _, offset, length = struct.unpack_from(">4sIII", data, 12 + 16 * i)
         if name == tag:
-            return data[offset:offset + length]
+            return data[offset : offset + length]
     return b""
 
 

@@ -2,6 +2,7 @@
 
 A character the theme's font has no glyph for (★, ✓, → in Roboto) is drawn and measured with DejaVu
 Sans instead: `runs()` splits a text into pieces that each font covers."""
+
 from __future__ import annotations
 
 from functools import lru_cache
@@ -16,15 +17,26 @@ from .icons import icon_font_path
 ROBOTO = "/usr/share/fonts/truetype/roboto/unhinted/RobotoTTF"
 DEJAVU = "/usr/share/fonts/truetype/dejavu"
 FAMILIES = {
-    "roboto": {"regular": f"{ROBOTO}/Roboto-Regular.ttf", "medium": f"{ROBOTO}/Roboto-Medium.ttf",
-               "bold": f"{ROBOTO}/Roboto-Bold.ttf"},
-    "roboto-condensed": {"regular": "/usr/share/fonts/truetype/roboto/unhinted/RobotoCondensed-Regular.ttf",
-                         "medium": "/usr/share/fonts/truetype/roboto/unhinted/RobotoCondensed-Medium.ttf",
-                         "bold": "/usr/share/fonts/truetype/roboto/unhinted/RobotoCondensed-Bold.ttf"},
-    "dejavu": {"regular": f"{DEJAVU}/DejaVuSans.ttf", "medium": f"{DEJAVU}/DejaVuSans-Bold.ttf",
-               "bold": f"{DEJAVU}/DejaVuSans-Bold.ttf"},
-    "dejavu-serif": {"regular": f"{DEJAVU}/DejaVuSerif.ttf", "medium": f"{DEJAVU}/DejaVuSerif-Bold.ttf",
-                     "bold": f"{DEJAVU}/DejaVuSerif-Bold.ttf"},
+    "roboto": {
+        "regular": f"{ROBOTO}/Roboto-Regular.ttf",
+        "medium": f"{ROBOTO}/Roboto-Medium.ttf",
+        "bold": f"{ROBOTO}/Roboto-Bold.ttf",
+    },
+    "roboto-condensed": {
+        "regular": "/usr/share/fonts/truetype/roboto/unhinted/RobotoCondensed-Regular.ttf",
+        "medium": "/usr/share/fonts/truetype/roboto/unhinted/RobotoCondensed-Medium.ttf",
+        "bold": "/usr/share/fonts/truetype/roboto/unhinted/RobotoCondensed-Bold.ttf",
+    },
+    "dejavu": {
+        "regular": f"{DEJAVU}/DejaVuSans.ttf",
+        "medium": f"{DEJAVU}/DejaVuSans-Bold.ttf",
+        "bold": f"{DEJAVU}/DejaVuSans-Bold.ttf",
+    },
+    "dejavu-serif": {
+        "regular": f"{DEJAVU}/DejaVuSerif.ttf",
+        "medium": f"{DEJAVU}/DejaVuSerif-Bold.ttf",
+        "bold": f"{DEJAVU}/DejaVuSerif-Bold.ttf",
+    },
 }
 FALLBACK = f"{DEJAVU}/DejaVuSans.ttf"
 FALLBACK_FAMILY = "dejavu"
@@ -102,6 +114,7 @@ def largest_fitting(n: int, fits) -> int:
 
 def wrap(family: str, weight: str, size_px: int, text: str, width: float, max_lines: int = 0) -> list[str]:
     """Break text into lines no wider than `width`; with `max_lines`, end the last with '…'."""
+
     def fits(piece: str) -> bool:
         return text_width(family, weight, size_px, piece) <= width
 
@@ -143,4 +156,4 @@ def ellipsize(family: str, weight: str, size_px: int, text: str, width: float, f
 
     if not base or not fits(1):
         return "…"
-    return base[:largest_fitting(len(base), fits)].rstrip() + "…"
+    return base[: largest_fitting(len(base), fits)].rstrip() + "…"

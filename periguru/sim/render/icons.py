@@ -1,4 +1,5 @@
 """Material Icons by name: the glyph font and its name -> code point map (Debian's package)."""
+
 from __future__ import annotations
 
 import difflib
@@ -34,8 +35,9 @@ def icon_codepoints() -> dict[str, str]:
         if not Path(path).exists():
             continue
         text = Path(path).read_text(encoding="utf-8")
-        pairs = re.findall(r'"([a-z0-9_]+)":\s*([0-9a-f]{4,5})', text) or \
-            re.findall(r"^([a-z0-9_]+) ([0-9a-f]{4,5})$", text, re.MULTILINE)
+        pairs = re.findall(r'"([a-z0-9_]+)":\s*([0-9a-f]{4,5})', text) or re.findall(
+            r"^([a-z0-9_]+) ([0-9a-f]{4,5})$", text, re.MULTILINE
+        )
         if pairs:
             return {name: chr(int(code, 16)) for name, code in pairs}
     raise PeriguruError(f"the Material Icons name map is missing: {INSTALL_HINT}")
@@ -51,8 +53,9 @@ def icon_char(name: str) -> str:
     except KeyError:
         close = difflib.get_close_matches(str(name), list(icon_codepoints()), n=4, cutoff=0.75)
         hint = f"; did you mean {', '.join(close)}?" if close else ""
-        raise PeriguruError(f"unknown icon {name!r}{hint} (names: Material Icons, e.g. search, "
-                            f"menu, arrow_back)") from None
+        raise PeriguruError(
+            f"unknown icon {name!r}{hint} (names: Material Icons, e.g. search, menu, arrow_back)"
+        ) from None
 
 
 def spoken_name(name: str) -> str:

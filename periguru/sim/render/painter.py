@@ -1,5 +1,6 @@
 """Turns a layout's draw operations into pixels. Everything that does not change between frames is
 cached: text and icon masks, rounded-corner masks, generated images."""
+
 from __future__ import annotations
 
 from collections import OrderedDict
@@ -78,8 +79,9 @@ class Painter:
 
     # ---------------------------------------------------------------- pasting with a clip
     @staticmethod
-    def _paste(frame: Image.Image, source, at: tuple[int, int], mask: Image.Image | None, clip: tuple,
-               size: tuple[int, int]) -> None:
+    def _paste(
+        frame: Image.Image, source, at: tuple[int, int], mask: Image.Image | None, clip: tuple, size: tuple[int, int]
+    ) -> None:
         x, y = at
         region = _intersect((x, y, x + size[0], y + size[1]), clip)
         if region is None:
@@ -103,8 +105,12 @@ class Painter:
         big = Image.new("L", (w * s, h * s), 0)
         d = ImageDraw.Draw(big)
         r = max(0.0, min(r, w / 2, h / 2))
-        d.rounded_rectangle((inset * s, inset * s, w * s - 1 - inset * s, h * s - 1 - inset * s),
-                            radius=max(0, (r - inset) * s), fill=255, corners=corners)
+        d.rounded_rectangle(
+            (inset * s, inset * s, w * s - 1 - inset * s, h * s - 1 - inset * s),
+            radius=max(0, (r - inset) * s),
+            fill=255,
+            corners=corners,
+        )
         mask = big.resize((w, h), Image.BOX)
         return self.masks.put(key, mask, w * h)
 
@@ -153,8 +159,13 @@ class Painter:
         elif op.kind == "ellipse":
             draw.ellipse(op.points, outline=op.color if width else None, fill=None if width else op.color, width=width)
         elif op.kind == "rectangle":
-            draw.rounded_rectangle(op.points, radius=max(1, width), outline=op.color if width else None,
-                                   fill=None if width else op.color, width=width)
+            draw.rounded_rectangle(
+                op.points,
+                radius=max(1, width),
+                outline=op.color if width else None,
+                fill=None if width else op.color,
+                width=width,
+            )
 
     # ---------------------------------------------------------------- text and icons
     def _text(self, frame, op: TextOp, clip) -> None:
@@ -202,8 +213,9 @@ class Painter:
         mask = self.masks.get(key)
         if mask is None:
             mask = Image.new("L", (s, s), 0)
-            ImageDraw.Draw(mask).text((s / 2, s / 2), icon_char(op.name), font=fonts.icon_font(s), fill=255,
-                                      anchor="mm")
+            ImageDraw.Draw(mask).text(
+                (s / 2, s / 2), icon_char(op.name), font=fonts.icon_font(s), fill=255, anchor="mm"
+            )
             self.masks.put(key, mask, s * s)
         self._paste(frame, op.color, (x0, y0), mask, clip, (s, s))
 

@@ -3,6 +3,7 @@
 The plain `light` and `dark` themes use the app's brand colour; a named palette replaces it and
 also brings its own font and corner style, so that nothing can be tuned to one look.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -33,7 +34,7 @@ def hex_rgb(value: str) -> RGB:
         value = "".join(c * 2 for c in value)
     if len(value) != 6:
         raise ValueError(f"not a colour: #{value}")
-    return tuple(int(value[i:i + 2], 16) for i in (0, 2, 4))
+    return tuple(int(value[i : i + 2], 16) for i in (0, 2, 4))
 
 
 def mix(a: RGB, b: RGB, t: float) -> RGB:
@@ -79,8 +80,13 @@ class Theme:
     extras: dict = field(default_factory=dict, compare=False)
 
     def color(self, role: str) -> RGB:
-        return {"default": self.on_surface, "muted": self.muted, "primary": self.primary,
-                "error": self.error, "on_primary": self.on_primary}.get(role, self.on_surface)
+        return {
+            "default": self.on_surface,
+            "muted": self.muted,
+            "primary": self.primary,
+            "error": self.error,
+            "on_primary": self.on_primary,
+        }.get(role, self.on_surface)
 
 
 def _build(name: str, mode: str, palette: str, density: str, brand: str | None) -> Theme:
@@ -92,28 +98,63 @@ def _build(name: str, mode: str, palette: str, density: str, brand: str | None) 
         background = mix(white, base, 0.025)
         surface = mix(white, base, 0.05)
         return Theme(
-            name=name, dark=False, font=family, density=DENSITIES[density], corner=corner,
-            primary=primary, on_primary=readable_on(primary),
-            primary_container=mix(white, base, 0.18), on_primary_container=mix(base, black, 0.55),
-            background=background, surface=surface, surface_variant=mix(white, base, 0.1),
-            on_surface=(28, 27, 31), muted=(92, 92, 100), outline=(121, 116, 126),
-            divider=mix(white, (60, 60, 60), 0.14), error=(179, 38, 30), scrim=(0, 0, 0),
-            status_bar=mix(white, base, 0.08), nav_bar=mix(white, base, 0.06),
-            keyboard=(232, 234, 237), key=(255, 255, 255), key_special=(200, 204, 210),
-            key_text=(32, 33, 36), toast=(50, 50, 54), on_toast=(240, 240, 240))
+            name=name,
+            dark=False,
+            font=family,
+            density=DENSITIES[density],
+            corner=corner,
+            primary=primary,
+            on_primary=readable_on(primary),
+            primary_container=mix(white, base, 0.18),
+            on_primary_container=mix(base, black, 0.55),
+            background=background,
+            surface=surface,
+            surface_variant=mix(white, base, 0.1),
+            on_surface=(28, 27, 31),
+            muted=(92, 92, 100),
+            outline=(121, 116, 126),
+            divider=mix(white, (60, 60, 60), 0.14),
+            error=(179, 38, 30),
+            scrim=(0, 0, 0),
+            status_bar=mix(white, base, 0.08),
+            nav_bar=mix(white, base, 0.06),
+            keyboard=(232, 234, 237),
+            key=(255, 255, 255),
+            key_special=(200, 204, 210),
+            key_text=(32, 33, 36),
+            toast=(50, 50, 54),
+            on_toast=(240, 240, 240),
+        )
     primary = mix(base, white, 0.45)
     background = mix((18, 18, 20), base, 0.04)
     return Theme(
-        name=name, dark=True, font=family, density=DENSITIES[density], corner=corner,
-        primary=primary, on_primary=readable_on(primary),
-        primary_container=mix((30, 30, 34), base, 0.45), on_primary_container=mix(white, base, 0.2),
-        background=background, surface=mix((28, 28, 31), base, 0.06),
+        name=name,
+        dark=True,
+        font=family,
+        density=DENSITIES[density],
+        corner=corner,
+        primary=primary,
+        on_primary=readable_on(primary),
+        primary_container=mix((30, 30, 34), base, 0.45),
+        on_primary_container=mix(white, base, 0.2),
+        background=background,
+        surface=mix((28, 28, 31), base, 0.06),
         surface_variant=mix((44, 44, 48), base, 0.08),
-        on_surface=(230, 225, 229), muted=(170, 168, 176), outline=(147, 143, 153),
-        divider=(60, 60, 64), error=(242, 184, 181), scrim=(0, 0, 0),
-        status_bar=mix((18, 18, 20), base, 0.06), nav_bar=mix((14, 14, 16), base, 0.04),
-        keyboard=(33, 33, 36), key=(60, 61, 65), key_special=(45, 46, 50), key_text=(232, 234, 237),
-        toast=(228, 226, 230), on_toast=(30, 30, 32))
+        on_surface=(230, 225, 229),
+        muted=(170, 168, 176),
+        outline=(147, 143, 153),
+        divider=(60, 60, 64),
+        error=(242, 184, 181),
+        scrim=(0, 0, 0),
+        status_bar=mix((18, 18, 20), base, 0.06),
+        nav_bar=mix((14, 14, 16), base, 0.04),
+        keyboard=(33, 33, 36),
+        key=(60, 61, 65),
+        key_special=(45, 46, 50),
+        key_text=(232, 234, 237),
+        toast=(228, 226, 230),
+        on_toast=(30, 30, 32),
+    )
 
 
 def parse_theme(name: str, brand: str | None = None) -> Theme:
@@ -137,7 +178,8 @@ def parse_theme(name: str, brand: str | None = None) -> Theme:
             raise PeriguruError(
                 f"unknown theme {name!r}: write [palette-]light|dark[-density] with palette one of "
                 f"{', '.join(p for p in PALETTES if p != 'app')} and density one of "
-                f"{', '.join(DENSITIES)} (e.g. 'dark', 'ocean-dark', 'sand-compact')")
+                f"{', '.join(DENSITIES)} (e.g. 'dark', 'ocean-dark', 'sand-compact')"
+            )
     return _build(name, mode, palette, density, brand)
 
 

@@ -1,4 +1,5 @@
 """Running effects (docs/app-spec.md, "Effects") against the phone state."""
+
 from __future__ import annotations
 
 import copy
@@ -21,8 +22,9 @@ def _list_var(state: PhoneState, name: str, effect: Effect) -> list:
     if value is None:
         value = state.vars[name] = []
     if not isinstance(value, list):
-        raise SpecError(f"{effect.kind} needs {name!r} to be a list, but it is {type(value).__name__}",
-                        effect.file, effect.line)
+        raise SpecError(
+            f"{effect.kind} needs {name!r} to be a list, but it is {type(value).__name__}", effect.file, effect.line
+        )
     return value
 
 

@@ -1,27 +1,28 @@
 """Touch events, the thresholds that tell a tap from a long press, a drag or a fling, and helpers that
 make the event sequences of each gesture (used by the actuators and the reference replay)."""
+
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
 
-TAP_SLOP_DP = 8.0          # a press that stays within this is a tap or a long press
-LONG_PRESS_S = 0.5         # a press held this long is a long press
-FLING_DP_S = 1000.0        # released faster than this, a drag flings on
+TAP_SLOP_DP = 8.0  # a press that stays within this is a tap or a long press
+LONG_PRESS_S = 0.5  # a press held this long is a long press
+FLING_DP_S = 1000.0  # released faster than this, a drag flings on
 FLING_DECEL_DP_S2 = 6000.0
-EDGE_DP = 12.0             # a drag starting this close to a side edge ...
-BACK_DRAG_DP = 80.0        # ... moving inward this far is the back gesture
-PAGE_DRAG_DP = 48.0        # a carousel turns its page after this much horizontal drag
+EDGE_DP = 12.0  # a drag starting this close to a side edge ...
+BACK_DRAG_DP = 80.0  # ... moving inward this far is the back gesture
+PAGE_DRAG_DP = 48.0  # a carousel turns its page after this much horizontal drag
 VELOCITY_WINDOW_S = 0.1
 KINDS = ("down", "move", "up")
 
 
 @dataclass(frozen=True)
 class TouchEvent:
-    kind: str     # down | move | up
+    kind: str  # down | move | up
     x: float
     y: float
-    t: float      # seconds
+    t: float  # seconds
 
     def __post_init__(self):
         if self.kind not in KINDS:
@@ -33,12 +34,19 @@ def tap_events(x: float, y: float, t0: float = 0.0, hold: float = 0.08) -> list[
 
 
 def long_press_events(x: float, y: float, t0: float = 0.0, hold: float = 0.8) -> list[TouchEvent]:
-    return [TouchEvent("down", x, y, t0), TouchEvent("move", x, y, t0 + hold / 2),
-            TouchEvent("up", x, y, t0 + hold)]
+    return [TouchEvent("down", x, y, t0), TouchEvent("move", x, y, t0 + hold / 2), TouchEvent("up", x, y, t0 + hold)]
 
 
-def swipe_events(x0: float, y0: float, x1: float, y1: float, duration: float = 0.3, t0: float = 0.0,
-                 steps: int = 12, settle: bool = True) -> list[TouchEvent]:
+def swipe_events(
+    x0: float,
+    y0: float,
+    x1: float,
+    y1: float,
+    duration: float = 0.3,
+    t0: float = 0.0,
+    steps: int = 12,
+    settle: bool = True,
+) -> list[TouchEvent]:
     """A drag from (x0, y0) to (x1, y1). With `settle`, the finger slows down and rests before it
     lifts, so the content moves exactly by the distance dragged; without, it is released moving
     (a fling when fast enough)."""
@@ -46,7 +54,7 @@ def swipe_events(x0: float, y0: float, x1: float, y1: float, duration: float = 0
     for i in range(1, steps + 1):
         f = i / steps
         if settle:
-            f = 1 - (1 - f) ** 2          # ease out: the velocity falls to zero at the end
+            f = 1 - (1 - f) ** 2  # ease out: the velocity falls to zero at the end
         events.append(TouchEvent("move", x0 + (x1 - x0) * f, y0 + (y1 - y0) * f, t0 + duration * i / steps))
     end = t0 + duration + (0.15 if settle else 0.0)
     if settle:
@@ -57,13 +65,13 @@ def swipe_events(x0: float, y0: float, x1: float, y1: float, duration: float = 0
 
 @dataclass
 class Gesture:
-    kind: str                     # tap | long_press | drag | fling | back
+    kind: str  # tap | long_press | drag | fling | back
     x0: float
     y0: float
     x1: float
     y1: float
     duration: float
-    vx: float = 0.0               # release velocity, px/s
+    vx: float = 0.0  # release velocity, px/s
     vy: float = 0.0
 
 

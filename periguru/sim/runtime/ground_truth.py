@@ -1,5 +1,6 @@
 """The ground truth as a `Screen` of elements (ids in drawing order), for replaying reference
 solutions through an actuator and for evaluation-only stages such as the oracle."""
+
 from __future__ import annotations
 
 from ...elements import Element
@@ -14,15 +15,26 @@ def ground_truth_screen(phone, with_image: bool = False) -> tuple[Screen, dict[i
 
     def convert(node: Node) -> Element:
         counter[0] += 1
-        element = Element(id=counter[0], cls=node.vins or "View", box=node.bounds, text=node.text,
-                          label=node.content_desc, source="ground_truth")
+        element = Element(
+            id=counter[0],
+            cls=node.vins or "View",
+            box=node.bounds,
+            text=node.text,
+            label=node.content_desc,
+            source="ground_truth",
+        )
         by_id[element.id] = node
         element.children = [convert(child) for child in node.children]
         return element
 
     roots = [convert(node) for node in phone.hierarchy()]
-    screen = Screen(image=phone.screenshot() if with_image else None, width=phone.width, height=phone.height,
-                    elements=roots, order=sorted(by_id))
+    screen = Screen(
+        image=phone.screenshot() if with_image else None,
+        width=phone.width,
+        height=phone.height,
+        elements=roots,
+        order=sorted(by_id),
+    )
     return screen, by_id
 
 

@@ -3,6 +3,7 @@ keys) and the actuators (which plan the taps that type a text).
 
 Two pages: letters (shift is one-shot) and symbols ("?123" opens it, "ABC" goes back).
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -11,8 +12,17 @@ from ...geometry import Box
 
 LETTER_ROWS = ("qwertyuiop", "asdfghjkl", "zxcvbnm")
 SYMBOL_ROWS = ("1234567890", "@#$_&-+()/", "*\"':;!?")
-SPECIAL = {"shift": "shift", "backspace": "backspace", "symbols": "?123", "letters": "ABC",
-           "space": "space", "enter": "enter", ",": ",", ".": ".", "%": "%"}
+SPECIAL = {
+    "shift": "shift",
+    "backspace": "backspace",
+    "symbols": "?123",
+    "letters": "ABC",
+    "space": "space",
+    "enter": "enter",
+    ",": ",",
+    ".": ".",
+    "%": "%",
+}
 ROW_DP = 56.0
 TOP_PAD_DP = 8.0
 BOTTOM_PAD_DP = 8.0
@@ -22,9 +32,9 @@ GAP_DP = 3.0
 
 @dataclass(frozen=True)
 class Key:
-    code: str       # the character typed, or shift / backspace / symbols / letters / space / enter
-    label: str      # what the key shows
-    box: Box        # the key's touch area in screen pixels
+    code: str  # the character typed, or shift / backspace / symbols / letters / space / enter
+    label: str  # what the key shows
+    box: Box  # the key's touch area in screen pixels
 
     @property
     def is_char(self) -> bool:
@@ -52,16 +62,19 @@ def keyboard_keys(width: float, top: float, dp: float, page: str = "letters", sh
         row_keys(0, [(c, c, 1.0) for c in rows[0]])
         row_keys(1, [(c, c, 1.0) for c in rows[1]])
         row_keys(2, [("%", "%", 1.5)] + [(c, c, 1.0) for c in rows[2]] + [("backspace", "⌫", 1.5)])
-        row_keys(3, [("letters", "ABC", 1.5), (",", ",", 1.0), ("space", "", 5.0), (".", ".", 1.0),
-                     ("enter", "⏎", 1.5)])
+        row_keys(
+            3, [("letters", "ABC", 1.5), (",", ",", 1.0), ("space", "", 5.0), (".", ".", 1.0), ("enter", "⏎", 1.5)]
+        )
     else:
         case = str.upper if shift else str.lower
         row_keys(0, [(case(c), case(c), 1.0) for c in LETTER_ROWS[0]])
         row_keys(1, [(case(c), case(c), 1.0) for c in LETTER_ROWS[1]], offset_units=0.5)
-        row_keys(2, [("shift", "⇧", 1.5)] + [(case(c), case(c), 1.0) for c in LETTER_ROWS[2]]
-                 + [("backspace", "⌫", 1.5)])
-        row_keys(3, [("symbols", "?123", 1.5), (",", ",", 1.0), ("space", "", 5.0), (".", ".", 1.0),
-                     ("enter", "⏎", 1.5)])
+        row_keys(
+            2, [("shift", "⇧", 1.5)] + [(case(c), case(c), 1.0) for c in LETTER_ROWS[2]] + [("backspace", "⌫", 1.5)]
+        )
+        row_keys(
+            3, [("symbols", "?123", 1.5), (",", ",", 1.0), ("space", "", 5.0), (".", ".", 1.0), ("enter", "⏎", 1.5)]
+        )
     return keys
 
 
@@ -109,7 +122,6 @@ def plan_typing(text: str, page: str = "letters", shift: bool = False) -> list[s
 def find_key(keys: list[Key], code: str) -> Key | None:
     """The key that types `code` (letters match either case)."""
     for key in keys:
-        if key.code == code or (key.is_char and len(code) == 1 and key.code.lower() == code.lower()
-                                and code.isalpha()):
+        if key.code == code or (key.is_char and len(code) == 1 and key.code.lower() == code.lower() and code.isalpha()):
             return key
     return None

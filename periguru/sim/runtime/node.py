@@ -1,4 +1,5 @@
 """The ground truth: a UIAutomator-like tree of what is on screen. For evaluation and training only."""
+
 from __future__ import annotations
 
 from collections.abc import Callable, Iterator
@@ -9,9 +10,9 @@ from ...geometry import Box
 
 @dataclass(eq=False)
 class Node:
-    cls: str                      # Android class, e.g. android.widget.TextView
-    vins: str                     # periguru.elements class, or "" for layout containers
-    bounds: Box                   # visible bounds in screen pixels
+    cls: str  # Android class, e.g. android.widget.TextView
+    vins: str  # periguru.elements class, or "" for layout containers
+    bounds: Box  # visible bounds in screen pixels
     text: str = ""
     content_desc: str = ""
     resource_id: str = ""
@@ -34,14 +35,18 @@ class Node:
     on_long_press: Callable | None = field(default=None, repr=False)
     hit: Box | None = field(default=None, repr=False)
     clip: Box | None = field(default=None, repr=False)
-    full: Box | None = field(default=None, repr=False)    # the bounds before clipping
-    icon: str = field(default="", repr=False)                # Material Icons name, for training labellers
+    full: Box | None = field(default=None, repr=False)  # the bounds before clipping
+    icon: str = field(default="", repr=False)  # Material Icons name, for training labellers
 
     @property
     def fully_visible(self) -> bool:
         full = self.full or self.bounds
-        return (self.bounds.x0 <= full.x0 + 1 and self.bounds.y0 <= full.y0 + 1
-                and self.bounds.x1 >= full.x1 - 1 and self.bounds.y1 >= full.y1 - 1)
+        return (
+            self.bounds.x0 <= full.x0 + 1
+            and self.bounds.y0 <= full.y0 + 1
+            and self.bounds.x1 >= full.x1 - 1
+            and self.bounds.y1 >= full.y1 - 1
+        )
 
     @property
     def short_id(self) -> str:

@@ -5,6 +5,7 @@ shows pixels, and exposes ground truth (hierarchy, state) for evaluation and tra
     image = phone.screenshot()
     phone.tap(540, 900); phone.swipe(540, 1800, 540, 900); phone.back()
 """
+
 from __future__ import annotations
 
 import math
@@ -76,14 +77,15 @@ class _Track:
 
     def __init__(self, x: float, y: float, t: float):
         self.points = [(x, y, t)]
-        self.mode: str | None = None       # None until it moves past the slop: scroll | page | edge | none
+        self.mode: str | None = None  # None until it moves past the slop: scroll | page | edge | none
         self.area = None
         self.start_offset = 0.0
 
 
 class Phone:
-    def __init__(self, app, theme: str = "light", size=(1080, 2340), seed: int = 0,
-                 state: dict | None = None, start=None):
+    def __init__(
+        self, app, theme: str = "light", size=(1080, 2340), seed: int = 0, state: dict | None = None, start=None
+    ):
         """`start`: the first screen, or the whole back stack as a list of screen names (bottom first,
         e.g. ["home", "article"]); default the app's start screen."""
         self.app: AppSpec = get_app(app)
@@ -95,8 +97,10 @@ class Phone:
         start = _check_start(self.app, start)
         unknown = [k for k in (state or {}) if k not in self.app.state]
         if unknown:
-            raise PeriguruError(f"app {self.app.id!r} has no state variable {unknown[0]!r}; "
-                                f"variables: {', '.join(self.app.state) or 'none'}")
+            raise PeriguruError(
+                f"app {self.app.id!r} has no state variable {unknown[0]!r}; "
+                f"variables: {', '.join(self.app.state) or 'none'}"
+            )
         self._state = PhoneState(self.app, state, start)
         self._layout: Layout | None = None
         self._frame: np.ndarray | None = None
@@ -104,7 +108,7 @@ class Phone:
         self.version = 0
         self.dp = self.width / 411.43 * self.theme.density
         self.log: list[str] = []
-        self.last_hit: str | None = None     # what the last tap or long press triggered, None if nothing
+        self.last_hit: str | None = None  # what the last tap or long press triggered, None if nothing
 
     # ------------------------------------------------------------------ what can be observed
     @property
@@ -136,8 +140,9 @@ class Phone:
                 raise SpecError(f"{exc.reason} [drawing screen {self.screen_name!r}]", exc.file, exc.line) from None
             except PeriguruError as exc:
                 screen = self.app.screens[self.screen_name]
-                raise SpecError(f"cannot draw screen {self.screen_name!r}: {exc}", screen.file or self.app.file,
-                                screen.line) from None
+                raise SpecError(
+                    f"cannot draw screen {self.screen_name!r}: {exc}", screen.file or self.app.file, screen.line
+                ) from None
         return self._layout
 
     def screenshot(self) -> np.ndarray:
@@ -317,8 +322,14 @@ class Phone:
     def focus(self, field_key: str, info: dict) -> None:
         before = next((n for n in walk_all(self.layout().roots) if n.key == field_key), None)
         in_body = before is not None and self._state.modal is None
-        self._state.focus_info = Focus(field_key, info["var"], info.get("id", ""), info.get("on_submit") or [],
-                                       info.get("multiline", False), info.get("context") or {})
+        self._state.focus_info = Focus(
+            field_key,
+            info["var"],
+            info.get("id", ""),
+            info.get("on_submit") or [],
+            info.get("multiline", False),
+            info.get("context") or {},
+        )
         if not self._state.keyboard.visible:
             self._state.keyboard.visible = True
             self._state.keyboard.page, self._state.keyboard.shift = "letters", False

@@ -1,4 +1,5 @@
 """Everything that changes while the phone runs: app variables, back stack, overlays, keyboard."""
+
 from __future__ import annotations
 
 import copy
@@ -10,6 +11,7 @@ from ..spec.model import AppSpec
 @dataclass
 class Entry:
     """One screen on the back stack, with its scroll positions (pixels, by scroll-area key)."""
+
     screen: str
     scroll: dict = field(default_factory=dict)
 
@@ -17,13 +19,13 @@ class Entry:
 @dataclass
 class KeyboardState:
     visible: bool = False
-    page: str = "letters"     # letters | symbols
+    page: str = "letters"  # letters | symbols
     shift: bool = False
 
 
 @dataclass
 class Focus:
-    key: str                  # the text field's widget key
+    key: str  # the text field's widget key
     var: str
     id: str = ""
     on_submit: list = field(default_factory=list)
@@ -65,10 +67,18 @@ class PhoneState:
     def namespace(self) -> dict:
         """What expressions see: data, variables and the phone's own state."""
         modal_name = self.modal[0] if self.modal else None
-        return {**self.app.data, **self.vars, "screen": self.screen, "stack": [e.screen for e in self.stack],
-                "modal": modal_name, "drawer": self.drawer, "keyboard": self.keyboard.visible,
-                "focus": (self.focus_info.id or self.focus_info.key) if self.focus_info else None,
-                "toast": self.toast, "taps": self.taps}
+        return {
+            **self.app.data,
+            **self.vars,
+            "screen": self.screen,
+            "stack": [e.screen for e in self.stack],
+            "modal": modal_name,
+            "drawer": self.drawer,
+            "keyboard": self.keyboard.visible,
+            "focus": (self.focus_info.id or self.focus_info.key) if self.focus_info else None,
+            "toast": self.toast,
+            "taps": self.taps,
+        }
 
     def snapshot(self) -> dict:
         """`phone.state`: a copy of the variables plus the phone's own state."""

@@ -1,4 +1,5 @@
 """Where app files live and how to get one by id."""
+
 from __future__ import annotations
 
 import os
@@ -58,6 +59,5 @@ def get_app(app) -> AppSpec:
         path = _index().get(text)
         if path is None:
             known = ", ".join(app_ids()) or "none"
-            raise PeriguruError(f"unknown app {text!r}; apps: {known} (app folders: "
-                                f"{', '.join(map(str, app_dirs()))})")
+            raise PeriguruError(f"unknown app {text!r}; apps: {known} (app folders: {', '.join(map(str, app_dirs()))})")
     return _load(str(path), path.stat().st_mtime)

@@ -3,6 +3,7 @@
 Records are plain dicts; `a.b` reads the field `b` (None when absent, or when `a` is None), so a
 template over a record that is not set yet shows nothing instead of failing.
 """
+
 from __future__ import annotations
 
 import ast
@@ -23,12 +24,48 @@ MAX_FORMAT_WIDTH = 1_000  # width and precision in fmt(value, spec)
 MAX_INT_BITS = 4_096  # a product of whole numbers
 
 _ALLOWED = (
-    ast.Expression, ast.BoolOp, ast.And, ast.Or, ast.UnaryOp, ast.Not, ast.USub, ast.UAdd,
-    ast.BinOp, ast.Add, ast.Sub, ast.Mult, ast.Div, ast.FloorDiv, ast.Mod,
-    ast.Compare, ast.Eq, ast.NotEq, ast.Lt, ast.LtE, ast.Gt, ast.GtE, ast.In, ast.NotIn,
-    ast.Is, ast.IsNot, ast.IfExp, ast.Name, ast.Load, ast.Store, ast.Constant, ast.List, ast.Tuple,
-    ast.Dict, ast.Attribute, ast.Subscript, ast.Slice, ast.Call, ast.ListComp, ast.GeneratorExp,
-    ast.comprehension, ast.keyword,
+    ast.Expression,
+    ast.BoolOp,
+    ast.And,
+    ast.Or,
+    ast.UnaryOp,
+    ast.Not,
+    ast.USub,
+    ast.UAdd,
+    ast.BinOp,
+    ast.Add,
+    ast.Sub,
+    ast.Mult,
+    ast.Div,
+    ast.FloorDiv,
+    ast.Mod,
+    ast.Compare,
+    ast.Eq,
+    ast.NotEq,
+    ast.Lt,
+    ast.LtE,
+    ast.Gt,
+    ast.GtE,
+    ast.In,
+    ast.NotIn,
+    ast.Is,
+    ast.IsNot,
+    ast.IfExp,
+    ast.Name,
+    ast.Load,
+    ast.Store,
+    ast.Constant,
+    ast.List,
+    ast.Tuple,
+    ast.Dict,
+    ast.Attribute,
+    ast.Subscript,
+    ast.Slice,
+    ast.Call,
+    ast.ListComp,
+    ast.GeneratorExp,
+    ast.comprehension,
+    ast.keyword,
 )
 
 
@@ -81,15 +118,31 @@ def _join(values, separator: str = ", ") -> str:
 
 
 FUNCTIONS = {
-    "len": lambda v: 0 if v is None else len(v), "str": str, "int": int, "float": float,
-    "round": round, "min": min, "max": max, "sum": _sum, "any": any, "all": all, "sorted": sorted,
-    "lower": _lower, "upper": _upper, "contains": _contains, "count": _count, "ids": _ids,
-    "find": _find, "fmt": _fmt, "join": _join,
+    "len": lambda v: 0 if v is None else len(v),
+    "str": str,
+    "int": int,
+    "float": float,
+    "round": round,
+    "min": min,
+    "max": max,
+    "sum": _sum,
+    "any": any,
+    "all": all,
+    "sorted": sorted,
+    "lower": _lower,
+    "upper": _upper,
+    "contains": _contains,
+    "count": _count,
+    "ids": _ids,
+    "find": _find,
+    "fmt": _fmt,
+    "join": _join,
 }
 
 # Names every expression may use besides the app's data and state variables.
-CONTEXT_NAMES = frozenset({"item", "index", "row", "screen", "stack", "modal", "drawer", "keyboard",
-                           "focus", "toast", "taps", "value"})
+CONTEXT_NAMES = frozenset(
+    {"item", "index", "row", "screen", "stack", "modal", "drawer", "keyboard", "focus", "toast", "taps", "value"}
+)
 
 
 def _sized(value):
@@ -107,6 +160,7 @@ def _replace(text: str):
             if len(text) + hits * (len(new) - len(old)) > MAX_SIZE:
                 raise ValueError(f"replace() would make more than {MAX_SIZE} characters")
         return text.replace(old, new, count)
+
     return replace
 
 
@@ -129,8 +183,9 @@ class _Budget:
     def spend(self, units: int) -> None:
         self.left -= units
         if self.left < 0:
-            raise ValueError(f"the expression does more than {MAX_WORK} steps (loops over loops, "
-                             f"or values built again and again)")
+            raise ValueError(
+                f"the expression does more than {MAX_WORK} steps (loops over loops, or values built again and again)"
+            )
 
     def iterate(self, values):
         for value in values:
@@ -161,16 +216,18 @@ class _Rewrite(ast.NodeTransformer):
     def visit_Attribute(self, node):
         self.generic_visit(node)
         return ast.copy_location(
-            ast.Call(func=ast.Name(id="_get", ctx=ast.Load()),
-                     args=[node.value, ast.Constant(node.attr)], keywords=[]), node)
+            ast.Call(func=ast.Name(id="_get", ctx=ast.Load()), args=[node.value, ast.Constant(node.attr)], keywords=[]),
+            node,
+        )
 
     def visit_BinOp(self, node):
         """`a * b` and `a + b` are counted and bounded (MAX_SIZE, MAX_WORK)."""
         self.generic_visit(node)
         if isinstance(node.op, (ast.Mult, ast.Add)):
             name = "_mul" if isinstance(node.op, ast.Mult) else "_add"
-            return ast.copy_location(ast.Call(func=ast.Name(id=name, ctx=ast.Load()),
-                                              args=[node.left, node.right], keywords=[]), node)
+            return ast.copy_location(
+                ast.Call(func=ast.Name(id=name, ctx=ast.Load()), args=[node.left, node.right], keywords=[]), node
+            )
         return node
 
     def visit_comprehension(self, node):
@@ -191,8 +248,13 @@ def _depth(tree: ast.AST) -> int:
 
 
 def _check(tree: ast.AST, source: str, known: frozenset | None) -> None:
-    local = {n.id for c in ast.walk(tree) if isinstance(c, ast.comprehension)
-             for n in ast.walk(c.target) if isinstance(n, ast.Name)}
+    local = {
+        n.id
+        for c in ast.walk(tree)
+        if isinstance(c, ast.comprehension)
+        for n in ast.walk(c.target)
+        if isinstance(n, ast.Name)
+    }
     for node in ast.walk(tree):
         if not isinstance(node, _ALLOWED):
             raise ValueError(f"`{type(node).__name__}` is not allowed here")
@@ -204,34 +266,52 @@ def _check(tree: ast.AST, source: str, known: frozenset | None) -> None:
                 if func.id not in FUNCTIONS:
                     raise ValueError(f"unknown function {func.id}(); allowed: {', '.join(sorted(FUNCTIONS))}")
             elif not (isinstance(func, ast.Attribute) and func.attr in STR_METHODS):
-                raise ValueError(f"only the functions {', '.join(sorted(FUNCTIONS))} and the string "
-                                 f"methods {', '.join(sorted(STR_METHODS))} may be called")
+                raise ValueError(
+                    f"only the functions {', '.join(sorted(FUNCTIONS))} and the string "
+                    f"methods {', '.join(sorted(STR_METHODS))} may be called"
+                )
         if isinstance(node, ast.Name) and isinstance(node.ctx, ast.Load):
             if node.id.startswith("_"):
                 raise ValueError(f"no name may start with '_' ({node.id})")
-            if (known is not None and node.id not in known and node.id not in CONTEXT_NAMES
-                    and node.id not in local and node.id not in FUNCTIONS):
+            if (
+                known is not None
+                and node.id not in known
+                and node.id not in CONTEXT_NAMES
+                and node.id not in local
+                and node.id not in FUNCTIONS
+            ):
                 raise ValueError(f"unknown name {node.id!r}")
 
 
 @dataclass
 class Expr:
     """A compiled expression; `evaluate(namespace)` runs it."""
+
     source: str
     file: str = ""
     line: int = 0
     code: Any = field(default=None, repr=False, compare=False)
-    names: tuple = field(default=(), repr=False, compare=False)   # the variables it reads
+    names: tuple = field(default=(), repr=False, compare=False)  # the variables it reads
 
     def evaluate(self, namespace: dict):
         budget = _Budget()
-        scope = {"__builtins__": {}, "_get": _get, **FUNCTIONS, **namespace,
-                 "_iter": budget.iterate, "_mul": budget.mul, "_add": budget.add}
+        scope = {
+            "__builtins__": {},
+            "_get": _get,
+            **FUNCTIONS,
+            **namespace,
+            "_iter": budget.iterate,
+            "_mul": budget.mul,
+            "_add": budget.add,
+        }
         try:
             return eval(self.code, scope)
         except Exception as exc:  # any failure inside the expression is the spec's fault
-            raise SpecError(f"cannot evaluate `{self.source}`: {type(exc).__name__}: {exc}"
-                            f"{_values_of(self.names, namespace)}", self.file, self.line) from None
+            raise SpecError(
+                f"cannot evaluate `{self.source}`: {type(exc).__name__}: {exc}{_values_of(self.names, namespace)}",
+                self.file,
+                self.line,
+            ) from None
 
     render = evaluate
 
@@ -242,15 +322,23 @@ def _values_of(names: tuple, namespace: dict, limit: int = 60) -> str:
     for name in names[:4]:
         if name in namespace:
             text = repr(namespace[name])
-            shown.append(f"{name} = {text if len(text) <= limit else text[:limit - 1] + '…'}")
+            shown.append(f"{name} = {text if len(text) <= limit else text[: limit - 1] + '…'}")
     return f" (where {', '.join(shown)})" if shown else ""
 
 
 def _read_names(tree: ast.AST) -> tuple:
-    local = {n.id for c in ast.walk(tree) if isinstance(c, ast.comprehension)
-             for n in ast.walk(c.target) if isinstance(n, ast.Name)}
-    names = [n.id for n in ast.walk(tree) if isinstance(n, ast.Name) and isinstance(n.ctx, ast.Load)
-             and n.id not in local and n.id not in FUNCTIONS]
+    local = {
+        n.id
+        for c in ast.walk(tree)
+        if isinstance(c, ast.comprehension)
+        for n in ast.walk(c.target)
+        if isinstance(n, ast.Name)
+    }
+    names = [
+        n.id
+        for n in ast.walk(tree)
+        if isinstance(n, ast.Name) and isinstance(n.ctx, ast.Load) and n.id not in local and n.id not in FUNCTIONS
+    ]
     return tuple(dict.fromkeys(names))
 
 
@@ -260,8 +348,12 @@ def compile_expr(source, file: str = "", line: int = 0, known: frozenset | None 
     if not isinstance(source, str) or not source.strip():
         raise SpecError("an expression must be a non-empty string", file, line)
     if len(source) > MAX_SOURCE_CHARS:
-        raise SpecError(f"an expression of {len(source)} characters: at most {MAX_SOURCE_CHARS} "
-                        f"(split it, or compute the value in data)", file, line)
+        raise SpecError(
+            f"an expression of {len(source)} characters: at most {MAX_SOURCE_CHARS} "
+            f"(split it, or compute the value in data)",
+            file,
+            line,
+        )
     try:
         tree = ast.parse(source.strip(), mode="eval")
         if _depth(tree) > MAX_DEPTH:
@@ -286,6 +378,7 @@ def _short(source: str, limit: int = 120) -> str:
 @dataclass
 class Template:
     """Text with `{expression}` parts. A template that is a single `{expr}` keeps the value's type."""
+
     source: str
     parts: list = field(default_factory=list)
 
@@ -323,7 +416,7 @@ def _pieces(source: str, file: str, line: int) -> list[tuple[str, str]]:
     pieces, text, i = [], [], 0
     while i < len(source):
         ch = source[i]
-        if ch in "{}" and source[i:i + 2] in ("{{", "}}"):
+        if ch in "{}" and source[i : i + 2] in ("{{", "}}"):
             text.append(ch)
             i += 2
             continue
@@ -350,7 +443,7 @@ def _pieces(source: str, file: str, line: int) -> list[tuple[str, str]]:
         if text:
             pieces.append(("text", "".join(text)))
             text = []
-        pieces.append(("expr", source[i + 1:j - 1]))
+        pieces.append(("expr", source[i + 1 : j - 1]))
         i = j
     if text:
         pieces.append(("text", "".join(text)))
@@ -366,6 +459,8 @@ def compile_template(source, file: str = "", line: int = 0, known: frozenset | N
         source = _show(source)
     if not isinstance(source, str):
         raise SpecError(f"expected text, got {type(source).__name__}", file, line)
-    parts = [value if kind == "text" else compile_expr(value, file, line, known)
-             for kind, value in _pieces(source, file, line)]
+    parts = [
+        value if kind == "text" else compile_expr(value, file, line, known)
+        for kind, value in _pieces(source, file, line)
+    ]
     return Template(source, parts)

@@ -2,6 +2,7 @@
 
 Errors are `SpecError`s that name the file and line (from the YAML node marks).
 """
+
 from __future__ import annotations
 
 import ast
@@ -17,60 +18,142 @@ from .yaml_loader import SpecList, SpecMap, load_yaml, parse_yaml
 DOMAINS = ("news", "social", "shopping", "learning", "other")
 TEXT_STYLES = ("body", "body_small", "headline", "title", "subtitle", "caption", "label", "overline")
 COLORS = ("default", "muted", "primary", "error")
-COMMON = {"type": "str", "id": "str", "desc": "tpl", "visible": "expr", "on_tap": "effects",
-          "on_long_press": "effects", "flex": "num"}
+COMMON = {
+    "type": "str",
+    "id": "str",
+    "desc": "tpl",
+    "visible": "expr",
+    "on_tap": "effects",
+    "on_long_press": "effects",
+    "flex": "num",
+}
 
-ITEM = {"image": "tpl", "avatar": "tpl", "icon": "icon", "title": "tpl", "subtitle": "tpl",
-        "meta": "tpl", "badge": "tpl", "trailing": "icon_button"}
+ITEM = {
+    "image": "tpl",
+    "avatar": "tpl",
+    "icon": "icon",
+    "title": "tpl",
+    "subtitle": "tpl",
+    "meta": "tpl",
+    "badge": "tpl",
+    "trailing": "icon_button",
+}
 GRID_ITEM = {k: v for k, v in ITEM.items() if k not in ("avatar", "meta")}
 WIDGETS = {
-    "text": {"text": "tpl!", "style": TEXT_STYLES, "color": COLORS, "align": ("left", "center", "right"),
-             "max_lines": "int", "bold": "bool"},
+    "text": {
+        "text": "tpl!",
+        "style": TEXT_STYLES,
+        "color": COLORS,
+        "align": ("left", "center", "right"),
+        "max_lines": "int",
+        "bold": "bool",
+    },
     "image": {"image": "tpl!", "height": "num", "width": "num", "shape": ("rect", "rounded", "circle")},
     "icon": {"icon": "icon!", "size": "num", "color": COLORS},
     "text_button": {"label": "tpl!", "icon": "icon", "enabled": "expr"},
-    "button": {"label": "tpl!", "icon": "icon", "style": ("filled", "outlined", "tonal", "danger"),
-               "full_width": "bool", "enabled": "expr"},
-    "text_field": {"var": "var!", "hint": "tpl", "icon": "icon", "style": ("outlined", "filled", "search"),
-                   "password": "bool", "on_submit": "effects", "multiline": "bool"},
+    "button": {
+        "label": "tpl!",
+        "icon": "icon",
+        "style": ("filled", "outlined", "tonal", "danger"),
+        "full_width": "bool",
+        "enabled": "expr",
+    },
+    "text_field": {
+        "var": "var!",
+        "hint": "tpl",
+        "icon": "icon",
+        "style": ("outlined", "filled", "search"),
+        "password": "bool",
+        "on_submit": "effects",
+        "multiline": "bool",
+    },
     "checkbox": {"label": "tpl", "var": "var", "checked": "expr"},
     "switch": {"label": "tpl", "var": "var", "checked": "expr"},
-    "row": {"children": "widgets!", "align": ("center", "top"), "spacing": "num",
-            "justify": ("start", "between", "end")},
+    "row": {
+        "children": "widgets!",
+        "align": ("center", "top"),
+        "spacing": "num",
+        "justify": ("start", "between", "end"),
+    },
     "column": {"children": "widgets!", "spacing": "num"},
     "card": {"children": "widgets!"},
-    "list": {"items": "expr!", "filter": "expr", "limit": "int", "style": ("plain", "media", "card"),
-             "orientation": ("vertical", "horizontal"), "divider": "bool", "empty": "tpl", "item": ITEM},
+    "list": {
+        "items": "expr!",
+        "filter": "expr",
+        "limit": "int",
+        "style": ("plain", "media", "card"),
+        "orientation": ("vertical", "horizontal"),
+        "divider": "bool",
+        "empty": "tpl",
+        "item": ITEM,
+    },
     "grid": {"items": "expr!", "filter": "expr", "limit": "int", "columns": "int", "empty": "tpl", "item": GRID_ITEM},
     "chips": {"var": "var", "items": ("list", {"label": "tpl!", "value": "any!"})},
-    "carousel": {"items": "expr", "pages": ("list", {"image": "tpl!", "title": "tpl"}),
-                 "item": {"image": "tpl", "title": "tpl"}, "var": "var", "height": "num"},
+    "carousel": {
+        "items": "expr",
+        "pages": ("list", {"image": "tpl!", "title": "tpl"}),
+        "item": {"image": "tpl", "title": "tpl"},
+        "var": "var",
+        "height": "num",
+    },
     "page_indicator": {"count": "expr!", "var": "var!"},
     "divider": {},
     "spacer": {"height": "num"},
 }
-ICON_BUTTON = {"icon": "icon!", "desc": "tpl", "on_tap": "effects", "badge": "tpl", "visible": "expr",
-               "id": "str"}
-TOOLBAR = {"title": "tpl", "subtitle": "tpl", "style": ("small", "center", "large"), "nav": "nav",
-           "actions": ("list", ICON_BUTTON)}
-TABS = {"var": "var!", "items": ("list!", {"label": "tpl!", "value": "any!", "on_tap": "effects"}),
-        "on_tap": "effects"}
-BOTTOM_NAV = {"var": "var", "items": ("list!", {"icon": "icon!", "label": "tpl!", "value": "any",
-                                                "screen": "screen", "on_tap": "effects", "badge": "tpl"})}
+ICON_BUTTON = {"icon": "icon!", "desc": "tpl", "on_tap": "effects", "badge": "tpl", "visible": "expr", "id": "str"}
+TOOLBAR = {
+    "title": "tpl",
+    "subtitle": "tpl",
+    "style": ("small", "center", "large"),
+    "nav": "nav",
+    "actions": ("list", ICON_BUTTON),
+}
+TABS = {"var": "var!", "items": ("list!", {"label": "tpl!", "value": "any!", "on_tap": "effects"}), "on_tap": "effects"}
+BOTTOM_NAV = {
+    "var": "var",
+    "items": (
+        "list!",
+        {"icon": "icon!", "label": "tpl!", "value": "any", "screen": "screen", "on_tap": "effects", "badge": "tpl"},
+    ),
+}
 FAB = {"icon": "icon!", "label": "tpl", "desc": "tpl", "on_tap": "effects"}
-DRAWER = {"header": {"title": "tpl", "subtitle": "tpl", "avatar": "tpl", "image": "tpl"},
-          "items": ("list!", {"icon": "icon", "label": "tpl!", "on_tap": "effects", "selected": "expr",
-                              "id": "str"})}
-MODAL = {"style": ("dialog", "sheet", "menu"), "title": "tpl", "text": "tpl", "body": "widgets",
-         "options": ("list", {"icon": "icon", "label": "tpl!", "on_tap": "effects", "id": "str"}),
-         "buttons": ("list", {"label": "tpl!", "style": ("text", "filled", "danger"), "on_tap": "effects",
-                              "id": "str"}),
-         "dismissable": "bool"}
-SCREEN = {"title": "str", "toolbar": TOOLBAR, "tabs": TABS, "body": "widgets", "bottom_nav": BOTTOM_NAV,
-          "fab": FAB, "drawer": DRAWER, "modals": "modals", "background": "tpl"}
-APP = {"id": "str!", "name": "str!", "domain": DOMAINS, "package": "str", "color": "str",
-       "start": "screen!", "data": "any", "state": "any", "modals": "modals",
-       "screens": "any!", "description": "str"}
+DRAWER = {
+    "header": {"title": "tpl", "subtitle": "tpl", "avatar": "tpl", "image": "tpl"},
+    "items": ("list!", {"icon": "icon", "label": "tpl!", "on_tap": "effects", "selected": "expr", "id": "str"}),
+}
+MODAL = {
+    "style": ("dialog", "sheet", "menu"),
+    "title": "tpl",
+    "text": "tpl",
+    "body": "widgets",
+    "options": ("list", {"icon": "icon", "label": "tpl!", "on_tap": "effects", "id": "str"}),
+    "buttons": ("list", {"label": "tpl!", "style": ("text", "filled", "danger"), "on_tap": "effects", "id": "str"}),
+    "dismissable": "bool",
+}
+SCREEN = {
+    "title": "str",
+    "toolbar": TOOLBAR,
+    "tabs": TABS,
+    "body": "widgets",
+    "bottom_nav": BOTTOM_NAV,
+    "fab": FAB,
+    "drawer": DRAWER,
+    "modals": "modals",
+    "background": "tpl",
+}
+APP = {
+    "id": "str!",
+    "name": "str!",
+    "domain": DOMAINS,
+    "package": "str",
+    "color": "str",
+    "start": "screen!",
+    "data": "any",
+    "state": "any",
+    "modals": "modals",
+    "screens": "any!",
+    "description": "str",
+}
 
 _NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
 
@@ -112,8 +195,12 @@ def compile_value(raw, file: str, line: int, known: frozenset):
         return compile_expr(raw, file, line, known)
     except SpecError as exc:
         if "{" not in raw and ("unknown name" in exc.reason or "not a valid expression" in exc.reason):
-            raise SpecError(f"{exc.reason} (a text value needs quotes inside the YAML string, "
-                            f"e.g. \"'{raw}'\", or braces, e.g. \"{{item.id}}\")", file, line) from None
+            raise SpecError(
+                f"{exc.reason} (a text value needs quotes inside the YAML string, "
+                f'e.g. "\'{raw}\'", or braces, e.g. "{{item.id}}")',
+                file,
+                line,
+            ) from None
         raise
 
 
@@ -144,20 +231,30 @@ def _effect(item, ctx: _Context, line: int) -> Effect:
     if isinstance(item, str):
         if item in ("back", "home", "close"):
             return Effect(item, None, ctx.file, line)
-        ctx.fail(f"unknown effect {item!r}: a bare word effect is back, home or close; others are "
-                 f"mappings such as {{go: screen}} or {{set: {{var: value}}}}", line)
+        ctx.fail(
+            f"unknown effect {item!r}: a bare word effect is back, home or close; others are "
+            f"mappings such as {{go: screen}} or {{set: {{var: value}}}}",
+            line,
+        )
     if not isinstance(item, dict) or not item:
         ctx.fail("an effect is a word (back, home, close) or a one-key mapping such as {go: screen}", line)
     if "if" in item:
         extra = set(item) - {"if", "then", "else"}
         if extra:
             ctx.fail(f"an `if` effect takes only if, then and else (not {', '.join(sorted(extra))})", line)
-        return Effect("if", (compile_expr(item["if"], ctx.file, line, ctx.known),
-                             _effects(item.get("then"), ctx, line), _effects(item.get("else"), ctx, line)),
-                      ctx.file, line)
+        return Effect(
+            "if",
+            (
+                compile_expr(item["if"], ctx.file, line, ctx.known),
+                _effects(item.get("then"), ctx, line),
+                _effects(item.get("else"), ctx, line),
+            ),
+            ctx.file,
+            line,
+        )
     if len(item) != 1:
         ctx.fail(f"an effect has exactly one key, got {', '.join(map(str, item))} (write a list of effects)", line)
-    (kind, arg), = item.items()
+    ((kind, arg),) = item.items()
     if kind in ("go", "replace"):
         if not isinstance(arg, str):
             ctx.fail(f"{kind} takes a screen name", line)
@@ -179,8 +276,12 @@ def _effect(item, ctx: _Context, line: int) -> Effect:
     if kind in ("set", "increment", "append", "remove", "toggle_in"):
         if not isinstance(arg, dict) or not arg:
             ctx.fail(f"{kind} takes a mapping of state variables to values, e.g. {{{kind}: {{name: value}}}}", line)
-        return Effect(kind, {_var(k, ctx, _line(arg, k, line)): _value(v, ctx, _line(arg, k, line))
-                             for k, v in arg.items()}, ctx.file, line)
+        return Effect(
+            kind,
+            {_var(k, ctx, _line(arg, k, line)): _value(v, ctx, _line(arg, k, line)) for k, v in arg.items()},
+            ctx.file,
+            line,
+        )
     if kind == "update":
         if not isinstance(arg, dict) or set(arg) != {"var", "where", "set"}:
             ctx.fail("update takes {var: list_variable, where: expression, set: {field: value}}", line)
@@ -188,10 +289,21 @@ def _effect(item, ctx: _Context, line: int) -> Effect:
             ctx.fail("update's set is a mapping of record fields to values", line)
         known = ctx.known | {"row"}
         inner = _Context(ctx.file, known, ctx.state_vars)
-        return Effect(kind, (_var(arg["var"], ctx, line), compile_expr(arg["where"], ctx.file, line, known),
-                             {k: _value(v, inner, line) for k, v in arg["set"].items()}), ctx.file, line)
-    ctx.fail(f"unknown effect {kind!r}; effects: go, replace, back, home, set, toggle, increment, append, "
-             f"remove, toggle_in, update, open, close, drawer, toast, if", line)
+        return Effect(
+            kind,
+            (
+                _var(arg["var"], ctx, line),
+                compile_expr(arg["where"], ctx.file, line, known),
+                {k: _value(v, inner, line) for k, v in arg["set"].items()},
+            ),
+            ctx.file,
+            line,
+        )
+    ctx.fail(
+        f"unknown effect {kind!r}; effects: go, replace, back, home, set, toggle, increment, append, "
+        f"remove, toggle_in, update, open, close, drawer, toast, if",
+        line,
+    )
 
 
 def _icon(raw, ctx: _Context, line: int) -> Template:
@@ -272,8 +384,9 @@ def _record(raw, schema: dict, ctx: _Context, line: int, path: str) -> dict:
         ctx.fail(f"unknown key {unknown[0]!r}; allowed here: {', '.join(schema)}", _line(raw, unknown[0], line))
     out = {}
     for key, kind in schema.items():
-        required = (isinstance(kind, str) and kind.endswith("!")) or (isinstance(kind, tuple) and kind
-                                                                     and kind[0] == "list!")
+        required = (isinstance(kind, str) and kind.endswith("!")) or (
+            isinstance(kind, tuple) and kind and kind[0] == "list!"
+        )
         if key not in raw:
             if required:
                 ctx.fail(f"missing key {key!r}", line)
@@ -312,8 +425,7 @@ def _modals(raw, ctx: _Context, line: int, path: str) -> dict:
         return {}
     if not isinstance(raw, dict):
         ctx.fail("modals is a mapping from a modal name to its spec", line)
-    return {name: _record(spec, MODAL, ctx, _line(raw, name, line), f"{path}/{name}")
-            for name, spec in raw.items()}
+    return {name: _record(spec, MODAL, ctx, _line(raw, name, line), f"{path}/{name}") for name, spec in raw.items()}
 
 
 def _names(raw, what: str, ctx: _Context, line: int) -> None:
@@ -349,13 +461,23 @@ def build_app(raw, file: str) -> AppSpec:
     stem = Path(file).stem
     if file.endswith((".yaml", ".yml")) and app_id != stem:
         ctx.fail(f"the app id {app_id!r} must equal the file name {stem!r}", _line(raw, "id", 1))
-    spec = AppSpec(id=app_id, name=top["name"], domain=top.get("domain", "other"),
-                   package=top.get("package") or f"com.periguru.{app_id.replace('-', '_')}",
-                   color=top.get("color"), start=top["start"], data=dict(data), state=dict(state),
-                   modals=top.get("modals", {}), screens=screens, file=file,
-                   description=top.get("description", ""))
+    spec = AppSpec(
+        id=app_id,
+        name=top["name"],
+        domain=top.get("domain", "other"),
+        package=top.get("package") or f"com.periguru.{app_id.replace('-', '_')}",
+        color=top.get("color"),
+        start=top["start"],
+        data=dict(data),
+        state=dict(state),
+        modals=top.get("modals", {}),
+        screens=screens,
+        file=file,
+        description=top.get("description", ""),
+    )
     if spec.color:
         from ..render.themes import hex_rgb
+
         try:
             hex_rgb(spec.color)
         except ValueError:

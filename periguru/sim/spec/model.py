@@ -3,6 +3,7 @@
 Props are kept as dicts of compiled values (`Template`, `Expr`, `Const`, effect lists), read by the
 layout code; `loader` builds and checks them.
 """
+
 from __future__ import annotations
 
 import copy
@@ -13,6 +14,7 @@ from typing import Any
 @dataclass
 class Const:
     """A literal value from the YAML; evaluating it gives a fresh copy."""
+
     value: Any
 
     def evaluate(self, namespace: dict):

@@ -1,5 +1,6 @@
 """Where the phone looks for files of one kind (apps, tasks): its built-in folder, folders added at
 run time, then the folders an environment variable lists."""
+
 from __future__ import annotations
 
 import os

@@ -1,4 +1,5 @@
 """YAML that remembers where each mapping, list and key came from, for error messages."""
+
 from __future__ import annotations
 
 import re
@@ -17,13 +18,14 @@ _Loader.yaml_implicit_resolvers = {
     first: [(tag, regexp) for tag, regexp in resolvers if tag != "tag:yaml.org,2002:bool"]
     for first, resolvers in yaml.SafeLoader.yaml_implicit_resolvers.items()
 }
-_Loader.add_implicit_resolver("tag:yaml.org,2002:bool",
-                              re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$"),
-                              list("tTfF"))
+_Loader.add_implicit_resolver(
+    "tag:yaml.org,2002:bool", re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$"), list("tTfF")
+)
 
 
 class SpecMap(dict):
     """A YAML mapping with `file`, `line` and the line of each key in `key_lines`."""
+
     file: str = ""
     line: int = 0
 
@@ -37,6 +39,7 @@ class SpecMap(dict):
 
 class SpecList(list):
     """A YAML sequence with `file`, `line` and the line of each item in `item_lines`."""
+
     file: str = ""
     line: int = 0
 
@@ -61,8 +64,12 @@ class _Budget:
         self.left -= 1
         line = node.start_mark.line + 1
         if self.left < 0:
-            raise SpecError(f"more than {MAX_VALUES} values once its aliases (*name) are expanded: "
-                            f"an alias bomb? write the values out, or use fewer aliases", self.file, line)
+            raise SpecError(
+                f"more than {MAX_VALUES} values once its aliases (*name) are expanded: "
+                f"an alias bomb? write the values out, or use fewer aliases",
+                self.file,
+                line,
+            )
         if depth > MAX_DEPTH:
             raise SpecError(f"mappings and lists nested more than {MAX_DEPTH} deep", self.file, line)
 
@@ -73,8 +80,7 @@ def _merged(node, loader, file: str, budget: _Budget, depth: int) -> list:
     pairs = []
     for source in sources:
         if not isinstance(source, yaml.MappingNode):
-            raise SpecError("a merge key (<<) takes a mapping or a list of mappings", file,
-                            source.start_mark.line + 1)
+            raise SpecError("a merge key (<<) takes a mapping or a list of mappings", file, source.start_mark.line + 1)
         converted = _convert(source, loader, file, budget, depth + 1)
         pairs.extend((key, value, converted.line_of(key)) for key, value in converted.items())
     return pairs

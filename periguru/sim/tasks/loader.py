@@ -7,6 +7,7 @@
 
 Suites: `load_suite("single" | "multi" | "generated" | ...)`; see periguru.sim.tasks.suites.
 """
+
 from __future__ import annotations
 
 import logging
@@ -29,10 +30,41 @@ BUILTIN_DIR = Path(__file__).parents[1] / "data" / "tasks"
 TASKS_PATH_VARIABLE = "PERIGURU_TASKS_PATH"
 _search = SearchPath(BUILTIN_DIR, TASKS_PATH_VARIABLE)
 KINDS = ("single", "multi")
-TAGS = ("list", "icon", "ordinal", "text", "scroll", "long_press", "back", "popup", "tabs", "drawer",
-        "switch", "checkbox", "grid", "carousel", "navigation", "search", "toolbar", "generated")
-TASK_KEYS = ("id", "instruction", "kind", "suite", "optimal_steps", "tags", "start", "state", "set", "theme",
-             "success", "solution", "description")
+TAGS = (
+    "list",
+    "icon",
+    "ordinal",
+    "text",
+    "scroll",
+    "long_press",
+    "back",
+    "popup",
+    "tabs",
+    "drawer",
+    "switch",
+    "checkbox",
+    "grid",
+    "carousel",
+    "navigation",
+    "search",
+    "toolbar",
+    "generated",
+)
+TASK_KEYS = (
+    "id",
+    "instruction",
+    "kind",
+    "suite",
+    "optimal_steps",
+    "tags",
+    "start",
+    "state",
+    "set",
+    "theme",
+    "success",
+    "solution",
+    "description",
+)
 STEP_KINDS = ("tap", "long_press", "text", "scroll", "back")
 DIRECTIONS = ("up", "down", "left", "right")
 
@@ -40,6 +72,7 @@ DIRECTIONS = ("up", "down", "left", "right")
 @dataclass
 class Step:
     """One reference step: tap / long_press (a selector), text (what to type), scroll, back."""
+
     kind: str
     selector: dict | None = None
     text: str = ""
@@ -59,27 +92,35 @@ class Task:
     success: Expr
     solution: list[Step]
     tags: list[str] = field(default_factory=list)
-    start: str | list[str] | None = None   # the start screen, or the back stack (bottom first)
+    start: str | list[str] | None = None  # the start screen, or the back stack (bottom first)
     state: dict = field(default_factory=dict)
-    set: dict = field(default_factory=dict)    # state variables computed at the start: name -> Expr / Template
-    theme: str | None = None                # the look new_phone() uses unless the caller picks one
+    set: dict = field(default_factory=dict)  # state variables computed at the start: name -> Expr / Template
+    theme: str | None = None  # the look new_phone() uses unless the caller picks one
     suite: str = ""
     file: str = ""
     line: int = 0
-    spec: AppSpec | None = None      # for tasks on generated apps that have no app file
+    spec: AppSpec | None = None  # for tasks on generated apps that have no app file
 
     def app_spec(self) -> AppSpec:
         if self.spec is not None:
             return self.spec
         from ..spec.apps import get_app
+
         return get_app(self.app)
 
     def new_phone(self, theme: str | None = None, size=(1080, 2340), seed: int = 0):
         """A phone at the task's start: its screen (or back stack), state and `set` values, in `theme`
         (default: the task's own theme, else light)."""
         from ..runtime.phone import Phone
-        phone = Phone(self.app_spec(), theme=theme or self.theme or "light", size=size, seed=seed,
-                      state=self.state, start=self.start)
+
+        phone = Phone(
+            self.app_spec(),
+            theme=theme or self.theme or "light",
+            size=size,
+            seed=seed,
+            state=self.state,
+            start=self.start,
+        )
         if self.set:
             phone.run([Effect("set", self.set, self.file, self.line)])
         return phone
@@ -91,12 +132,20 @@ class Task:
         """The reference solution, each step resolved against the phone *when it is reached*:
         perform a step (e.g. `periguru.sim.tasks.replay.perform`) before asking for the next."""
         from .replay import reference_steps
+
         return reference_steps(self, phone)
 
     def to_dict(self) -> dict:
-        data = {"id": self.id, "app": self.app, "instruction": self.instruction, "kind": self.kind,
-                "optimal_steps": self.optimal_steps, "tags": list(self.tags), "suite": self.suite,
-                "success": self.success.source}
+        data = {
+            "id": self.id,
+            "app": self.app,
+            "instruction": self.instruction,
+            "kind": self.kind,
+            "optimal_steps": self.optimal_steps,
+            "tags": list(self.tags),
+            "suite": self.suite,
+            "success": self.success.source,
+        }
         if self.theme:
             data["theme"] = self.theme
         return data
@@ -123,7 +172,7 @@ def _step(raw, file: str, line: int) -> Step:
         _fail(f"unknown step {raw!r}: steps are tap, long_press, text, scroll or back", file, line)
     if not isinstance(raw, dict) or len(raw) != 1:
         _fail("a step is `back` or a one-key mapping: tap, long_press, text or scroll", file, line)
-    (kind, arg), = raw.items()
+    ((kind, arg),) = raw.items()
     if kind in ("tap", "long_press"):
         return Step(kind, check_selector(arg, file, line), file=file, line=line)
     if kind == "text":
@@ -133,9 +182,16 @@ def _step(raw, file: str, line: int) -> Step:
     if kind == "scroll":
         if isinstance(arg, str):
             arg = {"direction": arg}
-        if not isinstance(arg, dict) or arg.get("direction") not in DIRECTIONS or set(arg) - {"direction", "in", "until"}:
-            _fail("scroll takes a direction (up, down, left, right) or {direction, in: selector, until: selector}",
-                  file, line)
+        if (
+            not isinstance(arg, dict)
+            or arg.get("direction") not in DIRECTIONS
+            or set(arg) - {"direction", "in", "until"}
+        ):
+            _fail(
+                "scroll takes a direction (up, down, left, right) or {direction, in: selector, until: selector}",
+                file,
+                line,
+            )
         selector = check_selector(arg["in"], file, line) if "in" in arg else None
         until = check_selector(arg["until"], file, line) if "until" in arg else None
         return Step("scroll", selector, direction=arg["direction"], until=until, file=file, line=line)
@@ -168,8 +224,10 @@ def build_task(raw, app: AppSpec, file: str, line: int) -> Task:
     solution_raw = raw["solution"]
     if not isinstance(solution_raw, list) or not solution_raw:
         _fail("the solution is a non-empty list of steps", file, at("solution"))
-    steps = [_step(s, file, solution_raw.line_of(i) if isinstance(solution_raw, SpecList) else at("solution"))
-             for i, s in enumerate(solution_raw)]
+    steps = [
+        _step(s, file, solution_raw.line_of(i) if isinstance(solution_raw, SpecList) else at("solution"))
+        for i, s in enumerate(solution_raw)
+    ]
     optimal = raw.get("optimal_steps", len(steps))
     if not isinstance(optimal, int) or isinstance(optimal, bool) or optimal != len(steps):
         _fail(f"optimal_steps is {optimal!r} but the solution has {len(steps)} steps", file, at("optimal_steps"))
@@ -196,9 +254,23 @@ def build_task(raw, app: AppSpec, file: str, line: int) -> Task:
         except PeriguruError as exc:
             _fail(str(exc), file, at("theme"))
     suite = raw.get("suite", raw["kind"])
-    return Task(id=task_id, app=app.id, instruction=raw["instruction"].strip(), kind=raw["kind"],
-                optimal_steps=optimal, success=success, solution=steps, tags=list(tags), start=start,
-                state=dict(state), set=computed, theme=theme, suite=str(suite), file=file, line=line)
+    return Task(
+        id=task_id,
+        app=app.id,
+        instruction=raw["instruction"].strip(),
+        kind=raw["kind"],
+        optimal_steps=optimal,
+        success=success,
+        solution=steps,
+        tags=list(tags),
+        start=start,
+        state=dict(state),
+        set=computed,
+        theme=theme,
+        suite=str(suite),
+        file=file,
+        line=line,
+    )
 
 
 def _start(start, app: AppSpec, file: str, line: int):
@@ -219,8 +291,9 @@ def _set(raw, app: AppSpec, known: frozenset, file: str, line: int) -> dict:
     if raw is None:
         return {}
     if not isinstance(raw, dict) or not raw:
-        _fail("set is a mapping of state variables to expressions, e.g. {current: \"find(articles, 'a2')\"}",
-              file, line)
+        _fail(
+            "set is a mapping of state variables to expressions, e.g. {current: \"find(articles, 'a2')\"}", file, line
+        )
     lines = getattr(raw, "key_lines", {})
     out = {}
     for name, value in raw.items():
@@ -235,6 +308,7 @@ def build_task_file(raw, file: str, app: AppSpec | None = None) -> list[Task]:
         _fail("a task file is a mapping with app and tasks", file, getattr(raw, "line", 1))
     if app is None:
         from ..spec.apps import get_app
+
         try:
             app = get_app(raw["app"])
         except SpecError:
@@ -312,16 +386,20 @@ def get_task(task_id: str) -> Task:
         if task.id == task_id:
             return task
     from .suites import find_in_suites
+
     task = find_in_suites(task_id)
     if task is not None:
         return task
     apps = sorted({t.app for t in _all_file_tasks()})
     examples = ", ".join(t.id for t in _all_file_tasks()[:4])
     skipped = "".join(f"; skipped, broken: {error}" for error in broken_task_files())
-    raise TaskError(f"unknown task {task_id!r}. Task ids look like <app>.<name> (apps with tasks: "
-                    f"{', '.join(apps) or 'none'}; e.g. {examples}){skipped}")
+    raise TaskError(
+        f"unknown task {task_id!r}. Task ids look like <app>.<name> (apps with tasks: "
+        f"{', '.join(apps) or 'none'}; e.g. {examples}){skipped}"
+    )
 
 
 def load_suite(name: str) -> list[Task]:
     from .suites import load_suite as _load
+
     return _load(name)

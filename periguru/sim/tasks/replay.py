@@ -1,5 +1,6 @@
 """Reference solutions: resolve each step against the phone's ground truth when it is reached, and
 execute it as pixel touches through the `direct` actuator."""
+
 from __future__ import annotations
 
 from collections.abc import Iterator
@@ -18,13 +19,14 @@ from .selectors import describe, select
 @dataclass
 class ResolvedStep:
     """A reference step at the moment it is due: its kind and the ground-truth node it addresses."""
-    number: int               # 1-based
-    kind: str                 # tap | long_press | text | scroll | back
-    node: Node | None      # the addressed node (tap, long_press; scroll with `in`)
+
+    number: int  # 1-based
+    kind: str  # tap | long_press | text | scroll | back
+    node: Node | None  # the addressed node (tap, long_press; scroll with `in`)
     text: str = ""
     direction: str = ""
     step: Step | None = None
-    until: dict | None = None   # scroll: stop once this selector matches a fully visible node
+    until: dict | None = None  # scroll: stop once this selector matches a fully visible node
 
     def describe(self) -> str:
         what = self.node.describe() if self.node is not None else ""
@@ -37,8 +39,10 @@ def resolve(task: Task, step: Step, phone, number: int) -> ResolvedStep:
     if step.selector is not None:
         node = select(phone.hierarchy(), step.selector)
         if node is None:
-            raise TaskError(f"task {task.id}, reference step {number} ({step.kind} {describe(step.selector)}, "
-                            f"{step.file}:{step.line}): nothing on screen {phone.screen_name!r} matches")
+            raise TaskError(
+                f"task {task.id}, reference step {number} ({step.kind} {describe(step.selector)}, "
+                f"{step.file}:{step.line}): nothing on screen {phone.screen_name!r} matches"
+            )
     return ResolvedStep(number, step.kind, node, step.text, step.direction, step, step.until)
 
 
@@ -74,6 +78,7 @@ def action_of(resolved: ResolvedStep, element_id: int | None) -> Action:
 def default_actuator(phone):
     from ...session import Session
     from ..plugins.direct import DirectActuator
+
     return DirectActuator(Session(run_dir=Path("."), phone=phone))
 
 
@@ -88,8 +93,11 @@ def perform(phone, resolved: ResolvedStep, actuator=None) -> Outcome:
             outcome = _perform_once(phone, resolved, actuator)
             if not outcome.ok or reached(phone, resolved.until):
                 return outcome
-        return Outcome(False, f"scrolled {1 + MAX_EXTRA_SCROLLS} times and {describe(resolved.until)} is still "
-                              f"not in view", reason="cannot_scroll")
+        return Outcome(
+            False,
+            f"scrolled {1 + MAX_EXTRA_SCROLLS} times and {describe(resolved.until)} is still not in view",
+            reason="cannot_scroll",
+        )
     return _perform_once(phone, resolved, actuator)
 
 
@@ -103,8 +111,9 @@ def _perform_once(phone, resolved: ResolvedStep, actuator) -> Outcome:
         except KeyError:
             again = select(phone.hierarchy(), resolved.step.selector) if resolved.step else None
             if again is None:
-                return Outcome(False, "the addressed element is gone from the screen", changed=False,
-                               reason="no_element")
+                return Outcome(
+                    False, "the addressed element is gone from the screen", changed=False, reason="no_element"
+                )
             screen, by_id = ground_truth_screen(phone)
             element_id = element_of(by_id, again)
     return actuator.perform(action_of(resolved, element_id), screen)
@@ -139,6 +148,7 @@ def replay(task: Task, phone, actuator=None) -> bool:
         resolved = scroll_into_view(task, step, phone, number, actuator)
         outcome = perform(phone, resolved, actuator)
         if not outcome.ok:
-            raise TaskError(f"task {task.id}, reference step {resolved.number} ({resolved.describe()}) "
-                            f"failed: {outcome.feedback}")
+            raise TaskError(
+                f"task {task.id}, reference step {resolved.number} ({resolved.describe()}) failed: {outcome.feedback}"
+            )
     return task.is_solved(phone)

@@ -1,4 +1,5 @@
 """Selectors: how a reference solution step names a ground-truth node (docs/app-spec.md)."""
+
 from __future__ import annotations
 
 from ..errors import SpecError

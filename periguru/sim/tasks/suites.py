@@ -6,6 +6,7 @@ task files; other suites are registered in code, e.g. the procedurally generated
 
 A suite module named in SUITE_MODULES is imported the first time its suite is asked for.
 """
+
 from __future__ import annotations
 
 import importlib
@@ -36,11 +37,13 @@ def _import_for(name: str) -> None:
 
 def suite_names() -> list[str]:
     from .loader import file_tasks
+
     return sorted({t.suite for t in file_tasks()} | set(_registered) | set(SUITE_MODULES))
 
 
 def load_suite(name: str) -> list:
     from .loader import file_tasks
+
     _import_for(name)
     if name in _registered:
         if name not in _cache:

@@ -6,6 +6,7 @@
 Writes <out>/icon-classifier.onnx, <out>/labels.json (each output's glyph and spoken name, "" for
 "not an icon"; see labels.py), <out>/metrics.json (the command, seed, classes, sample counts, per-epoch losses and the
 held-out accuracy) and <out>/TRAINING.md; keeps the epoch with the best accuracy on held-out themes."""
+
 from __future__ import annotations
 
 import argparse
@@ -29,8 +30,7 @@ HELD_OUT_PARTS = ("at_nodes", "at_detections", "not_icons")
 
 
 def _arguments(argv):
-    parser = argparse.ArgumentParser(prog="python -m periguru.training.icons",
-                                     description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(prog="python -m periguru.training.icons", description=__doc__.splitlines()[0])
     parser.add_argument("--per-glyph", type=int, default=160, help="drawn crops of every glyph")
     parser.add_argument("--screens", type=int, default=800, help="training screens (apps and generated)")
     parser.add_argument("--jitter", type=int, default=2, help="detector-like crops per Icon node, besides its box")
@@ -63,8 +63,7 @@ def _data(args, classes):
     with tqdm(total=args.screens, desc="training screens", unit="screen", file=sys.stderr) as bar:
         real = screen_crops(args.screens, args.seed, classes, args.side, args.jitter, bar.update).arrays()
     print("cutting out held-out icons", file=sys.stderr)
-    held_out = validation_crops(classes, args.side, args.val_per_screen, args.val_generated, args.seed,
-                                args.val_limit)
+    held_out = validation_crops(classes, args.side, args.val_per_screen, args.val_generated, args.seed, args.val_limit)
     return drawn, real, [crops.arrays() for crops in held_out]
 
 
@@ -81,7 +80,7 @@ def _shifted(x, rng, most: int = 2):
     out = torch.empty_like(x)
     for i in range(len(x)):
         dy, dx = rng.randrange(2 * most + 1), rng.randrange(2 * most + 1)
-        out[i] = padded[i, :, dy:dy + side, dx:dx + side]
+        out[i] = padded[i, :, dy : dy + side, dx : dx + side]
     return out
 
 
@@ -90,8 +89,10 @@ def _probabilities(model, images, batch=512):
 
     model.eval()
     with torch.no_grad():
-        out = [torch.softmax(model(torch.from_numpy(images[s:s + batch]).float()[:, None] / 255.0), 1).numpy()
-               for s in range(0, len(images), batch)]
+        out = [
+            torch.softmax(model(torch.from_numpy(images[s : s + batch]).float()[:, None] / 255.0), 1).numpy()
+            for s in range(0, len(images), batch)
+        ]
     model.train()
     return np.concatenate(out) if out else np.zeros((0, 0), np.float32)
 
@@ -104,17 +105,21 @@ def _scores(model, images, classes, confidence: float = 0.5) -> dict:
     p = _probabilities(model, images)
     best = p.argmax(1)
     right, labelled = best == classes, (p.max(1) >= confidence) & (best != p.shape[1] - 1)
-    return {"top1": round(float(right.mean()), 4), "labelled": round(float(labelled.mean()), 4),
-            "labelled_right": round(float(right[labelled].mean()) if labelled.any() else 0.0, 4),
-            "count": int(len(images))}
+    return {
+        "top1": round(float(right.mean()), 4),
+        "labelled": round(float(labelled.mean()), 4),
+        "labelled_right": round(float(right[labelled].mean()) if labelled.any() else 0.0, 4),
+        "count": int(len(images)),
+    }
 
 
 def _confusions(model, images, classes, labels, top: int = 12) -> list[str]:
     if not len(images):
         return []
     best = _probabilities(model, images).argmax(1)
-    pairs = collections.Counter((labels[t] or "not an icon", labels[b] or "not an icon")
-                                for t, b in zip(classes, best) if t != b)
+    pairs = collections.Counter(
+        (labels[t] or "not an icon", labels[b] or "not an icon") for t, b in zip(classes, best) if t != b
+    )
     return [f"{t} -> {b}: {n}" for (t, b), n in pairs.most_common(top)]
 
 
@@ -137,10 +142,14 @@ def main(argv=None) -> int:
     drawn, real, held_out = _data(args, classes)
     images = np.concatenate((drawn[0], real[0])) if len(real[0]) else drawn[0]
     targets = np.concatenate((drawn[1], real[1]))
-    counts = {"drawn": int(len(drawn[0])), "screen_crops": int(len(real[0])),
-              "screen_not_an_icon": int((real[1] == classes.background).sum()), "screens": args.screens,
-              "held_out_generated_screens": args.val_generated,
-              **{f"held_out_{part}": int(len(crops)) for part, (crops, _) in zip(HELD_OUT_PARTS, held_out)}}
+    counts = {
+        "drawn": int(len(drawn[0])),
+        "screen_crops": int(len(real[0])),
+        "screen_not_an_icon": int((real[1] == classes.background).sum()),
+        "screens": args.screens,
+        "held_out_generated_screens": args.val_generated,
+        **{f"held_out_{part}": int(len(crops)) for part, (crops, _) in zip(HELD_OUT_PARTS, held_out)},
+    }
     print(json.dumps(counts), file=sys.stderr)
 
     model = IconNet(len(labels), tuple(args.widths))
@@ -148,8 +157,11 @@ def main(argv=None) -> int:
     steps_per_epoch = len(images) // args.batch
     total = steps_per_epoch * args.epochs
     warmup = min(200, total // 10 + 1)
-    schedule = lambda step: (step + 1) / warmup if step < warmup else \
-        0.02 + 0.98 * 0.5 * (1 + math.cos(math.pi * (step - warmup) / max(total - warmup, 1)))
+    schedule = lambda step: (
+        (step + 1) / warmup
+        if step < warmup
+        else 0.02 + 0.98 * 0.5 * (1 + math.cos(math.pi * (step - warmup) / max(total - warmup, 1)))
+    )
     scheduler = torch.optim.lr_scheduler.LambdaLR(optimiser, schedule)
     criterion = torch.nn.CrossEntropyLoss(label_smoothing=0.05)
     rng = random.Random(args.seed)
@@ -157,10 +169,12 @@ def main(argv=None) -> int:
     for epoch in range(args.epochs):
         order = list(range(len(images)))
         rng.shuffle(order)
-        loss_sum, bar = 0.0, tqdm(range(steps_per_epoch), desc=f"epoch {epoch + 1}/{args.epochs}", unit="batch",
-                                  file=sys.stderr)
+        loss_sum, bar = (
+            0.0,
+            tqdm(range(steps_per_epoch), desc=f"epoch {epoch + 1}/{args.epochs}", unit="batch", file=sys.stderr),
+        )
         for step in bar:
-            picked = order[step * args.batch:(step + 1) * args.batch]
+            picked = order[step * args.batch : (step + 1) * args.batch]
             x = _shifted(torch.from_numpy(images[picked]).float()[:, None] / 255.0, rng)
             loss = criterion(model(x), torch.from_numpy(targets[picked]))
             optimiser.zero_grad(set_to_none=True)
@@ -182,21 +196,40 @@ def main(argv=None) -> int:
     write_labels(args.out / LABELS_FILE, labels)
     best_epoch = max(reversed(history), key=_selection_score)
     command = "python -m periguru.training.icons " + " ".join(argv if argv is not None else sys.argv[1:])
-    report = {"command": command,
-              "seed": args.seed, "side": args.side, "widths": list(args.widths), "epochs": args.epochs,
-              "batch": args.batch, "lr": args.lr, "threads": args.threads, "classes": labels,
-              "drawn_alike": classes.aliases, "samples": counts,
-              "validation": "Icon nodes of the ten apps' screens and of generated screens in held-out themes "
-                            "(periguru.evaluation.held_out.HELD_OUT_THEMES), at their own boxes and at uied's boxes",
-              "parameters": sum(p.numel() for p in model.parameters()), "best": best_epoch, "history": history,
-              "confusions": _confusions(model, *(np.concatenate(a) for a in zip(*held_out)), labels),
-              "onnx_bytes": onnx_path.stat().st_size, "train_minutes": round((time.time() - started) / 60, 1),
-              "torch": torch.__version__}
+    report = {
+        "command": command,
+        "seed": args.seed,
+        "side": args.side,
+        "widths": list(args.widths),
+        "epochs": args.epochs,
+        "batch": args.batch,
+        "lr": args.lr,
+        "threads": args.threads,
+        "classes": labels,
+        "drawn_alike": classes.aliases,
+        "samples": counts,
+        "validation": "Icon nodes of the ten apps' screens and of generated screens in held-out themes "
+        "(periguru.evaluation.held_out.HELD_OUT_THEMES), at their own boxes and at uied's boxes",
+        "parameters": sum(p.numel() for p in model.parameters()),
+        "best": best_epoch,
+        "history": history,
+        "confusions": _confusions(model, *(np.concatenate(a) for a in zip(*held_out)), labels),
+        "onnx_bytes": onnx_path.stat().st_size,
+        "train_minutes": round((time.time() - started) / 60, 1),
+        "torch": torch.__version__,
+    }
     (args.out / "metrics.json").write_text(json.dumps(report, indent=1) + "\n")
     (args.out / "TRAINING.md").write_text(training_notes(report))
-    print(json.dumps({"onnx": str(onnx_path), "epoch": best_epoch["epoch"],
-                      **{f"held_out_top1_{part}": best_epoch[part]["top1"] for part in HELD_OUT_PARTS},
-                      "train_minutes": report["train_minutes"]}))
+    print(
+        json.dumps(
+            {
+                "onnx": str(onnx_path),
+                "epoch": best_epoch["epoch"],
+                **{f"held_out_top1_{part}": best_epoch[part]["top1"] for part in HELD_OUT_PARTS},
+                "train_minutes": report["train_minutes"],
+            }
+        )
+    )
     return 0
 
 

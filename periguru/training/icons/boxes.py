@@ -1,5 +1,6 @@
 """Boxes as a detector draws them around a glyph: the glyph's own square, or the square around its
 ink grown by a margin (as `uied` does), a little off centre and a little too big or small."""
+
 from __future__ import annotations
 
 import random

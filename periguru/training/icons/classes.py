@@ -1,5 +1,6 @@
 """The glyphs the labeller learns: every icon name the ten apps and the generated screens use, and
 the phone's own choices (the toolbar's back and drawer buttons, a search field's magnifier)."""
+
 from __future__ import annotations
 
 import random
@@ -20,8 +21,8 @@ _QUOTED = re.compile(r"'([a-z0-9_]+)'|\"([a-z0-9_]+)\"")
 
 @dataclass(frozen=True)
 class GlyphClasses:
-    names: tuple[str, ...]     # the glyphs learnt, in output order; NOT_AN_ICON is the class after them
-    aliases: dict[str, str]    # a name drawn exactly like a learnt one -> that one
+    names: tuple[str, ...]  # the glyphs learnt, in output order; NOT_AN_ICON is the class after them
+    aliases: dict[str, str]  # a name drawn exactly like a learnt one -> that one
 
     @property
     def labels(self) -> list[str]:
@@ -56,8 +57,9 @@ def drawn_alike(names: list[str], size: int = 48) -> dict[str, str]:
     drawings, aliases = {}, {}
     for name in names:
         mask = Image.new("L", (size, size), 0)
-        ImageDraw.Draw(mask).text((size / 2, size / 2), icon_char(name), font=fonts.icon_font(size), fill=255,
-                                  anchor="mm")
+        ImageDraw.Draw(mask).text(
+            (size / 2, size / 2), icon_char(name), font=fonts.icon_font(size), fill=255, anchor="mm"
+        )
         drawing = np.asarray(mask, np.float32) / 255
         twin = next((other for other, seen in drawings.items() if np.abs(seen - drawing).mean() < 0.01), None)
         if twin is None:

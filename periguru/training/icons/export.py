@@ -1,4 +1,5 @@
 """The trained network as an ONNX graph that returns class probabilities, any batch size."""
+
 from __future__ import annotations
 
 import copy
@@ -20,5 +21,11 @@ class _Probabilities(torch.nn.Module):
 
 def export_onnx(model: torch.nn.Module, side: int, path: Path) -> Path:
     net = _Probabilities(copy.deepcopy(model).eval()).eval()
-    return export_onnx_file(net, torch.zeros(2, 1, side, side), path, ["crops"], ["probabilities"],
-                            {"crops": {0: "batch"}, "probabilities": {0: "batch"}})
+    return export_onnx_file(
+        net,
+        torch.zeros(2, 1, side, side),
+        path,
+        ["crops"],
+        ["probabilities"],
+        {"crops": {0: "batch"}, "probabilities": {0: "batch"}},
+    )

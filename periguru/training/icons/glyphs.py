@@ -1,6 +1,7 @@
 """Glyphs drawn by the phone's own painter on their own: each icon name on theme colours (and some
 random ones), at many sizes, sometimes on a filled container (a FAB, a selected tab's pill) or under
 a badge, then cut out by a detector-like box."""
+
 from __future__ import annotations
 
 import random
@@ -19,6 +20,7 @@ MIN_DISTANCE = 60.0  # colour distance between a glyph and what it is drawn on
 
 def training_theme_styles() -> list:
     from ...sim.render.themes import parse_theme
+
     return [parse_theme(t) for t in training_themes()]
 
 
@@ -59,8 +61,9 @@ def glyph_crop(rng: random.Random, painter, name: str, themes, side: int) -> np.
     ops.append(IconOp(glyph, name, ink))
     if rng.random() < 0.08:  # a count badge at the top right
         h = 0.6 * s
-        ops.append(Rect(Box(1.75 * s, 0.85 * s, 1.75 * s + h * rng.uniform(1, 1.6), 0.85 * s + h),
-                        (179, 38, 30), radius=h / 2))
+        ops.append(
+            Rect(Box(1.75 * s, 0.85 * s, 1.75 * s + h * rng.uniform(1, 1.6), 0.85 * s + h), (179, 38, 30), radius=h / 2)
+        )
     image = painter.paint(ops, room, room)
     if box is None:
         box = detector_like(rng, glyph, ink_box(image, glyph))

@@ -5,6 +5,7 @@ the spoken names were shipped), this adds them:
 
     python -m periguru.training.icons.labels [path/to/labels.json]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -33,11 +34,13 @@ def glyphs_of(raw) -> list[str]:
         return raw
     if isinstance(raw, list) and all(isinstance(item, dict) and isinstance(item.get("glyph"), str) for item in raw):
         return [item["glyph"] for item in raw]
-    raise SystemExit("a label file is a JSON list of glyph names or of {\"glyph\": ..., \"spoken\": ...} objects")
+    raise SystemExit('a label file is a JSON list of glyph names or of {"glyph": ..., "spoken": ...} objects')
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m periguru.training.icons.labels", description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(
+        prog="python -m periguru.training.icons.labels", description=__doc__.splitlines()[0]
+    )
     parser.add_argument("path", nargs="?", type=Path, default=WEIGHTS.with_name("labels.json"))
     args = parser.parse_args(argv)
     glyphs = glyphs_of(json.loads(args.path.read_text(encoding="utf-8")))

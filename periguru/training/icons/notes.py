@@ -1,8 +1,12 @@
 """weights/TRAINING.md, written from the run's own report so that it never says more than was reached."""
+
 from __future__ import annotations
 
-ROWS = {"at_nodes": "Icon nodes, at the node's box", "at_detections": "`uied` boxes on a glyph",
-        "not_icons": "`uied` \"icons\" on no glyph"}
+ROWS = {
+    "at_nodes": "Icon nodes, at the node's box",
+    "at_detections": "`uied` boxes on a glyph",
+    "not_icons": '`uied` "icons" on no glyph',
+}
 
 
 def _row(title: str, scores: dict) -> str:
@@ -18,10 +22,10 @@ def training_notes(report: dict) -> str:
     alike = ", ".join(f"{alias} as {name}" for alias, name in report["drawn_alike"].items()) or "none"
     return f"""# The `classifier` icon labeller: how these weights were made
 
-Retrain (torch, CPU, one thread; {report['train_minutes']} minutes here):
+Retrain (torch, CPU, one thread; {report["train_minutes"]} minutes here):
 
     pip install -e .[train]
-    {report['command']}
+    {report["command"]}
 
 ## Data
 
@@ -29,30 +33,30 @@ Retrain (torch, CPU, one thread; {report['train_minutes']} minutes here):
   generated screens use, plus the toolbar's back and drawer glyphs and a search field's magnifier,
   and one class `""` for boxes a detector calls icons that show none of them (labels.json, last).
   Names whose glyphs are drawn exactly alike are learnt as one: {alike}.
-- {counts['drawn']} crops drawn by the phone's painter ({counts['drawn'] // glyphs} of each glyph):
+- {counts["drawn"]} crops drawn by the phone's painter ({counts["drawn"] // glyphs} of each glyph):
   theme colours (and some random ones) of the training themes, 18 to 100 px, sometimes on a filled
   container or under a badge, cut out by a detector-like box (the glyph's square or its ink's, shifted
   and scaled a little).
-- {counts['screen_crops']} crops from {counts['screens']} phone screens in training themes (half the apps'
+- {counts["screen_crops"]} crops from {counts["screens"]} phone screens in training themes (half the apps'
   screens, opened, scrolled, tapped into; half generated screens): every visible Icon node by its
   ground-truth glyph (`Node.icon`) at its box and at detector-like boxes, and what the `uied` detector
-  calls an icon there, by the glyph it covers or as not an icon ({counts['screen_not_an_icon']} of those).
-- Input: `preprocess.icon_input`, the box plus a margin as a {report['side']}x{report['side']} map of colour
+  calls an icon there, by the glyph it covers or as not an icon ({counts["screen_not_an_icon"]} of those).
+- Input: `preprocess.icon_input`, the box plus a margin as a {report["side"]}x{report["side"]} map of colour
   distance from the border's median colour (so the polarity of the theme does not matter).
 
 Never trained on the held-out themes (`periguru.evaluation.held_out.HELD_OUT_THEMES`).
 
-## Reached (epoch {best['epoch']} of {report['epochs']}, chosen on held-out themes)
+## Reached (epoch {best["epoch"]} of {report["epochs"]}, chosen on held-out themes)
 
-Held out: the Icon nodes of the ten apps' screens and of {counts['held_out_generated_screens']} generated screens in the
+Held out: the Icon nodes of the ten apps' screens and of {counts["held_out_generated_screens"]} generated screens in the
 held-out themes, and what `uied` calls icons there (on a glyph, or on none: those should stay unlabelled).
 
 | held-out crops | count | top-1 | given a label (confidence 0.5) | right when labelled |
 |---|---|---|---|---|
 {rows}
 
-Network: `train/model.py` (widths {report['widths']}, {report['parameters']} parameters), ONNX
-{report['onnx_bytes'] // 1024} KB, seed {report['seed']}, torch {report['torch']}. Most common mistakes on all
+Network: `train/model.py` (widths {report["widths"]}, {report["parameters"]} parameters), ONNX
+{report["onnx_bytes"] // 1024} KB, seed {report["seed"]}, torch {report["torch"]}. Most common mistakes on all
 held-out crops:
 
 {confusions}

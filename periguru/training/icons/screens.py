@@ -4,6 +4,7 @@ keyboard up, after a tap on an item or an icon) and on generated screens, in tra
 Each screen gives crops of its Icon nodes (labelled by the glyph the node shows, cut out as the
 node's box and as detector-like boxes) and of what the `uied` detector calls an icon there: the
 glyph it covers, or `NOT_AN_ICON` where it covers no glyph at all (an avatar, a piece of a photo)."""
+
 from __future__ import annotations
 
 import random
@@ -16,8 +17,8 @@ from ...perception.icons.preprocess import icon_input
 from ..screens import SIZES, generated_phone, training_themes
 from .boxes import detector_like, ink_box
 
-MIN_SIDE = 8           # pixels: smaller icons are not learnt
-COVERED = 0.3          # share of a glyph hidden by something drawn later (a drawer, a dialog)
+MIN_SIDE = 8  # pixels: smaller icons are not learnt
+COVERED = 0.3  # share of a glyph hidden by something drawn later (a drawer, a dialog)
 NEGATIVES_PER_SCREEN = 4
 
 
@@ -48,8 +49,11 @@ def visible_glyphs(phone) -> list[tuple[Box, str]]:
             continue
         if op.clip is not None and op.clip.ioa(op.box) < 0.99:
             continue
-        hidden = sum(_drawn(later).intersection(op.box) for later in ops[i + 1:]
-                     if isinstance(later, (Rect, ImageOp)) and getattr(later, "alpha", 1.0) >= 0.6)
+        hidden = sum(
+            _drawn(later).intersection(op.box)
+            for later in ops[i + 1 :]
+            if isinstance(later, (Rect, ImageOp)) and getattr(later, "alpha", 1.0) >= 0.6
+        )
         if hidden < COVERED * op.box.area:
             found.append((op.box, op.name))
     return found
@@ -83,8 +87,18 @@ def system_bars(phone) -> list[Box]:
     return [n.bounds for n in phone.hierarchy() if n.resource_id.endswith(("status_bar", "navigation_bar_frame"))]
 
 
-def detected_crops(detector, image, nodes, glyphs, bars, index: dict[str, int], background: int,
-                   rng: random.Random, side: int, out: Crops) -> None:
+def detected_crops(
+    detector,
+    image,
+    nodes,
+    glyphs,
+    bars,
+    index: dict[str, int],
+    background: int,
+    rng: random.Random,
+    side: int,
+    out: Crops,
+) -> None:
     """What the detector calls icons: a box on a visible glyph (or Icon node) learns that glyph, a
     box near no glyph (and out of the system bars) learns `background`, any other box nothing."""
     every_glyph = [g for g, _ in glyphs] + [n.bounds for n in nodes] + bars
@@ -104,8 +118,7 @@ def detected_crops(detector, image, nodes, glyphs, bars, index: dict[str, int], 
         out.add(icon_input(image, box, side), background)
 
 
-def node_crops(image, nodes, index: dict[str, int], rng: random.Random, side: int, jitter: int,
-               out: Crops) -> None:
+def node_crops(image, nodes, index: dict[str, int], rng: random.Random, side: int, jitter: int, out: Crops) -> None:
     for node in nodes:
         if node.icon not in index:
             continue

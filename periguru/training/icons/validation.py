@@ -2,6 +2,7 @@
 app starts on, in turn through those themes, and the screen its first list item opens) and of
 generated screens in those themes, cut out at the node's own box; and what the `uied` detector
 calls icons there, labelled as for training (`screens.detected_crops`)."""
+
 from __future__ import annotations
 
 import itertools
@@ -48,8 +49,13 @@ def held_out_generated(count: int, seed: int):
         attempts += 1
         try:
             number = 90000 + attempts
-            phone = generated_phone(rng, rng.choice(HELD_OUT_THEMES), rng.choice(SIZES), f"icons{number:05d}",
-                                    f"<icon training screen {number}>")
+            phone = generated_phone(
+                rng,
+                rng.choice(HELD_OUT_THEMES),
+                rng.choice(SIZES),
+                f"icons{number:05d}",
+                f"<icon training screen {number}>",
+            )
             phone.screenshot()
         except Exception:
             continue
@@ -57,8 +63,9 @@ def held_out_generated(count: int, seed: int):
         yield phone
 
 
-def validation_crops(classes, side: int, per_screen: int = 2, generated: int = 60, seed: int = 0,
-                     limit: int = 0) -> tuple[Crops, Crops, Crops]:
+def validation_crops(
+    classes, side: int, per_screen: int = 2, generated: int = 60, seed: int = 0, limit: int = 0
+) -> tuple[Crops, Crops, Crops]:
     """(crops at the Icon nodes' boxes, at the detector's boxes on glyphs, at its boxes on no glyph)
     of the apps' screens and `generated` generated ones, the first `limit` of those (0: all)."""
     from ...perception.uied import UiedDetector

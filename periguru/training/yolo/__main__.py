@@ -5,6 +5,7 @@
 
 Writes <out>/gui-yolov5.onnx, <out>/metrics.json (the command, seed, anchors, per-epoch losses and
 the held-out scores) and keeps the best epoch by F1 on validation screens in held-out themes."""
+
 from __future__ import annotations
 
 import argparse
@@ -24,8 +25,7 @@ DEFAULT_OUT = WEIGHTS.parent  # where the `yolov5` detector loads its model
 
 
 def _arguments(argv):
-    parser = argparse.ArgumentParser(prog="python -m periguru.training.yolo",
-                                     description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(prog="python -m periguru.training.yolo", description=__doc__.splitlines()[0])
     parser.add_argument("--images", type=int, default=2400, help="training screens")
     parser.add_argument("--val", type=int, default=120, help="validation screens (held-out themes)")
     parser.add_argument("--epochs", type=int, default=24)
@@ -51,8 +51,15 @@ def _dataset(count: int, seed: int, size, validation: bool):
     from .validation import validation_samples
 
     source = validation_samples(count, seed, size) if validation else samples(count, seed, size)
-    made = list(tqdm(source, total=count, desc="validation screens" if validation else "training screens",
-                     unit="screen", file=sys.stderr))
+    made = list(
+        tqdm(
+            source,
+            total=count,
+            desc="validation screens" if validation else "training screens",
+            unit="screen",
+            file=sys.stderr,
+        )
+    )
     return np.stack([s.image for s in made]), [s.labels for s in made]
 
 
@@ -62,7 +69,7 @@ def _batches(images, labels, batch, rng):
     order = list(range(len(images)))
     rng.shuffle(order)
     for start in range(0, len(order) - batch + 1, batch):
-        picked = order[start:start + batch]
+        picked = order[start : start + batch]
         x = torch.from_numpy(images[picked]).permute(0, 3, 1, 2).float() / 255.0
         x = _jittered(x, rng)
         rows = []
@@ -96,7 +103,7 @@ def _decoded(model, images, batch=16):
     out = []
     with torch.no_grad():
         for start in range(0, len(images), batch):
-            x = torch.from_numpy(images[start:start + batch]).permute(0, 3, 1, 2).float() / 255.0
+            x = torch.from_numpy(images[start : start + batch]).permute(0, 3, 1, 2).float() / 255.0
             out.extend(model(x).numpy())
     model.decode = False
     model.train()
@@ -136,20 +143,33 @@ def main(argv=None) -> int:
     decay, plain = [], []
     for _name, p in model.named_parameters():
         (decay if p.ndim > 1 else plain).append(p)
-    optimiser = torch.optim.AdamW([{"params": decay, "weight_decay": 5e-4}, {"params": plain, "weight_decay": 0.0}],
-                                  lr=args.lr, betas=(0.937, 0.999))
+    optimiser = torch.optim.AdamW(
+        [{"params": decay, "weight_decay": 5e-4}, {"params": plain, "weight_decay": 0.0}],
+        lr=args.lr,
+        betas=(0.937, 0.999),
+    )
     steps_per_epoch = len(images) // args.batch
     total, warmup = steps_per_epoch * args.epochs, max(steps_per_epoch, 100)
-    schedule = lambda step: (step + 1) / warmup if step < warmup else \
-        0.02 + 0.98 * 0.5 * (1 + math.cos(math.pi * (step - warmup) / max(total - warmup, 1)))
+    schedule = lambda step: (
+        (step + 1) / warmup
+        if step < warmup
+        else 0.02 + 0.98 * 0.5 * (1 + math.cos(math.pi * (step - warmup) / max(total - warmup, 1)))
+    )
     scheduler = torch.optim.lr_scheduler.LambdaLR(optimiser, schedule)
     ema = ModelEma(model, tau=max(100, total // 10))
     rng = random.Random(args.seed)
     history, best, best_state = [], -1.0, None
     for epoch in range(args.epochs):
-        sums, bar = {"box": 0.0, "obj": 0.0, "cls": 0.0}, tqdm(
-            _batches(images, labels, args.batch, rng), total=steps_per_epoch, desc=f"epoch {epoch + 1}/{args.epochs}",
-            unit="batch", file=sys.stderr)
+        sums, bar = (
+            {"box": 0.0, "obj": 0.0, "cls": 0.0},
+            tqdm(
+                _batches(images, labels, args.batch, rng),
+                total=steps_per_epoch,
+                desc=f"epoch {epoch + 1}/{args.epochs}",
+                unit="batch",
+                file=sys.stderr,
+            ),
+        )
         for x, targets in bar:
             loss, parts = criterion(model(x), targets)
             optimiser.zero_grad(set_to_none=True)
@@ -171,19 +191,39 @@ def main(argv=None) -> int:
     args.out.mkdir(parents=True, exist_ok=True)
     onnx_path = export_onnx(model, size, args.out / "gui-yolov5.onnx")
     best_epoch = max(history, key=lambda h: h["f1_50"])
-    report = {"command": "python -m periguru.training.yolo " + " ".join(argv if argv is not None else sys.argv[1:]),
-              "seed": args.seed, "images": args.images, "validation_images": args.val,
-              "validation": "held-out themes (periguru.evaluation.held_out.HELD_OUT_THEMES), detector alone",
-              "input": list(size), "widths": list(args.widths), "epochs": args.epochs, "batch": args.batch,
-              "classes": list(CLASSES), "confidence": CONFIDENCE, "overlap": OVERLAP, "anchors": np.round(anchors, 2).tolist(), "anchor_recall": round(bpr, 4),
-              "parameters": sum(p.numel() for p in model.parameters()), "best": best_epoch, "history": history,
-              "onnx_bytes": onnx_path.stat().st_size, "train_minutes": round((time.time() - started) / 60, 1),
-              "torch": torch.__version__}
+    report = {
+        "command": "python -m periguru.training.yolo " + " ".join(argv if argv is not None else sys.argv[1:]),
+        "seed": args.seed,
+        "images": args.images,
+        "validation_images": args.val,
+        "validation": "held-out themes (periguru.evaluation.held_out.HELD_OUT_THEMES), detector alone",
+        "input": list(size),
+        "widths": list(args.widths),
+        "epochs": args.epochs,
+        "batch": args.batch,
+        "classes": list(CLASSES),
+        "confidence": CONFIDENCE,
+        "overlap": OVERLAP,
+        "anchors": np.round(anchors, 2).tolist(),
+        "anchor_recall": round(bpr, 4),
+        "parameters": sum(p.numel() for p in model.parameters()),
+        "best": best_epoch,
+        "history": history,
+        "onnx_bytes": onnx_path.stat().st_size,
+        "train_minutes": round((time.time() - started) / 60, 1),
+        "torch": torch.__version__,
+    }
     (args.out / "metrics.json").write_text(json.dumps(report, indent=1) + "\n")
     (args.out / "TRAINING.md").write_text(training_note(report))
-    print(json.dumps({"onnx": str(onnx_path), **{k: best_epoch[k] for k in ("epoch", "precision_50", "recall_50",
-                                                                             "f1_50", "class_f1_50")},
-                      "train_minutes": report["train_minutes"]}))
+    print(
+        json.dumps(
+            {
+                "onnx": str(onnx_path),
+                **{k: best_epoch[k] for k in ("epoch", "precision_50", "recall_50", "f1_50", "class_f1_50")},
+                "train_minutes": report["train_minutes"],
+            }
+        )
+    )
     return 0
 
 

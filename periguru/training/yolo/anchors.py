@@ -1,5 +1,6 @@
 """Anchors fitted to the training boxes (YOLOv5's autoanchor idea): k-means on widths and heights
 by IoU, nine of them, smallest three for stride 8."""
+
 from __future__ import annotations
 
 import numpy as np

@@ -3,6 +3,7 @@
 Half are the ten apps' screens (as they open, scrolled, with the keyboard up, one item opened), half
 procedurally generated screens; every one in a random training theme (never a held-out one) at
 1080x2340 or 720x1600. The same seed gives the same screens."""
+
 from __future__ import annotations
 
 import random
@@ -21,7 +22,7 @@ MIN_ITEM_DP = 16.0  # scrolled almost out of sight are not items
 
 @dataclass
 class Sample:
-    image: np.ndarray   # letterboxed, (height, width, 3) uint8
+    image: np.ndarray  # letterboxed, (height, width, 3) uint8
     labels: np.ndarray  # (n, 5) float32: class, x0, y0, x1, y1 in the letterboxed image's pixels
     name: str
 

@@ -1,4 +1,5 @@
 """An exponential moving average of the weights (YOLOv5's ModelEMA): steadier than the last step."""
+
 from __future__ import annotations
 
 import copy

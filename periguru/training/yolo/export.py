@@ -1,4 +1,5 @@
 """The trained network as an ONNX graph that decodes its own boxes, for onnxruntime."""
+
 from __future__ import annotations
 
 import copy

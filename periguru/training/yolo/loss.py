@@ -1,5 +1,6 @@
 """YOLOv5's loss: each box is given to the anchors whose shape is within 4x of its own, at its grid
 cell and the two nearest neighbours; CIoU for the box, BCE for objectness (target: the IoU) and class."""
+
 from __future__ import annotations
 
 import math
@@ -20,18 +21,17 @@ def ciou(a: torch.Tensor, b: torch.Tensor, eps: float = 1e-7) -> torch.Tensor:
     inter = (torch.min(a1, b1) - torch.max(a0, b0)).clamp(0).prod(1)
     union = a[:, 2:].prod(1) + b[:, 2:].prod(1) - inter + eps
     iou = inter / union
-    hull = (torch.max(a1, b1) - torch.min(a0, b0))
-    diagonal = (hull ** 2).sum(1) + eps
+    hull = torch.max(a1, b1) - torch.min(a0, b0)
+    diagonal = (hull**2).sum(1) + eps
     distance = ((a[:, :2] - b[:, :2]) ** 2).sum(1)
-    v = (4 / math.pi ** 2) * (torch.atan(b[:, 2] / (b[:, 3] + eps)) - torch.atan(a[:, 2] / (a[:, 3] + eps))) ** 2
+    v = (4 / math.pi**2) * (torch.atan(b[:, 2] / (b[:, 3] + eps)) - torch.atan(a[:, 2] / (a[:, 3] + eps))) ** 2
     with torch.no_grad():
         alpha = v / (v - iou + (1 + eps))
     return iou - (distance / diagonal + v * alpha)
 
 
 class YoloLoss:
-    def __init__(self, anchors: torch.Tensor, classes: int, box: float = 0.05, obj: float = 1.0,
-                 cls: float = 0.5):
+    def __init__(self, anchors: torch.Tensor, classes: int, box: float = 0.05, obj: float = 1.0, cls: float = 0.5):
         self.anchors, self.classes = anchors, classes  # anchors (3, 3, 2) in pixels
         self.weights = (box, obj, cls)
         self.bce = nn.BCEWithLogitsLoss()
@@ -72,8 +72,8 @@ class YoloLoss:
         if n == 0:
             empty = torch.zeros(0, dtype=torch.long)
             return empty, empty, empty, empty, torch.zeros(0, 4), empty
-        ratio = t[None, :, 4:6] / anchors[:, None]                          # (3, n, 2)
-        fits = torch.max(ratio, 1 / ratio).max(2).values < ANCHOR_RATIO     # (3, n)
+        ratio = t[None, :, 4:6] / anchors[:, None]  # (3, n, 2)
+        fits = torch.max(ratio, 1 / ratio).max(2).values < ANCHOR_RATIO  # (3, n)
         anchor_index = torch.arange(3)[:, None].expand(3, n)[fits]
         t = t[None].expand(3, n, 6)[fits]
         centre = t[:, 2:4]

@@ -3,6 +3,7 @@ three anchor-based heads at strides 8, 16 and 32), narrow enough to train on two
 
 The exported graph decodes its own output (sigmoid, grid offsets, anchors), so the runtime plugin
 needs only onnxruntime, a threshold and NMS."""
+
 from __future__ import annotations
 
 import math
@@ -69,8 +70,8 @@ class Yolo(nn.Module):
         self.classes, self.outputs = classes, classes + 5
         self.stem = Conv(3, w0, 3, 2)
         self.stage1 = nn.Sequential(Conv(w0, w1, 3, 2), C3(w1, w1, depth))
-        self.stage2 = nn.Sequential(Conv(w1, w2, 3, 2), C3(w2, w2, 2 * depth))            # P3, /8
-        self.stage3 = nn.Sequential(Conv(w2, w3, 3, 2), C3(w3, w3, 2 * depth))            # P4, /16
+        self.stage2 = nn.Sequential(Conv(w1, w2, 3, 2), C3(w2, w2, 2 * depth))  # P3, /8
+        self.stage3 = nn.Sequential(Conv(w2, w3, 3, 2), C3(w3, w3, 2 * depth))  # P4, /16
         self.stage4 = nn.Sequential(Conv(w3, w4, 3, 2), C3(w4, w4, depth), SPPF(w4, w4))  # P5, /32
         self.lateral5, self.top_down4 = Conv(w4, w3), C3(2 * w3, w3, depth, False)
         self.lateral4, self.top_down3 = Conv(w3, w2), C3(2 * w2, w2, depth, False)
@@ -86,7 +87,7 @@ class Yolo(nn.Module):
         cells = size[0] * size[1]
         for head, stride in zip(self.heads, STRIDES):
             b = head.bias.view(3, -1)
-            b.data[:, 4] = math.log(objects_per_image / (cells / stride ** 2) / 3)
+            b.data[:, 4] = math.log(objects_per_image / (cells / stride**2) / 3)
             b.data[:, 5:] = math.log(0.6 / max(self.classes - 0.99, 1.0))
 
     def forward(self, x):
@@ -112,8 +113,9 @@ class Yolo(nn.Module):
         for level, p in enumerate(raw):
             n, a, h, w, k = p.shape
             stride = STRIDES[level]
-            ys, xs = torch.meshgrid(torch.arange(h, dtype=torch.float32), torch.arange(w, dtype=torch.float32),
-                                    indexing="ij")
+            ys, xs = torch.meshgrid(
+                torch.arange(h, dtype=torch.float32), torch.arange(w, dtype=torch.float32), indexing="ij"
+            )
             grid = torch.stack((xs, ys), -1).view(1, 1, h, w, 2)
             anchor = self.anchors[level].view(1, 3, 1, 1, 2)
             s = p.sigmoid()

@@ -1,4 +1,5 @@
 """TRAINING.md beside the weights: how they were made and what they reached, from metrics.json."""
+
 from __future__ import annotations
 
 

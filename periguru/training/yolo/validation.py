@@ -1,5 +1,6 @@
 """Validation screens for training: the ten apps' screens in the held-out themes, as the perception
 benchmark draws them, so that picking the best epoch never looks at a training theme."""
+
 from __future__ import annotations
 
 import random

@@ -1,6 +1,7 @@
 """PeriGuru plugin: the `litellm` LLM backend (any provider litellm knows, or a local server).
 
 litellm itself is imported only when the backend answers its first prompt."""
+
 from periguru import hookimpl
 
 from .backend import LitellmLlm

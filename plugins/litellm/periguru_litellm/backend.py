@@ -1,5 +1,6 @@
 """Backend `litellm`: one chat completion per step, in function-calling or plain-text mode, with
 timeouts, retries with exponential backoff, and tokens and cost per step."""
+
 from __future__ import annotations
 
 import os
@@ -26,8 +27,9 @@ def import_litellm():
     try:
         import litellm
     except ImportError as error:
-        raise PeriguruError(f"the litellm backend needs the litellm package ({error}); "
-                            f"install it with: pip install ./plugins/litellm") from None
+        raise PeriguruError(
+            f"the litellm backend needs the litellm package ({error}); install it with: pip install ./plugins/litellm"
+        ) from None
     litellm.telemetry = False
     litellm.suppress_debug_info = True
     quiet_third_party_loggers()  # litellm's import adds its own console handler: one line per record
@@ -40,9 +42,18 @@ def _status(error: Exception) -> int | None:
 
 
 def _retryable(litellm, error: Exception) -> bool:
-    transient = tuple(getattr(litellm, name) for name in (
-        "Timeout", "APIConnectionError", "RateLimitError", "InternalServerError",
-        "ServiceUnavailableError", "APIResponseValidationError") if hasattr(litellm, name))
+    transient = tuple(
+        getattr(litellm, name)
+        for name in (
+            "Timeout",
+            "APIConnectionError",
+            "RateLimitError",
+            "InternalServerError",
+            "ServiceUnavailableError",
+            "APIResponseValidationError",
+        )
+        if hasattr(litellm, name)
+    )
     status = _status(error)
     if status is not None:
         return status in RETRY_STATUSES or status >= 500
@@ -64,7 +75,11 @@ def _connection_failure(error: BaseException) -> str | None:
         if isinstance(cause, OSError) and "Name or service not known" in str(cause):
             return "the server's name does not resolve (check api_base, or the network)"
         if type(cause).__name__ in _CONNECTION_ERRORS:
-            found = _connection_failure(cause.__cause__ or cause.__context__) if (cause.__cause__ or cause.__context__) else None
+            found = (
+                _connection_failure(cause.__cause__ or cause.__context__)
+                if (cause.__cause__ or cause.__context__)
+                else None
+            )
             return found or f"cannot connect: {' '.join(str(cause).split())[:200]}"
         cause = cause.__cause__ or cause.__context__
     return None
@@ -83,12 +98,25 @@ class LitellmLlm:
     """Any model litellm knows (`gpt-4o`, `anthropic/claude-sonnet-4-5`, `gemini/gemini-2.5-flash`)
     or an OpenAI-compatible server (`model=openai/NAME api_base=http://host:port/v1`)."""
 
-    def __init__(self, model: str = "gpt-4o", api_base: str = "", api_key_env: str = "",
-                 mode: str = "tools", use_image: bool = True, image_max_side: int = 1280,
-                 image_detail: str = "auto", temperature: float = 0.0, max_tokens: int = 512,
-                 timeout_s: float = 60.0, retries: int = 3, backoff_s: float = 2.0, max_backoff_s: float = 30.0,
-                 input_cost_per_token: float = 0.0, output_cost_per_token: float = 0.0,
-                 extra: dict | None = None):
+    def __init__(
+        self,
+        model: str = "gpt-4o",
+        api_base: str = "",
+        api_key_env: str = "",
+        mode: str = "tools",
+        use_image: bool = True,
+        image_max_side: int = 1280,
+        image_detail: str = "auto",
+        temperature: float = 0.0,
+        max_tokens: int = 512,
+        timeout_s: float = 60.0,
+        retries: int = 3,
+        backoff_s: float = 2.0,
+        max_backoff_s: float = 30.0,
+        input_cost_per_token: float = 0.0,
+        output_cost_per_token: float = 0.0,
+        extra: dict | None = None,
+    ):
         if not model:
             raise PeriguruError("the litellm backend needs a model, e.g. llm.model=gpt-4o")
         if mode not in MODES:
@@ -110,9 +138,11 @@ class LitellmLlm:
             return KEYLESS_PLACEHOLDER if self.api_base else None
         key = os.environ.get(self.api_key_env, "").strip()
         if not key:
-            raise PeriguruError(f"the model {self.model!r} needs an API key in the environment variable "
-                                f"{self.api_key_env}, which is not set: export {self.api_key_env}=... "
-                                f"(or name another variable with llm.api_key_env=NAME)")
+            raise PeriguruError(
+                f"the model {self.model!r} needs an API key in the environment variable "
+                f"{self.api_key_env}, which is not set: export {self.api_key_env}=... "
+                f"(or name another variable with llm.api_key_env=NAME)"
+            )
         return key
 
     def _library(self):
@@ -121,16 +151,21 @@ class LitellmLlm:
             if self.api_key is None:
                 missing = litellm.validate_environment(self.model).get("missing_keys") or []
                 if missing:
-                    raise PeriguruError(f"the model {self.model!r} needs {', '.join(missing)} in the environment, "
-                                        f"which is not set")
+                    raise PeriguruError(
+                        f"the model {self.model!r} needs {', '.join(missing)} in the environment, which is not set"
+                    )
             self._litellm = litellm
         return self._litellm
 
     def request(self, prompt: Prompt) -> dict:
         """The keyword arguments of the completion call (without the key)."""
-        kwargs = {"model": self.model, "messages": chat_messages(prompt, self.use_image, self.image_max_side,
-                                                                 self.image_detail),
-                  "temperature": self.temperature, "max_tokens": self.max_tokens, "timeout": self.timeout_s}
+        kwargs = {
+            "model": self.model,
+            "messages": chat_messages(prompt, self.use_image, self.image_max_side, self.image_detail),
+            "temperature": self.temperature,
+            "max_tokens": self.max_tokens,
+            "timeout": self.timeout_s,
+        }
         if self.api_base:
             kwargs["api_base"] = self.api_base
         if self.mode == "tools":
@@ -153,9 +188,11 @@ class LitellmLlm:
                 if not _retryable(litellm, error):
                     raise PeriguruError(f"{self.model} refused the request: {_describe(error)}") from None
                 if attempt + 1 == attempts:
-                    raise PeriguruError(f"{self.model} gave no answer after {attempts} tries "
-                                        f"(timeout {self.timeout_s:g} s each); last: {_describe(error)}") from None
-                time.sleep(min(self.max_backoff_s, self.backoff_s * 2 ** attempt))
+                    raise PeriguruError(
+                        f"{self.model} gave no answer after {attempts} tries "
+                        f"(timeout {self.timeout_s:g} s each); last: {_describe(error)}"
+                    ) from None
+                time.sleep(min(self.max_backoff_s, self.backoff_s * 2**attempt))
         return Reply(text=self._text(response), usage=self._usage(litellm, response), backend="litellm")
 
     def _text(self, response) -> str:
@@ -179,8 +216,13 @@ class LitellmLlm:
             cost = prompt_tokens * self.input_cost_per_token + completion_tokens * self.output_cost_per_token
         else:
             try:
-                cost = float(sum(litellm.cost_per_token(model=self.model, prompt_tokens=prompt_tokens,
-                                                        completion_tokens=completion_tokens)))
+                cost = float(
+                    sum(
+                        litellm.cost_per_token(
+                            model=self.model, prompt_tokens=prompt_tokens, completion_tokens=completion_tokens
+                        )
+                    )
+                )
             except Exception:  # a model litellm has no price for (a local server) costs nothing known
                 cost = 0.0
         return Usage(prompt_tokens, completion_tokens, cost)

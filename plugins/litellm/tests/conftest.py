@@ -9,10 +9,10 @@ from PIL import Image, ImageDraw
 os.environ.setdefault("LITELLM_LOCAL_MODEL_COST_MAP", "True")
 sys.path.insert(0, str(Path(__file__).parent))
 
-from periguru.elements import Element  # noqa: E402
-from periguru.geometry import Box  # noqa: E402
-from periguru.screen import Screen  # noqa: E402
-from periguru.stages import Prompt  # noqa: E402
+from periguru.elements import Element
+from periguru.geometry import Box
+from periguru.screen import Screen
+from periguru.stages import Prompt
 
 
 def settings_screen() -> Screen:
@@ -22,9 +22,11 @@ def settings_screen() -> Screen:
     draw.rectangle((280, 95, 330, 115), outline="black")
     draw.text((20, 160), "Bluetooth", fill="black")
     screen = Screen.of_image(np.asarray(image))
-    screen.elements = [Element(5, "Text", Box(20, 100, 80, 115), text="Wi-Fi"),
-                       Element(6, "Switch", Box(280, 95, 330, 115)),
-                       Element(7, "Text", Box(20, 160, 110, 175), text="Bluetooth")]
+    screen.elements = [
+        Element(5, "Text", Box(20, 100, 80, 115), text="Wi-Fi"),
+        Element(6, "Switch", Box(280, 95, 330, 115)),
+        Element(7, "Text", Box(20, 160, 110, 175), text="Bluetooth"),
+    ]
     screen.order = [5, 6, 7]
     return screen
 
@@ -32,10 +34,11 @@ def settings_screen() -> Screen:
 @pytest.fixture
 def prompt() -> Prompt:
     screen = settings_screen()
-    text = ("Task: turn on Wi-Fi\n\nScreen:\n<p id=5 class=\"Text\">Wi-Fi</p>\n<p id=6 class=\"Switch\"></p>\n"
-            "<p id=7 class=\"Text\">Bluetooth</p>\n\nPrevious actions: none yet.")
-    return Prompt(system="You operate a phone.", text=text, task="turn on Wi-Fi", screen=screen,
-                  image=screen.image)
+    text = (
+        'Task: turn on Wi-Fi\n\nScreen:\n<p id=5 class="Text">Wi-Fi</p>\n<p id=6 class="Switch"></p>\n'
+        '<p id=7 class="Text">Bluetooth</p>\n\nPrevious actions: none yet.'
+    )
+    return Prompt(system="You operate a phone.", text=text, task="turn on Wi-Fi", screen=screen, image=screen.image)
 
 
 @pytest.fixture

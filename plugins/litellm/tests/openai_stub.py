@@ -1,5 +1,6 @@
 """A tiny OpenAI-compatible chat server on 127.0.0.1 that answers from a script and records
 every request, for real HTTP tests of the litellm backend."""
+
 from __future__ import annotations
 
 import json
@@ -8,18 +9,31 @@ import time
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 
 
-def chat_completion(content: str | None = None, tool: tuple[str, dict] | None = None,
-                    prompt_tokens: int = 120, completion_tokens: int = 30, model: str = "gpt-4o") -> dict:
+def chat_completion(
+    content: str | None = None,
+    tool: tuple[str, dict] | None = None,
+    prompt_tokens: int = 120,
+    completion_tokens: int = 30,
+    model: str = "gpt-4o",
+) -> dict:
     message = {"role": "assistant", "content": content}
     if tool is not None:
         name, arguments = tool
-        message["tool_calls"] = [{"id": "call_1", "type": "function",
-                                  "function": {"name": name, "arguments": json.dumps(arguments)}}]
-    return {"id": "chatcmpl-1", "object": "chat.completion", "created": int(time.time()), "model": model,
-            "choices": [{"index": 0, "message": message,
-                         "finish_reason": "tool_calls" if tool else "stop"}],
-            "usage": {"prompt_tokens": prompt_tokens, "completion_tokens": completion_tokens,
-                      "total_tokens": prompt_tokens + completion_tokens}}
+        message["tool_calls"] = [
+            {"id": "call_1", "type": "function", "function": {"name": name, "arguments": json.dumps(arguments)}}
+        ]
+    return {
+        "id": "chatcmpl-1",
+        "object": "chat.completion",
+        "created": int(time.time()),
+        "model": model,
+        "choices": [{"index": 0, "message": message, "finish_reason": "tool_calls" if tool else "stop"}],
+        "usage": {
+            "prompt_tokens": prompt_tokens,
+            "completion_tokens": completion_tokens,
+            "total_tokens": prompt_tokens + completion_tokens,
+        },
+    }
 
 
 class Answer:
@@ -69,7 +83,7 @@ class OpenAIStub:
     def url(self) -> str:
         return f"http://127.0.0.1:{self.server.server_address[1]}/v1"
 
-    def __enter__(self) -> "OpenAIStub":
+    def __enter__(self) -> OpenAIStub:
         self.thread.start()
         return self
 

@@ -1,4 +1,5 @@
 """The litellm backend over real HTTP against an OpenAI-compatible server on 127.0.0.1."""
+
 import base64
 import io
 
@@ -12,22 +13,39 @@ from periguru_litellm.backend import LitellmLlm, import_litellm
 
 
 def backend(stub, key, **params):
-    params = {"model": "openai/gpt-4o", "api_base": stub.url, "api_key_env": key, "retries": 0,
-              "backoff_s": 0.01, "timeout_s": 10.0, **params}
+    params = {
+        "model": "openai/gpt-4o",
+        "api_base": stub.url,
+        "api_key_env": key,
+        "retries": 0,
+        "backoff_s": 0.01,
+        "timeout_s": 10.0,
+        **params,
+    }
     return LitellmLlm(**params)
 
 
 @pytest.mark.slow
 def test_tool_call_becomes_the_function_line_with_tokens_and_cost(prompt, key):
-    answer = chat_completion("Observation: the Wi-Fi row.\nThought: it is off.\nAction: tap the switch.",
-                             tool=("tap", {"id": 6}), prompt_tokens=1000, completion_tokens=50)
+    answer = chat_completion(
+        "Observation: the Wi-Fi row.\nThought: it is off.\nAction: tap the switch.",
+        tool=("tap", {"id": 6}),
+        prompt_tokens=1000,
+        completion_tokens=50,
+    )
     with OpenAIStub(Answer(answer)) as stub:
         reply = backend(stub, key).decide(prompt)
     assert parse_action(reply.text) == Tap(6)
     assert reply.text.startswith("Observation: the Wi-Fi row.")
     request = stub.requests[0]
-    assert {t["function"]["name"] for t in request["tools"]} == {"tap", "long_press", "text", "scroll",
-                                                                "back", "finish"}
+    assert {t["function"]["name"] for t in request["tools"]} == {
+        "tap",
+        "long_press",
+        "text",
+        "scroll",
+        "back",
+        "finish",
+    }
     assert request["model"] == "gpt-4o"
     assert [m["role"] for m in request["messages"]] == ["system", "user"]
     assert stub.headers[0]["authorization"] == "Bearer sk-test-123"
@@ -60,8 +78,9 @@ def test_screenshot_is_sent_only_when_use_image_is_on(prompt, key):
 
 
 def test_server_errors_are_retried_with_backoff(prompt, key):
-    with OpenAIStub(Answer(status=500), Answer(status=503),
-                    Answer(chat_completion('Function: Scroll("down")'))) as stub:
+    with OpenAIStub(
+        Answer(status=500), Answer(status=503), Answer(chat_completion('Function: Scroll("down")'))
+    ) as stub:
         reply = backend(stub, key, retries=2).decide(prompt)
     assert len(stub.requests) == 3
     assert parse_action(reply.text) == Scroll("down")
@@ -69,24 +88,27 @@ def test_server_errors_are_retried_with_backoff(prompt, key):
 
 def test_a_refused_request_is_not_retried_and_says_why(prompt, key):
     refusal = {"error": {"message": "Incorrect API key provided", "type": "invalid_request_error"}}
-    with OpenAIStub(Answer(refusal, status=401)) as stub:
-        with pytest.raises(PeriguruError, match="401") as caught:
-            backend(stub, key, retries=3).decide(prompt)
+    with OpenAIStub(Answer(refusal, status=401)) as stub, pytest.raises(PeriguruError, match="401") as caught:
+        backend(stub, key, retries=3).decide(prompt)
     assert len(stub.requests) == 1
     assert "Incorrect API key" in str(caught.value)
 
 
 @pytest.mark.slow
 def test_a_server_that_does_not_answer_in_time_fails_after_the_retries(prompt, key):
-    with OpenAIStub(Answer(chat_completion("Function: Back()"), delay_s=3.0)) as stub:
-        with pytest.raises(PeriguruError, match="no answer after 2 tries"):
-            backend(stub, key, timeout_s=0.4, retries=1).decide(prompt)
+    with (
+        OpenAIStub(Answer(chat_completion("Function: Back()"), delay_s=3.0)) as stub,
+        pytest.raises(PeriguruError, match="no answer after 2 tries"),
+    ):
+        backend(stub, key, timeout_s=0.4, retries=1).decide(prompt)
     assert len(stub.requests) == 2
 
 
 def test_a_wrong_tool_call_gives_a_reply_the_parser_rejects_with_advice(prompt, key):
-    with OpenAIStub(Answer(chat_completion(None, tool=("fly", {"to": "moon"}))),
-                    Answer(chat_completion(None, tool=("tap", {"x": 3})))) as stub:
+    with OpenAIStub(
+        Answer(chat_completion(None, tool=("fly", {"to": "moon"}))),
+        Answer(chat_completion(None, tool=("tap", {"x": 3}))),
+    ) as stub:
         llm = backend(stub, key)
         unknown, wrong = llm.decide(prompt), llm.decide(prompt)
     with pytest.raises(ActionParseError, match="no function call found"):

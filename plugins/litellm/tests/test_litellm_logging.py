@@ -1,10 +1,10 @@
 """The logs of a real run against the loopback stub: litellm and httpx say nothing below WARNING
 unless asked for with hydra.verbose, and then each of their lines appears once."""
 
-import pytest
 import subprocess
 import sys
 
+import pytest
 from openai_stub import Answer, OpenAIStub, chat_completion
 
 
