@@ -54,6 +54,21 @@ def point_on_screen(point: Point, width: float, height: float) -> Point:
     return point
 
 
+def touch_point(target: object, screen: Screen) -> Point:
+    """Where an actuator touches for a resolved target, in the screenshot's pixels: an element's
+    centre, or a point that lies on the screen. A grid cell must have been resolved first."""
+    if isinstance(target, Cell):
+        raise BadTargetError(
+            "a grid cell is not something an actuator can touch: the grid formatter must turn "
+            f"cell {target.index} into a point first"
+        )
+    if isinstance(target, Point):
+        return point_on_screen(target, screen.width, screen.height)
+    if isinstance(target, bool) or not isinstance(target, int):
+        raise BadTargetError(f"cannot touch {target!r}: give an element id")
+    return screen.element(target).box.center
+
+
 @dataclass(frozen=True)
 class ElementTargets:
     """Ids are the numbers of the perceived screen's elements (the default)."""

@@ -8,12 +8,12 @@ paper's Plan SR does, so that a well-chosen element never fails on a few pixels.
 from __future__ import annotations
 
 from ... import hookimpl
-from ...actions import Back, Cell, Finish, LongPress, Scroll, Tap, Text
+from ...actions import Back, Finish, LongPress, Scroll, Tap, Text
 from ...episode import Outcome
-from ...errors import ActionError, BadTargetError, PluginError
+from ...errors import ActionError, PluginError
 from ...geometry import Box, Point
 from ...screen import Screen
-from ...targets import point_on_screen
+from ...targets import point_on_screen, touch_point
 from ..runtime.gestures import long_press_events, swipe_events, tap_events
 from ..runtime.keyboard import find_key, plan_typing
 
@@ -69,20 +69,9 @@ class DirectActuator:
 
     def _point_of(self, target, screen: Screen) -> Point:
         """Where on the phone to touch; BadTargetError or NoElementError when the target is not one."""
-        if isinstance(target, Cell):
-            raise BadTargetError(
-                "a grid cell is not something the actuator can touch: the grid formatter must turn "
-                f"cell {target.index} into a point first"
-            )
-        if isinstance(target, Point):
-            point_on_screen(target, screen.width, screen.height)
-            sx, sy = self._scale(screen)
-            return point_on_screen(Point(target.x * sx, target.y * sy), self.phone.width, self.phone.height)
-        if isinstance(target, bool) or not isinstance(target, int):
-            raise BadTargetError(f"cannot touch {target!r}: give an element id")
+        point = touch_point(target, screen)
         sx, sy = self._scale(screen)
-        c = screen.element(target).box.center
-        return Point(c.x * sx, c.y * sy)
+        return point_on_screen(Point(point.x * sx, point.y * sy), self.phone.width, self.phone.height)
 
     def _snapped(self, point: Point, long: bool) -> Point:
         """The point itself when it lies on something interactive, else the nearest point on the

@@ -16,13 +16,14 @@ from __future__ import annotations
 import re
 from difflib import SequenceMatcher
 
-from periguru.actions import Back, Cell, Finish, LongPress, Scroll, Tap, Text
+from periguru.actions import Back, Finish, LongPress, Scroll, Tap, Text
 from periguru.episode import Outcome
-from periguru.errors import ActionError, BadTargetError, PeriguruError, PluginError
+from periguru.errors import ActionError, PeriguruError, PluginError
 from periguru.geometry import Box, Point
 from periguru.rig.kinematics import UnreachableError
 from periguru.screen import Screen
 from periguru.sim.runtime.keyboard import plan_typing
+from periguru.targets import touch_point
 
 from .calibrate import load_calibration
 from .contact_touch import TouchLog
@@ -77,18 +78,6 @@ class MujocoActuator:
         width, height = self._size(screen)
         return self.calibration.to_arm(point.x, point.y, width, height)
 
-    def _target_point(self, target, screen: Screen) -> Point:
-        if isinstance(target, Cell):
-            raise BadTargetError(
-                "a grid cell is not something the arm can touch: the grid formatter must turn "
-                f"cell {target.index} into a point first"
-            )
-        if isinstance(target, Point):
-            return target
-        if isinstance(target, bool) or not isinstance(target, int):
-            raise BadTargetError(f"cannot touch {target!r}: give an element id")
-        return screen.element(target).box.center
-
     def _dp(self, screen: Screen) -> float:
         return self._size(screen)[0] / DP_PER_WIDTH
 
@@ -127,7 +116,9 @@ class MujocoActuator:
 
     def _press(self, action, screen: Screen) -> Outcome:
         long = isinstance(action, LongPress)
-        point = self._target_point(action.target, screen)
+        # A point is the arm's to judge (its reach), not the screenshot's: a rig may touch beyond the glass.
+        target = action.target
+        point = target if isinstance(target, Point) else touch_point(target, screen)
         x, y = self._arm_point(point, screen)
         what = "long press" if long else "tap"
         done = self._touch(lambda: self.rig.long_press(x, y) if long else self.rig.tap(x, y), what, point)
