@@ -18,6 +18,7 @@ from .dots import page_indicators
 from .edges import edge_map, without_bar_tops, work_copy
 from .grouping import merge_pieces, nest
 from .shape import fill_ratio
+from .soft_edges import soft_outlines, with_outlines
 
 BAR_DEPTH = 0.008  # of the width (~3 dp): flat rows under the top edge of a bar or a keyboard
 
@@ -33,11 +34,15 @@ class UiedDetector:
         text_max_height: float = 0.07,
         field_max_height: float = 0.17,
         icon_pad: float = ICON_PAD,
+        soft_reach: int = 6,  # work px each side for outlines too soft for min_step (0: off)
+        soft_min_long: float = 0.14,
+        soft_min_short: float = 0.1,
     ):
         if work_width < 64:
             raise PluginError(f"detector 'uied': work_width must be at least 64 px, got {work_width}")
         self.work_width, self.min_step = work_width, min_step
         self.min_side, self.merge_gap, self.icon_pad = min_side, merge_gap, icon_pad
+        self.soft_reach, self.soft_min_long, self.soft_min_short = soft_reach, soft_min_long, soft_min_short
         self.rules = Rules(
             icon_max=icon_max, text_max_height=text_max_height, field_max_height=field_max_height, min_step=min_step
         )
@@ -50,6 +55,26 @@ class UiedDetector:
         parts = [
             c for c in components(cut, self.min_side * width) if not is_separator(c.box, width, thin=0.004 * width + 1)
         ]
+        if self.soft_reach > 1:
+            soft = soft_outlines(
+                small,
+                self.min_step,
+                self.soft_reach,
+                self.soft_min_long * width,
+                self.soft_min_short * width,
+                parts,
+                self.rules.screen_share_max,
+            )
+            if soft:
+                edges = with_outlines(edges, soft)
+                cut = with_outlines(cut, soft)
+                parts = [
+                    c
+                    for c in components(cut, self.min_side * width)
+                    if not is_separator(c.box, width, thin=0.004 * width + 1)
+                ]
+                for c in parts:
+                    c.soft = any(c.box.iou(b) >= 0.9 for b in soft)
         parts = merge_pieces(parts, self.merge_gap * width, self.rules.icon_max * width)
         indicators, parts = page_indicators(parts, 0.03 * width, 0.01 * width)
         found = [self._element("PageIndicator", c, edges, scale, image) for c in indicators]

@@ -56,6 +56,15 @@ def _text_bearing_class(box: Box, contents: list[Component], width: float) -> st
     return "TextButton"
 
 
+def _holds_a_picture(comp: Component, width: float, rules: Rules) -> bool:
+    """A softly outlined box is a picture when it holds something larger than an icon that is no
+    line of text (a blurred photo's content); else its shading is only the camera's blur around a
+    label or an icon."""
+    return any(
+        max(c.box.width, c.box.height) > rules.icon_max * width and not text_like(c, width, rules) for c in comp.inside
+    )
+
+
 def _switch(comp: Component, edges: np.ndarray, width: float) -> bool:
     """A pill-shaped track, maybe holding a round thumb at one of its ends."""
     box = comp.box
@@ -112,6 +121,7 @@ def classify(
             side > rules.icon_max * width
             and fill >= 0.75
             and shading_share(image, edges, box, rules.min_step) >= rules.shading
+            and (not comp.soft or _holds_a_picture(comp, width, rules))
         ):
             return "Image", True  # a picture, maybe with a caption over it
         if (

@@ -15,6 +15,7 @@ class Component:
     box: Box
     pieces: list[Box] = field(default_factory=list)  # the connected components merged into it
     inside: list[Component] = field(default_factory=list)
+    soft: bool = False  # its outline was seen only over a wide stencil (soft_edges)
 
 
 def components(edges: np.ndarray, min_side: float) -> list[Component]:
