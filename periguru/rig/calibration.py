@@ -106,13 +106,23 @@ def require_calibration(path: Path, rig_id: str, how: str = HOW_TO_CALIBRATE) ->
     return calibration
 
 
-def fit_homography(screen_points, arm_points) -> tuple[np.ndarray, np.ndarray]:
-    """The least-squares homography from screen pixels to arm metres, and each point's residual in mm."""
+def fit_homography(screen_points, arm_points, model: str = "homography") -> tuple[np.ndarray, np.ndarray]:
+    """The least-squares map from screen pixels to arm metres, as a 3x3 homography, and each point's residual
+    in mm. `model` "affine" fits 6 parameters instead of 8: exact for a flat screen under an arm whose
+    plane is the glass's, and far steadier beyond the tapped grid (no perspective terms fitted to noise)."""
     src = np.asarray(screen_points, np.float64).reshape(-1, 2)
     dst = np.asarray(arm_points, np.float64).reshape(-1, 2)
+    if model not in ("homography", "affine"):
+        raise CalibrationError(f"the calibration's model is 'homography' or 'affine', not {model!r}")
     if len(src) < 4:
         raise CalibrationError(f"a homography needs at least 4 calibration points, not {len(src)}")
-    homography, _ = cv2.findHomography(src, dst, 0)
+    homography: np.ndarray | None
+    if model == "affine":
+        design = np.c_[src, np.ones(len(src))]
+        affine, _, rank, _ = np.linalg.lstsq(design, dst, rcond=None)
+        homography = np.vstack([affine.T, [0.0, 0.0, 1.0]]) if rank == 3 else None
+    else:
+        homography, _ = cv2.findHomography(src, dst, 0)
     if homography is None:
         raise CalibrationError(
             "the calibration points fit no homography (all on one line?): tap a grid that spans the screen"
@@ -122,9 +132,15 @@ def fit_homography(screen_points, arm_points) -> tuple[np.ndarray, np.ndarray]:
 
 
 def new_calibration(
-    screen_points, arm_points, screen_size, rig_id: str, camera_pose: dict | None = None, nominal_base=None
+    screen_points,
+    arm_points,
+    screen_size,
+    rig_id: str,
+    camera_pose: dict | None = None,
+    nominal_base=None,
+    model: str = "homography",
 ) -> Calibration:
-    homography, residuals = fit_homography(screen_points, arm_points)
+    homography, residuals = fit_homography(screen_points, arm_points, model)
     return Calibration(
         homography=homography.tolist(),
         screen_size=[int(v) for v in screen_size],

@@ -25,6 +25,9 @@ from .rig import MujocoRig
 from .settings import RigSettings
 
 HOW = "periguru calibrate +rig=mujoco"
+# The arm's plane is the glass's, so screen pixels map to arm metres by an affine map; a full homography
+# fits its 2 perspective terms to servo noise and errs up to 4 mm beyond the tapped grid (at the edges).
+FIT = "affine"
 MARGIN = (
     0.2,
     0.12,
@@ -108,6 +111,7 @@ def calibrate(rig: MujocoRig, rectifier=None, grid: int | None = None, log=None)
             "resolution": [c.width, c.height],
         },
         nominal_base=rig.settings.arm.nominal_base,
+        model=FIT,
     )
 
 
@@ -130,13 +134,19 @@ def ensure_calibrated(rig: MujocoRig, rectifier=None, log=None) -> Calibration:
     """The saved calibration if it fits this rig, else a fresh one (made, checked and saved). Simulation
     only: a real rig is calibrated on purpose, with `periguru calibrate`."""
     try:
-        return load_calibration(rig)
+        calibration = load_calibration(rig)
+        if _is_affine(calibration):
+            return calibration  # else a file from before the affine fit: made again
     except CalibrationError:
         pass
     calibration = calibrate(rig, rectifier, log=log)
     check_quality(calibration, rig)
     calibration.save(file_of(rig))
     return calibration
+
+
+def _is_affine(calibration: Calibration) -> bool:
+    return bool(np.allclose(np.asarray(calibration.homography, float)[2], [0.0, 0.0, 1.0]))
 
 
 def calibrate_from_config(cfg) -> Calibration:
