@@ -33,16 +33,26 @@ from .rig import rig_of
 NAV_BAR_DP, DP_PER_WIDTH = 48.0, 411.43  # Android's navigation bar, and the width of a phone in dp
 SCROLL_TOP_DP = 80.0  # swipes start below the status and tool bars
 TEXT_MATCH = 0.92  # how alike the typed and the read text must be (OCR slack)
+SYMBOLS_PAGE_KEY = "ABC"  # the label of the symbols page's key back to the letters
+FIELD_MATCH = 0.5  # a read line this like the typed text is the field, mistyped: it is corrected
 
 
 class MujocoActuator:
     """`scroll_fraction`: how much of the scrollable area one Scroll swipes; `back`: "button" (tap the
     navigation bar's back button) or "edge" (the edge swipe); `verify_text`: after typing, read the
-    screen through the camera (rectifier `markers`, OCR `rapidocr`) and say when the text is not seen."""
+    screen through the camera (rectifier `markers`, OCR `rapidocr`) and say when the text is not seen;
+    `correct_text`: then, once, delete back to the last character read right and type the rest again."""
 
     simulated = True  # nothing it touches is real: the guard applies guard.simulated
 
-    def __init__(self, session=None, scroll_fraction: float = 0.5, back: str = "button", verify_text: bool = True):
+    def __init__(
+        self,
+        session=None,
+        scroll_fraction: float = 0.5,
+        back: str = "button",
+        verify_text: bool = True,
+        correct_text: bool = True,
+    ):
         if back not in ("button", "edge"):
             raise PluginError(f"actuator.back is 'button' or 'edge', not {back!r}")
         if not 0.1 <= scroll_fraction <= 0.9:
@@ -50,6 +60,7 @@ class MujocoActuator:
         self.rig = rig_of(session)
         self.calibration = load_calibration(self.rig)
         self.scroll_fraction, self.back, self.verify_text = scroll_fraction, back, verify_text
+        self.correct_text = correct_text
         self.last_touch: TouchLog | None = None  # what the stylus did in the last action (for benchmarks)
         self._reader = None
 
@@ -196,27 +207,9 @@ class MujocoActuator:
         except ValueError as exc:
             return Outcome(False, f"cannot type {text!r}: {exc}", changed=False, reason="cannot_type")
         before = self.rig.phone.version
-        page, shift = "letters", False  # a keyboard opens on its letters, unshifted
-        last = None
-        for code in codes + ([] if _ends_on_letters(codes) else ["letters"]):
-            keys = perceived_keys(keyboard.box, self._size(screen)[0], page, shift)
-            key = keys.get(code) or keys.get(code.lower())
-            if key is None:
-                return Outcome(
-                    False,
-                    f"no key for {code!r} on the keyboard",
-                    _rounded(last),
-                    changed=self.rig.phone.version != before,
-                    reason="cannot_type",
-                )
-            last = key.center
-            x, y = self._arm_point(last, screen)
-            done = self._touch(lambda x=x, y=y: self.rig.tap(x, y), f"key {code!r}", last)
-            if isinstance(done, Outcome):
-                done.feedback = f"typing {text!r} stopped: {done.feedback}"
-                done.changed = self.rig.phone.version != before
-                return done
-            page, shift = _next_state(code, page, shift)
+        failed, last = self._tap_keys(codes, keyboard.box, screen, text, before)
+        if failed is not None:
+            return failed
         changed = self.rig.phone.version != before
         if not changed:
             return Outcome(
@@ -226,24 +219,69 @@ class MujocoActuator:
                 changed=False,
                 reason="nothing_changed",
             )
-        note = self._check_typed(text) if self.verify_text else ""
+        if not self.verify_text:
+            return Outcome(True, "", _rounded(last), changed=True)
+        seen, note, lines = self._check_typed(text)
+        seen = None if seen is None else seen.rstrip("|").rstrip()  # the field's cursor is no text
+        if self.correct_text and seen is not None and seen != text and _similarity(text, seen) >= FIELD_MATCH:
+            # one correction (the check above forgives case and one slip; this one does not): delete back
+            # to the last character read right, and type the rest again
+            kept = _common_prefix(text, seen)
+            fix = ["backspace"] * (len(seen) - kept) + plan_typing(text[kept:])
+            if SYMBOLS_PAGE_KEY in lines:  # the key back to the letters was missed: the symbols are up
+                fix = ["letters"] + fix
+            page = "symbols" if fix[0] == "letters" else "letters"
+            failed, fixed_last = self._tap_keys(fix, keyboard.box, screen, text, before, page)
+            if failed is not None:
+                return failed
+            last = fixed_last or last
+            _, note, _ = self._check_typed(text)
         return Outcome(True, note, _rounded(last), changed=True)
 
-    def _check_typed(self, text: str) -> str:
-        """Read the screen through the camera and say so when the typed text is not seen on it."""
+    def _tap_keys(
+        self, codes: list[str], box: Box, screen: Screen, text: str, before: int, page: str = "letters"
+    ) -> tuple[Outcome | None, Point | None]:
+        """Tap each key, from `page` unshifted (a keyboard opens on its letters; typing leaves it there)."""
+        shift = False
+        last = None
+        for code in codes + ([] if _ends_on_letters(codes, page) else ["letters"]):
+            keys = perceived_keys(box, self._size(screen)[0], page, shift)
+            key = keys.get(code) or keys.get(code.lower())
+            if key is None:
+                return Outcome(
+                    False,
+                    f"no key for {code!r} on the keyboard",
+                    _rounded(last),
+                    changed=self.rig.phone.version != before,
+                    reason="cannot_type",
+                ), last
+            last = key.center
+            x, y = self._arm_point(last, screen)
+            done = self._touch(lambda x=x, y=y: self.rig.tap(x, y), f"key {code!r}", last)
+            if isinstance(done, Outcome):
+                done.feedback = f"typing {text!r} stopped: {done.feedback}"
+                done.changed = self.rig.phone.version != before
+                return done, last
+            page, shift = _next_state(code, page, shift)
+        return None, last
+
+    def _check_typed(self, text: str) -> tuple[str | None, str, list[str]]:
+        """Read the screen through the camera: the line most like the typed text (None when unread), a
+        note when the text is not seen on it, and every line read."""
         try:
             image = self._rectified()
-            lines = [e.text for e in self._ocr().read(image) if getattr(e, "text", "")]
+            lines = [e.text.strip() for e in self._ocr().read(image) if getattr(e, "text", "")]
         except PeriguruError as exc:
-            return f"(could not check the typed text on the screen: {exc})"
+            return None, f"(could not check the typed text on the screen: {exc})", []
         best = max(lines, key=lambda line: _similarity(text, line), default="")
         if _similarity(text, best) >= TEXT_MATCH:
-            return ""
-        return (
+            return best, "", lines
+        note = (
             f"typed {text!r}, but the screen does not show it"
             + (f" (the closest text seen: {best!r})" if best else "")
             + ": a key may have been missed"
         )
+        return best or None, note, lines
 
     def _rectified(self):
         from periguru.plugins import get_registry
@@ -290,8 +328,7 @@ def _next_state(code: str, page: str, shift: bool) -> tuple[str, bool]:
     return page, shift
 
 
-def _ends_on_letters(codes: list[str]) -> bool:
-    page = "letters"
+def _ends_on_letters(codes: list[str], page: str = "letters") -> bool:
     for code in codes:
         page = _next_state(code, page, False)[0]
     return page == "letters"
@@ -312,6 +349,16 @@ def _similarity(typed: str, seen: str) -> float:
     # the read line may hold more than the field (a hint, a label): compare with its best-aligned part
     start = max(0, best.b - best.a)
     return SequenceMatcher(None, a, b[start : start + len(a)]).ratio()
+
+
+def _common_prefix(wanted: str, seen: str) -> int:
+    """How many of the read line's first characters are the wanted text's."""
+    kept = 0
+    for a, b in zip(wanted, seen):
+        if a != b:
+            break
+        kept += 1
+    return kept
 
 
 def _rounded(point: Point | None) -> Point | None:
