@@ -30,12 +30,12 @@ def _fields(detector: UiedDetector, image: np.ndarray) -> list:
 def test_a_blurred_low_contrast_field_is_found_only_over_the_wide_stencil():
     blurred = _screen(blur=5.0)
     assert not _fields(UiedDetector(soft_reach=0), blurred)
-    assert _fields(UiedDetector(), blurred)
+    assert _fields(UiedDetector(soft_reach=6), blurred)
 
 
 def test_a_sharp_screen_is_detected_the_same_with_and_without_the_wide_stencil():
     sharp = _screen(blur=0)
-    with_soft = [(e.cls, e.box.rounded()) for e in UiedDetector().detect(sharp)]
+    with_soft = [(e.cls, e.box.rounded()) for e in UiedDetector(soft_reach=6).detect(sharp)]
     without = [(e.cls, e.box.rounded()) for e in UiedDetector(soft_reach=0).detect(sharp)]
     assert with_soft == without
-    assert _fields(UiedDetector(), sharp)
+    assert _fields(UiedDetector(soft_reach=6), sharp)

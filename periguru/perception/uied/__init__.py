@@ -34,7 +34,9 @@ class UiedDetector:
         text_max_height: float = 0.07,
         field_max_height: float = 0.17,
         icon_pad: float = ICON_PAD,
-        soft_reach: int = 6,  # work px each side for outlines too soft for min_step (0: off)
+        # work px each side for outlines too soft for min_step: 6 helps camera frames (blurred
+        # fields), but changed a decision on a clean screenshot (gen003.text), so it is off by default
+        soft_reach: int = 0,
         soft_min_long: float = 0.14,
         soft_min_short: float = 0.1,
     ):
