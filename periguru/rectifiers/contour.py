@@ -43,7 +43,7 @@ class ContourRectifier:
     (gain, the default; none, flat_field, unsharp, all);
     `max_glare`: the largest saturated patch tolerated, as a share of the screen; `min_screen_px`:
     the screen's shortest side in the frame; `denoise`: the camera's noise removed before the warp
-    (periguru.rectifiers.denoise: bilateral, the default; nl_means; none)."""
+    (periguru.rectifiers.denoise: none, the default; bilateral; nl_means)."""
 
     def __init__(
         self,
@@ -55,7 +55,7 @@ class ContourRectifier:
         light: str = "gain",
         max_glare: float = 0.01,
         min_screen_px: float = 120.0,
-        denoise: str = "bilateral",
+        denoise: str = "none",
     ):
         self.size = output_size(width, height, PhoneCase())
         self.denoise = check_denoise(denoise)

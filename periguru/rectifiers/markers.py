@@ -39,7 +39,7 @@ class MarkersRectifier:
     in the frame; `max_error_px`: the largest mean distance of the marker corners from the fit, in
     screenshot px; `refine_edges`: move the corners onto the screen's edges where all four are clearly
     seen (sub-pixel, within EDGE_REACH_PX of the markers' fit); `denoise`: the camera's noise removed
-    before the warp (periguru.rectifiers.denoise: bilateral, the default; nl_means; none); `case`: the phone case (a PhoneCase or
+    before the warp (periguru.rectifiers.denoise: none, the default; bilateral; nl_means); `case`: the phone case (a PhoneCase or
     its fields; default the standard one)."""
 
     def __init__(
@@ -52,7 +52,7 @@ class MarkersRectifier:
         min_screen_px: float = 120.0,
         max_error_px: float = 6.0,
         refine_edges: bool = True,
-        denoise: str = "bilateral",
+        denoise: str = "none",
         case: PhoneCase | dict | None = None,
     ):
         self.case = PhoneCase(**case) if isinstance(case, dict) else case or PhoneCase()

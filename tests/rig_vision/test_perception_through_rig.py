@@ -105,6 +105,6 @@ def test_denoising_before_the_warp_leaves_fewer_spurious_elements(news_through_t
     frame, _, truths, items = news_through_the_rig
     perceive = default_perception().perceive
     raw = score_screen(perceive(MarkersRectifier(denoise="none").rectify(frame)), truths, items)
-    cleaned = score_screen(perceive(MarkersRectifier().rectify(frame)), truths, items)
+    cleaned = score_screen(perceive(MarkersRectifier(denoise="bilateral").rectify(frame)), truths, items)
     assert len(cleaned.spurious) <= len(raw.spurious)
     assert summary([cleaned])["element_f1_50"] >= summary([raw])["element_f1_50"]
