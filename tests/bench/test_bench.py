@@ -7,21 +7,7 @@ import subprocess
 import sys
 
 import pytest
-
-
-def bench(*args, cwd, timeout=600):
-    return subprocess.run(
-        [sys.executable, "-m", "periguru.bench.cli", *args],
-        cwd=cwd,
-        capture_output=True,
-        text=True,
-        timeout=timeout,
-        env=dict(os.environ),
-    )
-
-
-def lines(path):
-    return [json.loads(line) for line in path.read_text().splitlines() if line.strip()]
+from bench_helpers import bench, lines
 
 
 @pytest.mark.slow

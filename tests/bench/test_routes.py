@@ -2,32 +2,17 @@
 
 import csv
 import json
-import os
 import subprocess
 import sys
 
 import pytest
+from bench_helpers import bench, lines
 from hydra import compose, initialize_config_module
 
 from periguru.bench.metrics import route_summary
 from periguru.bench.results import TaskResult
 from periguru.bench.routes import route_config, routes_of, uses_rig
 from periguru.errors import PeriguruError
-
-
-def bench(*args, cwd, timeout=600):
-    return subprocess.run(
-        [sys.executable, "-m", "periguru.bench.cli", *args],
-        cwd=cwd,
-        capture_output=True,
-        text=True,
-        timeout=timeout,
-        env=dict(os.environ),
-    )
-
-
-def lines(path):
-    return [json.loads(line) for line in path.read_text().splitlines() if line.strip()]
 
 
 def composed(*overrides):
