@@ -10,11 +10,12 @@ from __future__ import annotations
 
 import time
 
-from periguru.actions import Back, Cell, Finish, LongPress, Scroll, Tap, Text, format_action
+from periguru.actions import Back, Finish, LongPress, Scroll, Tap, Text, format_action
 from periguru.episode import Outcome
-from periguru.errors import ActionError, BadTargetError, PluginError
+from periguru.errors import ActionError, PluginError
 from periguru.geometry import Box, Point
 from periguru.screen import Screen
+from periguru.targets import point_on_screen, touch_point
 
 from .device import shared_device
 from .text_input import ADB_KEYBOARD, shell_commands
@@ -78,19 +79,9 @@ class AdbActuator:
         return width / (screen.width or width), height / (screen.height or height)
 
     def _point_of(self, target, screen: Screen) -> tuple[int, int]:
-        if isinstance(target, Cell):
-            raise BadTargetError(f"grid cell {target.index} must be turned into a point before it is touched")
+        point = point_on_screen(touch_point(target, screen), screen.width, screen.height)
         sx, sy = self._scale(screen)
-        if isinstance(target, Point):
-            point = target
-        elif isinstance(target, int) and not isinstance(target, bool):
-            point = screen.element(target).box.center
-        else:
-            raise BadTargetError(f"cannot touch {target!r}: give an element id or a point")
         x, y = point.x * sx, point.y * sy
-        width, height = screen.width * sx, screen.height * sy
-        if not (0 <= x < width and 0 <= y < height):
-            raise BadTargetError(f"({point.x:.0f}, {point.y:.0f}) is off the screen")
         return round(x), round(y)
 
     def _scroll_line(self, action: Scroll, screen: Screen) -> tuple[tuple[int, int], tuple[int, int]]:

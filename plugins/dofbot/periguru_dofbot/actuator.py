@@ -7,14 +7,15 @@ from __future__ import annotations
 
 import numpy as np
 
-from periguru.actions import Back, Cell, Finish, LongPress, Scroll, Tap, Text, format_action
+from periguru.actions import Back, Finish, LongPress, Scroll, Tap, Text, format_action
 from periguru.episode import Outcome
-from periguru.errors import ActionError, BadTargetError
+from periguru.errors import ActionError
 from periguru.geometry import Box, Point
 from periguru.rig.calibration import Calibration, calibration_path, require_calibration
 from periguru.rig.kinematics import UnreachableError
 from periguru.rig.trajectory import Motion, Planner
 from periguru.screen import Screen
+from periguru.targets import point_on_screen, touch_point
 
 from . import bus as servo_bus
 from .arm import DofbotArm, Safety, ServoMap, UnsafeMotion, servo_geometry
@@ -115,17 +116,7 @@ class DofbotActuator:
         self.arm.run(self.planner.press(self.arm.q, x, y, hold, final=self.arm.park))
 
     def _point_of(self, target, screen: Screen) -> Point:
-        if isinstance(target, Cell):
-            raise BadTargetError(f"grid cell {target.index} must be turned into a point before it is touched")
-        if isinstance(target, Point):
-            point = target
-        elif isinstance(target, int) and not isinstance(target, bool):
-            point = screen.element(target).box.center
-        else:
-            raise BadTargetError(f"cannot touch {target!r}: give an element id or a point")
-        if not (0 <= point.x < screen.width and 0 <= point.y < screen.height):
-            raise BadTargetError(f"({point.x:.0f}, {point.y:.0f}) is off the screen")
-        return point
+        return point_on_screen(touch_point(target, screen), screen.width, screen.height)
 
     def _scroll_line(self, action: Scroll, screen: Screen) -> tuple[Point, Point]:
         area = Box(0, 0.08 * screen.height, screen.width, 0.9 * screen.height)
