@@ -1,5 +1,10 @@
 """Detector `yolov5`: a YOLOv5-family network trained here on the simulated phone's screens
-(`python -m periguru.training.yolo`, see weights/TRAINING.md), run by onnxruntime."""
+(`python -m periguru.training.yolo`, see weights/TRAINING.md), run by onnxruntime.
+
+It also runs a model you bring: `detector.model=PATH.onnx`, any YOLOv5- or YOLOv8-format ONNX export
+(ultralytics' `export format=onnx`, without NMS). The input size is read from the model, the output
+layout from its shape, the class names from its metadata or `detector.classes=data.yaml`; names are
+mapped to perception's classes by `class_map.PERCEPTION_CLASS`."""
 
 from __future__ import annotations
 
@@ -12,49 +17,79 @@ from ...elements import Element
 from ...errors import PluginError
 from ...geometry import Box
 from ..onnx_offline import model_session
-from .classes import CLASSES, REPORTED_AS
+from .class_map import perception_classes
+from .class_names import names_in_metadata, names_in_yaml
+from .classes import CLASSES
 from .decode import CONFIDENCE, OVERLAP, detections
 from .letterbox import letterbox
+from .model_format import ModelFormat, input_size, output_format
 
 WEIGHTS = Path(__file__).parent / "weights" / "gui-yolov5.onnx"
+WHO = "detector 'yolov5'"
+EXPECTED_MODEL = "a YOLOv5 or YOLOv8 detection model exported to ONNX (ultralytics: `export format=onnx`)"
 
 
 class Yolov5Detector:
-    def __init__(self, model: str = "", confidence: float = CONFIDENCE, overlap: float = OVERLAP):
+    """`model`: an ONNX file ("" = the shipped one); `classes`: a data.yaml naming its classes when
+    the model's metadata does not; `unknown_classes`: keep or drop classes perception does not know."""
+
+    def __init__(
+        self,
+        model: str = "",
+        confidence: float = CONFIDENCE,
+        overlap: float = OVERLAP,
+        classes: str = "",
+        unknown_classes: str = "keep",
+    ):
         path = Path(model).expanduser() if model else WEIGHTS
         if not path.is_file():
             raise PluginError(
-                f"detector 'yolov5': no model file at {path}; train one with "
+                f"{WHO}: no model file at {path}; train one with "
                 "`python -m periguru.training.yolo` or set detector.model"
             )
         if not 0 < confidence < 1 or not 0 < overlap <= 1:
             raise PluginError(
-                "detector 'yolov5': confidence must lie in (0, 1) and overlap in (0, 1], "
-                f"got {confidence} and {overlap}"
+                f"{WHO}: confidence must lie in (0, 1) and overlap in (0, 1], got {confidence} and {overlap}"
             )
-        self.session = model_session(str(path), "detector 'yolov5'")
-        shape = self.session.get_inputs()[0].shape  # (1, 3, height, width)
-        self.input_size = (int(shape[3]), int(shape[2]))
-        classes = int(self.session.get_outputs()[0].shape[-1]) - 5
-        if not 1 <= classes <= len(CLASSES):
-            raise PluginError(
-                f"detector 'yolov5': {path} predicts {classes} classes; this version knows "
-                f"{len(CLASSES)} ({', '.join(CLASSES)})"
-            )
+        try:
+            self.session = model_session(str(path), WHO)
+        except PluginError as error:
+            raise PluginError(f"{error} (expected {EXPECTED_MODEL})") from None
+        metadata = dict(self.session.get_modelmeta().custom_metadata_map)
+        names = names_in_yaml(Path(classes).expanduser()) if classes else names_in_metadata(metadata, path)
+        self.input_size = input_size(self.session.get_inputs()[0].shape, metadata, path)
+        self.format: ModelFormat = output_format(
+            self.session.get_outputs()[0].shape, len(names) if names else None, path, self.input_size
+        )
+        if names is None:
+            names = self._own_class_names(path)
+        self.classes = perception_classes(names, unknown_classes, str(path))
+        self.kept = np.array([c is not None for c in self.classes])
         self.confidence, self.overlap = confidence, overlap
+
+    def _own_class_names(self, path: Path) -> list[str]:
+        """A model without names is taken for one trained here (its classes a prefix of CLASSES)."""
+        count = self.format.classes
+        if not 1 <= count <= len(CLASSES):
+            raise PluginError(
+                f"{WHO}: {path} predicts {count} classes and names none; this version knows "
+                f"{len(CLASSES)} ({', '.join(CLASSES)}): give the model's names with detector.classes=data.yaml"
+            )
+        return list(CLASSES[:count])
 
     def detect(self, image: np.ndarray) -> list[Element]:
         fitted, scale = letterbox(image, self.input_size)
         batch = np.ascontiguousarray(fitted.transpose(2, 0, 1)[None], dtype=np.float32) / 255.0
-        rows = self.session.run(None, {self.session.get_inputs()[0].name: batch})[0][0]
-        boxes, _, classes = detections(rows, self.confidence, self.overlap)
+        output = self.session.run(None, {self.session.get_inputs()[0].name: batch})[0][0]
+        rows = output if self.format.channels_last else output.T
+        boxes, _, classes = detections(rows, self.confidence, self.overlap, self.format.objectness, self.kept)
         height, width = image.shape[:2]
         found = []
         for box, k in zip(boxes / scale, classes):
-            name = CLASSES[int(k)]
+            name = self.classes[int(k)]
             clipped = Box(*box.tolist()).clipped(width, height)
-            if clipped.width >= 1 and clipped.height >= 1:
-                found.append(Element(0, REPORTED_AS.get(name, name), clipped, source="yolov5"))
+            if name is not None and clipped.width >= 1 and clipped.height >= 1:
+                found.append(Element(0, name, clipped, source="yolov5"))
         return found
 
 

@@ -18,8 +18,7 @@ CLASSES = (
     "Key",
     BLOCK,
 )
-# A keyboard key is found as a key (its own look) but reported as what perception expects of it.
-REPORTED_AS = {"Key": "TextButton"}
+# A keyboard key is found as a key (its own look) but reported as a TextButton: class_map.PERCEPTION_CLASS.
 _SYSTEM_BAR_CLASSES = {"android.widget.TextView": "Text", "android.widget.ImageView": "Icon"}
 
 

@@ -1,0 +1,156 @@
+"""Bring your own model: the `yolov5` detector runs YOLOv5- and YOLOv8-format ONNX exports, reads
+their input size, output layout and class names, maps VINS names to perception's classes, and says
+clearly what is wrong with a file that does not fit. The models are real ONNX files made from the
+shipped one by graph surgery (tests/perceive/yolo_exports.py), run on real simulated screenshots."""
+
+from __future__ import annotations
+
+import logging
+from functools import lru_cache
+
+import pytest
+import yaml
+from yolo_exports import classifier, v5_with_names, v8_export
+
+from periguru.errors import PluginError
+from periguru.perception.yolo import WEIGHTS, Yolov5Detector
+from periguru.perception.yolo.class_map import PERCEPTION_CLASS, normalised
+from periguru.perception.yolo.classes import CLASSES
+from periguru.sim.runtime.phone import Phone
+
+pytestmark = pytest.mark.skipif(not WEIGHTS.is_file(), reason="no trained model shipped")
+OWN_NAMES = dict(enumerate(CLASSES))
+# VINS's names (and two it does not have) in the shipped model's slots: Image's slot is called
+# BackgroundImage, TextButton's Button, Key's UpperTaskBar (dropped) and Block's Slider (unknown).
+VINS_NAMES = {
+    0: "Text",
+    1: "Icon",
+    2: "BackgroundImage",
+    3: "Button",
+    4: "EditText",
+    5: "Switch",
+    6: "CheckedTextView",
+    7: "PageIndicator",
+    8: "UpperTaskBar",
+    9: "Slider",
+}
+
+
+@lru_cache(maxsize=4)
+def screenshot(app: str = "news", theme: str = "light", keyboard: bool = False):
+    phone = Phone(app, theme=theme, start="contacts" if app == "messages" else None)
+    if keyboard:
+        field = next(n for n in phone.nodes() if n.vins == "EditText")
+        phone.tap(field.bounds.center.x, field.bounds.center.y)
+    return phone.screenshot()
+
+
+@pytest.fixture(scope="module")
+def shipped():
+    return Yolov5Detector()
+
+
+def found(detector, image):
+    return sorted(((e.cls, *e.box.rounded()) for e in detector.detect(image)), key=str)
+
+
+def assert_same_boxes(mine, theirs):
+    assert len(mine) == len(theirs) > 20
+    for (cls, *box), (their_cls, *their_box) in zip(mine, theirs):
+        assert cls == their_cls and max(abs(a - b) for a, b in zip(box, their_box)) <= 1
+
+
+@pytest.mark.parametrize(("app", "theme"), [("news", "light"), ("chirp", "rose")])
+def test_a_yolov8_export_with_names_in_its_metadata_finds_the_same_boxes(tmp_path, shipped, app, theme):
+    model = v8_export(tmp_path / "v8.onnx", names=OWN_NAMES)
+    detector = Yolov5Detector(model=str(model))
+    assert detector.format.channels_last is False and detector.format.objectness is False
+    assert detector.input_size == shipped.input_size == (320, 704)
+    assert_same_boxes(found(detector, screenshot(app, theme)), found(shipped, screenshot(app, theme)))
+
+
+def test_names_from_a_data_yaml_as_a_list_or_a_dict(tmp_path, shipped):
+    model = v8_export(tmp_path / "v8.onnx")  # no names in the metadata
+    image = screenshot()
+    as_list, as_dict = tmp_path / "list.yaml", tmp_path / "dict.yaml"
+    as_list.write_text(yaml.safe_dump({"nc": len(CLASSES), "names": list(CLASSES)}))
+    as_dict.write_text("names:\n" + "".join(f"  {i}: {name}\n" for i, name in OWN_NAMES.items()))
+    for names in (as_list, as_dict):
+        assert_same_boxes(found(Yolov5Detector(model=str(model), classes=str(names)), image), found(shipped, image))
+
+
+def test_an_open_input_size_is_read_from_the_metadata(tmp_path, shipped):
+    model = v8_export(tmp_path / "open.onnx", names=OWN_NAMES, open_input=True, imgsz="[704, 320]")
+    detector = Yolov5Detector(model=str(model))
+    assert detector.input_size == (320, 704)
+    assert_same_boxes(found(detector, screenshot()), found(shipped, screenshot()))
+
+
+def test_vins_names_are_mapped_and_an_unknown_one_is_kept_with_one_warning(tmp_path, shipped, caplog):
+    model = v5_with_names(tmp_path / "vins.onnx", VINS_NAMES)
+    with caplog.at_level(logging.WARNING):
+        detector = Yolov5Detector(model=str(model))
+    warnings = [r.getMessage() for r in caplog.records if r.levelno == logging.WARNING]
+    assert len(warnings) == 1 and "Slider" in warnings[0] and "unknown_classes=drop" in warnings[0]
+    assert detector.classes[:4] == ["Text", "Icon", "Image", "TextButton"]
+    assert detector.classes[8] is None and detector.classes[9] == "Slider"
+
+    image = screenshot()
+    theirs = {(cls, *box) for cls, *box in found(shipped, image)}
+    renamed = {"Block": "Slider"}
+    for cls, *box in found(detector, image):
+        assert (next(k for k, v in renamed.items() if v == cls) if cls in renamed.values() else cls, *box) in theirs
+    assert any(cls == "Slider" for cls, *_ in found(detector, image))
+
+    dropping = Yolov5Detector(model=str(model), unknown_classes="drop")
+    assert not any(cls == "Slider" for cls, *_ in found(dropping, image))
+
+
+def test_a_dropped_class_takes_its_boxes_away_the_keyboard_keys(tmp_path, shipped):
+    image = screenshot("messages", "light", keyboard=True)
+    keys_dropped = Yolov5Detector(model=str(v5_with_names(tmp_path / "vins.onnx", VINS_NAMES)))
+    assert len(found(shipped, image)) - len(found(keys_dropped, image)) >= 20  # the keyboard's keys
+
+
+def test_the_mapping_table_covers_vins_and_perceptions_own_classes():
+    for name in ("BackgroundImage", "CheckedTextView", "Icon", "EditText", "Image", "Text", "TextButton"):
+        assert PERCEPTION_CLASS[normalised(name)] is not None
+    for name in ("Drawer", "Modal"):
+        assert PERCEPTION_CLASS[normalised(name)] == name  # containers the document nests into
+    assert PERCEPTION_CLASS[normalised("UpperTaskBar")] is None  # perception finds the toolbar itself
+    assert normalised("Background Image") == normalised("background_image") == "backgroundimage"
+
+
+def test_a_file_that_is_not_onnx_names_the_file_and_what_was_expected(tmp_path):
+    text = tmp_path / "model.onnx"
+    text.write_text("this is not a model")
+    with pytest.raises(PluginError, match=r"model\.onnx.*expected a YOLOv5 or YOLOv8 detection model"):
+        Yolov5Detector(model=str(text))
+
+
+def test_a_model_with_a_wrong_output_shape_names_what_was_expected(tmp_path):
+    with pytest.raises(PluginError, match=r"cls\.onnx gives an output of shape \(1, 3\); expected a YOLOv5"):
+        Yolov5Detector(model=str(classifier(tmp_path / "cls.onnx")))
+
+
+def test_names_that_do_not_fit_the_model_are_refused(tmp_path):
+    model = v8_export(tmp_path / "v8.onnx")
+    three = tmp_path / "three.yaml"
+    three.write_text("names: [Text, Icon, Image]\n")
+    with pytest.raises(PluginError, match=r"v8\.onnx predicts 14 values per box, which fits neither 3 classes"):
+        Yolov5Detector(model=str(model), classes=str(three))
+    wrong_nc = tmp_path / "nc.yaml"
+    wrong_nc.write_text("nc: 4\nnames: [Text, Icon, Image]\n")
+    with pytest.raises(PluginError, match=r"nc\.yaml says nc: 4 but lists 3 names"):
+        Yolov5Detector(model=str(model), classes=str(wrong_nc))
+    no_names = tmp_path / "empty.yaml"
+    no_names.write_text("path: ../datasets\n")
+    with pytest.raises(PluginError, match=r"empty\.yaml holds no `names`"):
+        Yolov5Detector(model=str(model), classes=str(no_names))
+    with pytest.raises(PluginError, match=r"no class-names file at .*absent\.yaml"):
+        Yolov5Detector(model=str(model), classes=str(tmp_path / "absent.yaml"))
+    gappy = v8_export(tmp_path / "gappy.onnx", names={0: "Text", 2: "Icon"})
+    with pytest.raises(PluginError, match=r"numbers its classes \[0, 2\]"):
+        Yolov5Detector(model=str(gappy))
+    with pytest.raises(PluginError, match="unknown_classes must be one of keep, drop"):
+        Yolov5Detector(unknown_classes="maybe")
