@@ -59,6 +59,7 @@ DEFAULT_PLUGINS = (
 # Names first-party plugin distributions provide, so that an unknown name can say what to install.
 PROVIDED_ELSEWHERE = {
     ("llm", "litellm"): "periguru-litellm (pip install -e plugins/litellm)",
+    ("icon_labeller", "vlm"): "periguru-litellm (pip install -e plugins/litellm)",
     ("llm", "local"): "periguru-llamacpp (bash plugins/llamacpp/setup-hook.sh && pip install -e plugins/llamacpp)",
     ("camera", "adb"): "periguru-adb (pip install -e plugins/adb)",
     ("actuator", "adb"): "periguru-adb (pip install -e plugins/adb)",
@@ -67,7 +68,7 @@ PROVIDED_ELSEWHERE = {
     ("actuator", "mujoco"): "periguru-mujoco (bash scripts/setup.sh --mujoco, or pip install -e plugins/mujoco)",
 }
 # Names the architecture plans (docs/architecture.md) that no distribution provides yet.
-PLANNED = {("icon_labeller", "vlm")}
+PLANNED: set[tuple[str, str]] = set()
 
 
 @dataclass(frozen=True)

@@ -13,11 +13,10 @@ from periguru.llms.chat_messages import chat_messages
 from periguru.logging_policy import quiet_third_party_loggers
 from periguru.stages import Prompt, Reply
 
-from .api_keys import key_variable
+from .api_keys import read_api_key
 
 MODES = ("tools", "text")
 RETRY_STATUSES = {408, 409, 425, 429}
-KEYLESS_PLACEHOLDER = "no-key-needed"
 
 
 def import_litellm():
@@ -129,21 +128,8 @@ class LitellmLlm:
         self.timeout_s, self.retries, self.backoff_s, self.max_backoff_s = timeout_s, retries, backoff_s, max_backoff_s
         self.input_cost_per_token, self.output_cost_per_token = input_cost_per_token, output_cost_per_token
         self.extra = dict(extra or {})
-        self.api_key_env = api_key_env or key_variable(model, api_base)
-        self.api_key = self._read_key()
+        self.api_key_env, self.api_key = read_api_key(model, api_base, api_key_env, "llm.api_key_env")
         self._litellm = None
-
-    def _read_key(self) -> str | None:
-        if not self.api_key_env:
-            return KEYLESS_PLACEHOLDER if self.api_base else None
-        key = os.environ.get(self.api_key_env, "").strip()
-        if not key:
-            raise PeriguruError(
-                f"the model {self.model!r} needs an API key in the environment variable "
-                f"{self.api_key_env}, which is not set: export {self.api_key_env}=... "
-                f"(or name another variable with llm.api_key_env=NAME)"
-            )
-        return key
 
     def _library(self):
         if self._litellm is None:
