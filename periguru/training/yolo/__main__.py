@@ -2,7 +2,11 @@
 
     pip install -e .[train]
     python -m periguru.training.yolo --images 2400 --epochs 24 --seed 0
+    python -m periguru.training.yolo --images 800 --epochs 4 --init periguru/perception/yolo/weights/gui-yolov5.onnx
 
+`--varied` is the share of varied screens (launchers, iOS chrome, ads, many fonts and scripts),
+`--augment` the paper's augmentations applied to each batch (none, shape, colour, shape+colour),
+`--init` fine-tunes from an exported model (anchors, widths and input from the metrics.json beside it).
 Writes <out>/gui-yolov5.onnx, <out>/metrics.json (the command, seed, anchors, per-epoch losses and
 the held-out scores) and keeps the best epoch by F1 on validation screens in held-out themes."""
 
@@ -20,6 +24,7 @@ import numpy as np
 
 from ...perception.yolo import WEIGHTS
 from ..shared import seed_everything, torch_or_explain
+from .augment import CHOICES, augmented, parse_augment
 
 DEFAULT_OUT = WEIGHTS.parent  # where the `yolov5` detector loads its model
 
@@ -35,22 +40,33 @@ def _arguments(argv):
     parser.add_argument("--input", type=int, nargs=2, default=(320, 704), metavar=("WIDTH", "HEIGHT"))
     parser.add_argument("--widths", type=int, nargs=5, default=(16, 24, 48, 96, 160))
     parser.add_argument("--threads", type=int, default=0, help="torch threads (0: all cores)")
+    parser.add_argument(
+        "--varied", type=float, default=0.4, help="share of varied screens (0: the apps' and generated only)"
+    )
+    parser.add_argument("--augment", default="shape+colour", choices=CHOICES, help="the paper's augmentations")
+    parser.add_argument(
+        "--init", type=Path, default=None, help="fine-tune from this ONNX model (metrics.json beside it)"
+    )
     parser.add_argument("--out", type=Path, default=DEFAULT_OUT)
     args = parser.parse_args(argv)
     if any(v % 32 for v in args.input):
         parser.error(f"--input sides must be multiples of 32, got {args.input}")
     if args.images < args.batch or args.epochs < 1:
         parser.error("--images must be at least --batch, and --epochs at least 1")
+    if not 0.0 <= args.varied <= 1.0:
+        parser.error(f"--varied is a share between 0 and 1, got {args.varied}")
+    if args.init is not None and not args.init.exists():
+        parser.error(f"--init {args.init}: no such model")
     return args
 
 
-def _dataset(count: int, seed: int, size, validation: bool):
+def _dataset(count: int, seed: int, size, validation: bool, varied: float = 0.0):
     from tqdm import tqdm
 
     from .data import samples
     from .validation import validation_samples
 
-    source = validation_samples(count, seed, size) if validation else samples(count, seed, size)
+    source = validation_samples(count, seed, size) if validation else samples(count, seed, size, varied)
     made = list(
         tqdm(
             source,
@@ -63,18 +79,18 @@ def _dataset(count: int, seed: int, size, validation: bool):
     return np.stack([s.image for s in made]), [s.labels for s in made]
 
 
-def _batches(images, labels, batch, rng):
+def _batches(images, labels, batch, rng, kinds=frozenset()):
     import torch
 
     order = list(range(len(images)))
     rng.shuffle(order)
     for start in range(0, len(order) - batch + 1, batch):
         picked = order[start : start + batch]
-        x = torch.from_numpy(images[picked]).permute(0, 3, 1, 2).float() / 255.0
+        changed = [augmented(images[k], labels[k], kinds, rng) for k in picked]
+        x = torch.from_numpy(np.stack([c[0] for c in changed])).permute(0, 3, 1, 2).float() / 255.0
         x = _jittered(x, rng)
         rows = []
-        for i, k in enumerate(picked):
-            lab = labels[k]
+        for i, (_, lab) in enumerate(changed):
             if len(lab):
                 cxcy = (lab[:, 1:3] + lab[:, 3:5]) / 2
                 wh = lab[:, 3:5] - lab[:, 1:3]
@@ -130,15 +146,28 @@ def main(argv=None) -> int:
     started = time.time()
     seed_everything(torch, args.seed, args.threads)
     size = tuple(args.input)
-    images, labels = _dataset(args.images, args.seed, size, validation=False)
+    kinds = parse_augment(args.augment)
+    shipped = None
+    if args.init is not None:
+        from .warm_start import shipped_settings
+
+        shipped = shipped_settings(args.init)
+        size, args.widths = shipped["input"], shipped["widths"]
+    images, labels = _dataset(args.images, args.seed, size, validation=False, varied=args.varied)
     val_images, val_labels = _dataset(args.val, args.seed, size, validation=True)
     wh = np.concatenate([lab[:, 3:5] - lab[:, 1:3] for lab in labels])
-    anchors = fit_anchors(wh, args.seed)
+    anchors = shipped["anchors"] if shipped else fit_anchors(wh, args.seed)
     bpr = best_possible_recall(wh, anchors)
     print(f"{len(wh)} training boxes; anchors reach {bpr:.3f} of them", file=sys.stderr)
 
     model = Yolo(len(CLASSES), anchors, tuple(args.widths))
-    model.init_biases(float(np.mean([len(lab) for lab in labels])), size)
+    if shipped:
+        from .warm_start import freeze_batch_norm, load_onnx_weights
+
+        load_onnx_weights(model, args.init, size)
+        freeze_batch_norm(model)
+    else:
+        model.init_biases(float(np.mean([len(lab) for lab in labels])), size)
     criterion = YoloLoss(model.anchors, len(CLASSES))
     decay, plain = [], []
     for _name, p in model.named_parameters():
@@ -149,7 +178,8 @@ def main(argv=None) -> int:
         betas=(0.937, 0.999),
     )
     steps_per_epoch = len(images) // args.batch
-    total, warmup = steps_per_epoch * args.epochs, max(steps_per_epoch, 100)
+    total = steps_per_epoch * args.epochs
+    warmup = min(max(steps_per_epoch, 100), max(total // 10, 1)) if shipped else max(steps_per_epoch, 100)
     schedule = lambda step: (
         (step + 1) / warmup
         if step < warmup
@@ -163,7 +193,7 @@ def main(argv=None) -> int:
         sums, bar = (
             {"box": 0.0, "obj": 0.0, "cls": 0.0},
             tqdm(
-                _batches(images, labels, args.batch, rng),
+                _batches(images, labels, args.batch, rng, kinds),
                 total=steps_per_epoch,
                 desc=f"epoch {epoch + 1}/{args.epochs}",
                 unit="batch",
@@ -182,6 +212,8 @@ def main(argv=None) -> int:
                 sums[k] += parts[k]
             bar.set_postfix({k: f"{v:.3f}" for k, v in parts.items()})
         scores = detector_scores(_decoded(ema.model, val_images), val_labels, CONFIDENCE, OVERLAP)
+        if shipped:
+            freeze_batch_norm(model)
         history.append({"epoch": epoch + 1, **{k: round(v / steps_per_epoch, 4) for k, v in sums.items()}, **scores})
         print(json.dumps(history[-1]), file=sys.stderr)
         if scores["f1_50"] > best:
@@ -196,6 +228,9 @@ def main(argv=None) -> int:
         "seed": args.seed,
         "images": args.images,
         "validation_images": args.val,
+        "varied": args.varied,
+        "augment": args.augment,
+        "init": str(args.init) if args.init else None,
         "validation": "held-out themes (periguru.evaluation.held_out.HELD_OUT_THEMES), detector alone",
         "input": list(size),
         "widths": list(args.widths),

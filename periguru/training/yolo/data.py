@@ -1,7 +1,9 @@
 """Training screens for the detector, drawn by the simulated phone with their ground truth.
 
-Half are the ten apps' screens (as they open, scrolled, with the keyboard up, one item opened), half
-procedurally generated screens; every one in a random training theme (never a held-out one) at
+A share `varied` of them are varied screens (periguru.sim.layout.varied: launcher home screens, iOS
+and Android chrome, ads, pictures, many fonts and scripts, at real phones' sizes); of the rest, half
+are the ten apps' screens (as they open, scrolled, with the keyboard up, one item opened), half
+procedurally generated app screens, each in a random training theme (never a held-out one) at
 1080x2340 or 720x1600. The same seed gives the same screens."""
 
 from __future__ import annotations
@@ -68,18 +70,37 @@ def _app_phone(rng: random.Random, theme: str, size):
     return phone
 
 
-def samples(count: int, seed: int, input_size: tuple[int, int]):
-    """`count` samples; screens that cannot be drawn are replaced by others."""
+def varied_labels(truth, scale: float) -> np.ndarray:
+    rows = [(CLASSES.index(cls), b.x0 * scale, b.y0 * scale, b.x1 * scale, b.y1 * scale) for cls, b in truth]
+    return np.asarray(rows, np.float32).reshape(-1, 5)
+
+
+def _varied_sample(rng: random.Random, input_size, index: int) -> Sample:
+    from ...sim.layout.varied.screen import varied_screen
+
+    pixels, truth = varied_screen(rng)
+    image, scale = letterbox(pixels, input_size)
+    return Sample(image, varied_labels(truth, scale), f"varied/{index}/{pixels.shape[1]}x{pixels.shape[0]}")
+
+
+def samples(count: int, seed: int, input_size: tuple[int, int], varied: float = 0.0):
+    """`count` samples, a share `varied` of them varied screens; screens that cannot be drawn are
+    replaced by others."""
     rng = random.Random(f"periguru-yolo:{seed}")
+    varied_rng = random.Random(f"periguru-yolo-varied:{seed}")
     themes = training_themes()
-    made = attempts = 0
+    made = attempts = apps = 0
     while made < count:
         attempts += 1
         if attempts > 3 * count + 10:
             raise RuntimeError(f"only {made} of {count} training screens could be drawn")
+        if varied and varied_rng.random() < varied:
+            yield _varied_sample(varied_rng, input_size, made)
+            made += 1
+            continue
         theme, size = rng.choice(themes), rng.choice(SIZES)
         try:
-            if made % 2 == 0:
+            if apps % 2 == 0:
                 phone, name = _app_phone(rng, theme, size), "app"
             else:
                 phone = generated_phone(rng, theme, size, f"train{made:05d}", f"<training screen {made}>")
@@ -90,3 +111,4 @@ def samples(count: int, seed: int, input_size: tuple[int, int]):
         image, scale = letterbox(pixels, input_size)
         yield Sample(image, labels_of(phone, scale), f"{name}/{phone.app.id}/{phone.screen_name}/{theme}")
         made += 1
+        apps += 1
