@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from functools import lru_cache
 from pathlib import Path
 
@@ -42,15 +43,20 @@ def _tag(draw: ImageDraw.ImageDraw, x: float, y: float, text: str, colour, font)
     draw.text((x, y), text, fill=(255, 255, 255), font=font)
 
 
-def draw_elements(image: np.ndarray, elements: list[Element], leaves_only: bool = False) -> np.ndarray:
-    """Boxes with their ids, coloured by depth; returns a new RGB array."""
+def draw_elements(
+    image: np.ndarray,
+    elements: list[Element],
+    leaves_only: bool = False,
+    colour_of: Callable[[Element, int], tuple[int, int, int]] | None = None,
+) -> np.ndarray:
+    """Boxes with their ids, coloured by depth (or by `colour_of(element, depth)`); returns a new RGB array."""
     canvas = Image.fromarray(image).convert("RGB")
     draw = ImageDraw.Draw(canvas)
     scale = max(canvas.width / 1080, 0.4)
     font = label_font(max(int(26 * scale), 10))
 
     def visit(element: Element, depth: int) -> None:
-        colour = PALETTE[depth % len(PALETTE)]
+        colour = colour_of(element, depth) if colour_of else PALETTE[depth % len(PALETTE)]
         if not (leaves_only and element.children):
             draw.rectangle(element.box.rounded(), outline=colour, width=max(int(3 * scale), 1))
             _tag(draw, element.box.x0 + 2, element.box.y0 + 2, str(element.id), colour, font)

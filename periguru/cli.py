@@ -178,6 +178,10 @@ def main() -> None:
 def _main() -> None:
     if sys.argv[1:2] == ["plugins"]:
         sys.exit(plugins_command(sys.argv[2:]))
+    if sys.argv[1:2] == ["perceive"]:  # `periguru perceive IMAGE...`: perception alone, on your pictures
+        from .perceive import perceive_command
+
+        sys.exit(perceive_command(sys.argv[2:]))
     if sys.argv[1:2] == ["calibrate"]:  # `periguru calibrate +rig=mujoco`: the rig's own calibrator
         from .rig.calibration import calibrate_command
 
