@@ -6,10 +6,13 @@ shipped one by graph surgery (tests/perceive/yolo_exports.py), run on real simul
 from __future__ import annotations
 
 import logging
+import subprocess
+import sys
 from functools import lru_cache
 
 import pytest
 import yaml
+from PIL import Image
 from yolo_exports import classifier, v5_with_names, v8_export
 
 from periguru.errors import PluginError
@@ -154,3 +157,37 @@ def test_names_that_do_not_fit_the_model_are_refused(tmp_path):
         Yolov5Detector(model=str(gappy))
     with pytest.raises(PluginError, match="unknown_classes must be one of keep, drop"):
         Yolov5Detector(unknown_classes="maybe")
+
+
+def perceive(*args, cwd):
+    return subprocess.run(
+        [sys.executable, "-m", "periguru.cli", "perceive", *map(str, args)],
+        cwd=cwd,
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+
+
+@pytest.mark.slow
+def test_the_command_runs_a_brought_model_as_the_shipped_one(tmp_path):
+    Image.fromarray(screenshot()).save(tmp_path / "news.png")
+    model = v8_export(tmp_path / "mine.onnx")
+    names = tmp_path / "data.yaml"
+    names.write_text(yaml.safe_dump({"names": list(CLASSES)}))
+    shipped = perceive("news.png", "+detector=yolov5", "--format", "labels", cwd=tmp_path)
+    mine = perceive(
+        "news.png",
+        "+detector=yolov5",
+        f"detector.model={model}",
+        f"detector.classes={names}",
+        "--format",
+        "labels",
+        cwd=tmp_path,
+    )
+    assert shipped.returncode == mine.returncode == 0, shipped.stderr + mine.stderr
+    assert mine.stdout == shipped.stdout and len(mine.stdout.splitlines()) > 20
+
+    wrong = perceive("news.png", "+detector=yolov5", f"detector.model={names}", cwd=tmp_path)
+    assert wrong.returncode == 2 and "Traceback" not in wrong.stderr
+    assert "data.yaml" in wrong.stderr and "expected a YOLOv5 or YOLOv8 detection model" in wrong.stderr

@@ -179,3 +179,10 @@ def test_a_wrong_override_or_out_path_is_a_usage_error(pictures, tmp_path):
     result = perceive(pictures / "news.png", "--out", pictures / "news.png", cwd=tmp_path)
     assert result.returncode == 2
     assert_said_in_one_line(result, "is a file; give a folder")
+
+
+def test_help_names_the_formats_the_rectifiers_and_the_exit_status(tmp_path):
+    result = perceive("--help", cwd=tmp_path)
+    assert result.returncode == 0
+    for words in ("--format {document,labels,json}", "--out DIR", "markers", "+detector=yolov5", "Exit status"):
+        assert words in result.stdout, result.stdout
