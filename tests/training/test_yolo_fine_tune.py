@@ -79,3 +79,14 @@ def test_a_missing_init_model_is_refused_before_any_work(tmp_path, capsys):
     with pytest.raises(SystemExit):
         trainer.main(["--init", str(tmp_path / "none.onnx")])
     assert "no such model" in capsys.readouterr().err
+
+
+def test_compare_scores_the_shipped_model_on_both_sets(capsys):
+    from periguru.perception.yolo import WEIGHTS
+    from periguru.training.yolo import compare
+
+    assert compare.main([str(WEIGHTS), "--count", "2", "--augment", "shape+colour"]) == 0
+    report = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    sets = report["models"][str(WEIGHTS)]
+    assert set(sets) == {"apps_held_out_themes", "varied_unseen"}
+    assert all(0 <= s["f1_50"] <= 1 and s["truths"] > 0 for s in sets.values())

@@ -17,11 +17,76 @@ from PIL import Image, ImageDraw, ImageFont
 from ....geometry import Box
 from ...render import font_catalog, fonts, images
 from ...render.icons import icon_codepoints
+from ...render.wallpapers import wallpaper
 from .words import pick_script
 
 DP_WIDTH = 411.43  # a phone's width in dp
 MIN_DP = 4.0
-GLYPHS = ["search", "menu", "arrow_back", "close", "more_vert", "more_horiz", "favorite", "favorite_border", "share", "home", "person", "settings", "notifications", "shopping_cart", "add", "delete", "edit", "star", "star_border", "chat", "mail", "phone", "camera_alt", "photo", "mic", "place", "schedule", "info", "help", "lock", "visibility", "bookmark", "bookmark_border", "thumb_up", "send", "refresh", "download", "filter_list", "sort", "play_arrow", "pause", "skip_next", "wifi", "bluetooth", "battery_full", "signal_cellular_alt", "location_on", "calendar_today", "music_note", "videocam", "map", "language", "flight", "local_cafe", "restaurant", "account_circle", "chevron_right", "expand_more", "keyboard_arrow_down", "check", "apps", "grid_view", "qr_code_scanner"]
+GLYPHS = [
+    "search",
+    "menu",
+    "arrow_back",
+    "close",
+    "more_vert",
+    "more_horiz",
+    "favorite",
+    "favorite_border",
+    "share",
+    "home",
+    "person",
+    "settings",
+    "notifications",
+    "shopping_cart",
+    "add",
+    "delete",
+    "edit",
+    "star",
+    "star_border",
+    "chat",
+    "mail",
+    "phone",
+    "camera_alt",
+    "photo",
+    "mic",
+    "place",
+    "schedule",
+    "info",
+    "help",
+    "lock",
+    "visibility",
+    "bookmark",
+    "bookmark_border",
+    "thumb_up",
+    "send",
+    "refresh",
+    "download",
+    "filter_list",
+    "sort",
+    "play_arrow",
+    "pause",
+    "skip_next",
+    "wifi",
+    "bluetooth",
+    "battery_full",
+    "signal_cellular_alt",
+    "location_on",
+    "calendar_today",
+    "music_note",
+    "videocam",
+    "map",
+    "language",
+    "flight",
+    "local_cafe",
+    "restaurant",
+    "account_circle",
+    "chevron_right",
+    "expand_more",
+    "keyboard_arrow_down",
+    "check",
+    "apps",
+    "grid_view",
+    "qr_code_scanner",
+]
 
 
 def _hsv(h: float, s: float, v: float) -> tuple[int, int, int]:
@@ -200,9 +265,13 @@ class Sheet:
         return self.label(cls, Box(*ink))
 
     def picture(self, box: Box, kind: str | None = None, radius: float = 0.0, circle: bool = False, cls="Image"):
-        kind = kind or self.rng.choice(("photo", "photo", "art", "food", "product", "pattern", "avatar"))
+        kind = kind or self.rng.choice(("photo", "photo", "art", "food", "product", "pattern", "avatar", "texture"))
         w, h = max(1, round(box.width)), max(1, round(box.height))
-        picture = images.generate(f"{kind}:varied-{self.rng.randrange(1 << 30)}", w, h, self.rng.randrange(1000))
+        if kind == "texture":  # a photo-like texture: noise, bokeh, a night sky, soft blobs
+            texture = self.rng.choice(("noise", "bokeh", "night", "blobs", "radial"))
+            picture = Image.fromarray(wallpaper(self.np_rng, w, h, self.rng.random() < 0.4, texture), "RGB")
+        else:
+            picture = images.generate(f"{kind}:varied-{self.rng.randrange(1 << 30)}", w, h, self.rng.randrange(1000))
         mask = None
         if circle or radius > 0.5:
             mask = Image.new("L", (w, h), 0)

@@ -1,0 +1,77 @@
+"""Detector-alone scores of exported models side by side, on the validation screens (the ten apps in
+held-out themes) and on varied screens of a seed the training never draws, each optionally through
+the paper's augmentations (as a camera would change them).
+
+    python -m periguru.training.yolo.compare periguru/perception/yolo/weights/gui-yolov5.onnx /tmp/new/gui-yolov5.onnx
+
+Prints one JSON object: per model, per set, precision, recall and F1 at IoU 0.5."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import random
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from ...perception.yolo.decode import CONFIDENCE, OVERLAP
+from .augment import CHOICES, augmented, parse_augment
+from .data import _varied_sample
+from .evaluate import detector_scores
+from .validation import validation_samples
+
+UNSEEN_SEED = "periguru-yolo-compare"  # the training draws varied screens from "periguru-yolo-varied:<seed>"
+
+
+def _sets(count: int, size, augment: str) -> dict:
+    kinds = parse_augment(augment)
+    rng = random.Random(f"{UNSEEN_SEED}:augment")
+    sets = {
+        "apps_held_out_themes": list(validation_samples(count, 0, size)),
+        "varied_unseen": [_varied_sample(random.Random(f"{UNSEEN_SEED}:{i}"), size, i) for i in range(count)],
+    }
+    out = {}
+    for name, made in sets.items():
+        pairs = [augmented(s.image, s.labels, kinds, rng, chance=1.0) for s in made]
+        out[name] = (np.stack([p[0] for p in pairs]), [p[1] for p in pairs])
+    return out
+
+
+def scores(model: Path, sets: dict) -> dict:
+    import onnxruntime as ort
+
+    options = ort.SessionOptions()
+    options.intra_op_num_threads = 1
+    session = ort.InferenceSession(str(model), options, providers=["CPUExecutionProvider"])
+    out = {}
+    for name, (images, labels) in sets.items():
+        decoded = []
+        for image in images:
+            x = image.transpose(2, 0, 1)[None].astype(np.float32) / 255.0
+            decoded.append(session.run(None, {"images": x})[0][0])
+        out[name] = detector_scores(decoded, labels, CONFIDENCE, OVERLAP)
+    return out
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(
+        prog="python -m periguru.training.yolo.compare", description=__doc__.splitlines()[0]
+    )
+    parser.add_argument("models", type=Path, nargs="+")
+    parser.add_argument("--count", type=int, default=60, help="screens per set")
+    parser.add_argument("--augment", default="none", choices=CHOICES)
+    parser.add_argument("--input", type=int, nargs=2, default=(320, 704), metavar=("WIDTH", "HEIGHT"))
+    args = parser.parse_args(argv)
+    sets = _sets(args.count, tuple(args.input), args.augment)
+    report = {"count": args.count, "augment": args.augment, "models": {}}
+    for model in args.models:
+        report["models"][str(model)] = scores(model, sets)
+        print(json.dumps({str(model): report["models"][str(model)]}), file=sys.stderr)
+    print(json.dumps(report))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
