@@ -135,7 +135,8 @@ def _tilts(max_tilt: float, step: float, prefer: float = 0.0) -> list[float]:
 
 def tilt_of(q) -> float:
     """The stylus's lean from straight down in the arm's plane (positive: the tip farther out)."""
-    return math.pi - float(q[1] + q[2] + q[3])
+    lean = math.pi - float(q[1] + q[2] + q[3])
+    return math.atan2(math.sin(lean), math.cos(lean))
 
 
 def solve(
@@ -145,10 +146,13 @@ def solve(
     roll: float = 0.0,
     tilt_step: float = math.radians(1.0),
     keep_tilt: bool = False,
+    tilt: float | None = None,
+    exact_tilt: bool = False,
 ) -> np.ndarray:
     """Joint angles that put the stylus tip at `target` (x, y, z in the arm's frame), the stylus as
     near vertical as the limits allow (with `keep_tilt`, as near the tilt of `current` as they allow:
-    a path then moves smoothly); of two elbow solutions, the one nearer `current`.
+    a path then moves smoothly; with `tilt`, as near that lean, and with `exact_tilt` at that lean
+    only); of two elbow solutions, the one nearer `current`.
     Raises UnreachableError saying why when no angles within the limits reach it."""
     x, y, z = (float(v) for v in target)
     if not all(math.isfinite(v) for v in (x, y, z)):
@@ -178,15 +182,25 @@ def solve(
     if z < geometry.floor:
         raise UnreachableError(f"the point {where} lies below the table the arm stands on")
     roll = min(max(roll, lower[4]), upper[4])
-    prefer = tilt_of(current) if keep_tilt and current is not None and np.any(current) else 0.0
-    for tilt in _tilts(geometry.max_tilt, tilt_step, prefer):
+    if tilt is not None:
+        prefer = tilt
+    else:
+        prefer = tilt_of(current) if keep_tilt and current is not None and np.any(current) else 0.0
+    leans = [prefer] if exact_tilt and tilt is not None else _tilts(geometry.max_tilt, tilt_step, prefer)
+    for lean in leans:
         candidates = []
-        for q1, q2, q3 in _planar_solutions(geometry, r, z, tilt):
+        for q1, q2, q3 in _planar_solutions(geometry, r, z, lean):
             q = np.array([yaw, q1, q2, q3, roll])
             if geometry.within_limits(q):
                 candidates.append(q)
         if candidates:
             return min(candidates, key=lambda q: float(np.sum((q - current) ** 2)))
+    if len(leans) == 1:
+        raise UnreachableError(
+            f"no joint angles within the limits put the stylus tip at {where} with the stylus leaning "
+            f"{math.degrees(prefer):.0f} deg (the target is {r * 1000:.0f} mm out from the base and "
+            f"{z * 1000:.0f} mm up)"
+        )
     raise UnreachableError(
         f"no joint angles within the limits put the stylus tip at {where} with the stylus "
         f"within {math.degrees(geometry.max_tilt):.0f} deg of vertical (the target is "

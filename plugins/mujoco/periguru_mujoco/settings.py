@@ -80,6 +80,7 @@ class ArmSettings:
     hover_height: float = 0.02
     tap_hold: float = 0.15
     long_press_hold: float = 0.6
+    press_along_axis: bool = True  # press down the leaning stylus's own axis (straight down slides its sprung tip)
     park: list[float] = field(default_factory=lambda: [90.0, -20.0, 60.0, 60.0, 0.0])  # degrees, out of view
     seed: int = 0
 
@@ -100,6 +101,7 @@ class ArmSettings:
             press_depth=self.press_depth,
             tap_hold=self.tap_hold,
             long_press_hold=self.long_press_hold,
+            along_axis=self.press_along_axis,
         )
 
     def nominal(self) -> BasePose:
