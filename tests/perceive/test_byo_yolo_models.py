@@ -10,10 +10,11 @@ import subprocess
 import sys
 from functools import lru_cache
 
+import numpy as np
 import pytest
 import yaml
 from PIL import Image
-from yolo_exports import classifier, v5_with_names, v8_export
+from yolo_exports import classifier, half_export, one_box_model, v5_with_names, v8_export
 
 from periguru.errors import PluginError
 from periguru.perception.yolo import WEIGHTS, Yolov5Detector
@@ -89,10 +90,19 @@ def test_an_open_input_size_is_read_from_the_metadata(tmp_path, shipped):
     assert_same_boxes(found(detector, screenshot()), found(shipped, screenshot()))
 
 
+def test_a_half_precision_export_is_fed_float16(tmp_path, shipped):
+    detector = Yolov5Detector(model=str(half_export(tmp_path / "half.onnx")), padding="corner")
+    assert detector.input_type == np.float16
+    mine, theirs = found(detector, screenshot()), found(shipped, screenshot())
+    assert abs(len(mine) - len(theirs)) <= 2  # float16 pixels move a score across the threshold at most
+    near = lambda a, b: a[0] == b[0] and max(abs(u - v) for u, v in zip(a[1:], b[1:])) <= 2
+    assert sum(any(near(m, t) for t in theirs) for m in mine) >= 0.95 * len(theirs)
+
+
 def test_vins_names_are_mapped_and_an_unknown_one_is_kept_with_one_warning(tmp_path, shipped, caplog):
     model = v5_with_names(tmp_path / "vins.onnx", VINS_NAMES)
     with caplog.at_level(logging.WARNING):
-        detector = Yolov5Detector(model=str(model))
+        detector = Yolov5Detector(model=str(model), padding="corner")  # as the shipped model was trained
     warnings = [r.getMessage() for r in caplog.records if r.levelno == logging.WARNING]
     assert len(warnings) == 1 and "Slider" in warnings[0] and "unknown_classes=drop" in warnings[0]
     assert detector.classes[:4] == ["Text", "Icon", "Image", "TextButton"]
@@ -105,14 +115,30 @@ def test_vins_names_are_mapped_and_an_unknown_one_is_kept_with_one_warning(tmp_p
         assert (next(k for k, v in renamed.items() if v == cls) if cls in renamed.values() else cls, *box) in theirs
     assert any(cls == "Slider" for cls, *_ in found(detector, image))
 
-    dropping = Yolov5Detector(model=str(model), unknown_classes="drop")
+    dropping = Yolov5Detector(model=str(model), unknown_classes="drop", padding="corner")
     assert not any(cls == "Slider" for cls, *_ in found(dropping, image))
 
 
 def test_a_dropped_class_takes_its_boxes_away_the_keyboard_keys(tmp_path, shipped):
     image = screenshot("messages", "light", keyboard=True)
-    keys_dropped = Yolov5Detector(model=str(v5_with_names(tmp_path / "vins.onnx", VINS_NAMES)))
+    keys_dropped = Yolov5Detector(model=str(v5_with_names(tmp_path / "vins.onnx", VINS_NAMES)), padding="corner")
     assert len(found(shipped, image)) - len(found(keys_dropped, image)) >= 20  # the keyboard's keys
+
+
+def test_an_ultralytics_export_is_padded_in_the_centre_as_ultralytics_predicts(tmp_path):
+    picture = np.full((2340, 1080, 3), 200, np.uint8)
+    # one box in the middle of a 640 x 640 input: the middle of the picture when padded on both sides
+    ultralytics = one_box_model(tmp_path / "u.onnx", 640, (320, 320, 100, 100), stride="32")
+    (box,) = [e.box for e in Yolov5Detector(model=str(ultralytics)).detect(picture)]
+    assert abs(box.center.x - 540) <= 3 and abs(box.center.y - 1170) <= 3
+    assert abs(box.width - 100 * 2340 / 640) <= 2
+    (corner,) = [e.box for e in Yolov5Detector(model=str(ultralytics), padding="corner").detect(picture)]
+    assert corner.x1 == 1080 and abs(corner.center.y - 1170) <= 3  # the same box, as if padded at the right
+    other = one_box_model(tmp_path / "other.onnx", 640, (320, 320, 100, 100))  # no ultralytics metadata
+    assert Yolov5Detector(model=str(other)).centred is False
+    assert Yolov5Detector(model=str(other), padding="centre").centred is True
+    with pytest.raises(PluginError, match="padding must be one of auto, centre, corner"):
+        Yolov5Detector(padding="middle")
 
 
 def test_the_mapping_table_covers_vins_and_perceptions_own_classes():

@@ -11,6 +11,7 @@ import onnx
 from onnx import TensorProto, helper, numpy_helper
 
 from periguru.perception.yolo import WEIGHTS
+from periguru.perception.yolo.classes import CLASSES
 
 
 def _const(graph, name: str, values) -> str:
@@ -83,4 +84,43 @@ def classifier(path: Path) -> Path:
     )
     model = helper.make_model(graph, opset_imports=[helper.make_opsetid("", 17)])
     onnx.save(model, str(path))
+    return path
+
+
+def one_box_model(path: Path, side: int, box: tuple[float, float, float, float], **metadata: str) -> Path:
+    """A YOLOv5-layout model (1, 3, side, side) -> (1, 1, 6) that always finds one box of one class at
+    `box` (cx, cy, w, h in input pixels): where it lands on the picture shows how the input was padded."""
+    row = numpy_helper.from_array(np.asarray([[[*box, 1.0, 1.0]]], dtype=np.float32), "row")
+    nodes = [
+        helper.make_node("ReduceMean", ["images"], ["mean"], axes=[0, 1, 2, 3], keepdims=0),
+        helper.make_node("Mul", ["mean", "zero"], ["nothing"]),
+        helper.make_node("Add", ["row", "nothing"], ["predictions"]),
+    ]
+    graph = helper.make_graph(
+        nodes,
+        "one_box",
+        [helper.make_tensor_value_info("images", TensorProto.FLOAT, [1, 3, side, side])],
+        [helper.make_tensor_value_info("predictions", TensorProto.FLOAT, [1, 1, 6])],
+        initializer=[row, numpy_helper.from_array(np.zeros((), np.float32), "zero")],
+    )
+    model = helper.make_model(graph, opset_imports=[helper.make_opsetid("", 17)])
+    onnx.save(with_metadata(model, names=str({0: "Icon"}), **metadata), str(path))
+    return path
+
+
+def half_export(path: Path) -> Path:
+    """The shipped model taking and giving float16 (as an export with half=True does), by casts at
+    its ends."""
+    model = onnx.load(str(WEIGHTS))
+    graph = model.graph
+    source_in, source_out = graph.input[0], graph.output[0]
+    for node in graph.node:
+        node.input[:] = ["images_float" if name == source_in.name else name for name in node.input]
+    graph.node.insert(0, helper.make_node("Cast", [source_in.name], ["images_float"], to=TensorProto.FLOAT))
+    graph.node.append(helper.make_node("Cast", [source_out.name], ["predictions_half"], to=TensorProto.FLOAT16))
+    source_in.type.tensor_type.elem_type = TensorProto.FLOAT16
+    dims = [d.dim_value for d in source_out.type.tensor_type.shape.dim]
+    del graph.output[:]
+    graph.output.append(helper.make_tensor_value_info("predictions_half", TensorProto.FLOAT16, dims))
+    onnx.save(with_metadata(model, names=str(dict(enumerate(CLASSES)))), str(path))
     return path

@@ -21,17 +21,21 @@ from .class_map import perception_classes
 from .class_names import names_in_metadata, names_in_yaml
 from .classes import CLASSES
 from .decode import CONFIDENCE, OVERLAP, detections
-from .letterbox import letterbox
+from .letterbox import centred_letterbox, letterbox
 from .model_format import ModelFormat, input_size, output_format
 
 WEIGHTS = Path(__file__).parent / "weights" / "gui-yolov5.onnx"
 WHO = "detector 'yolov5'"
+PADDINGS = ("auto", "centre", "corner")
 EXPECTED_MODEL = "a YOLOv5 or YOLOv8 detection model exported to ONNX (ultralytics: `export format=onnx`)"
 
 
 class Yolov5Detector:
     """`model`: an ONNX file ("" = the shipped one); `classes`: a data.yaml naming its classes when
-    the model's metadata does not; `unknown_classes`: keep or drop classes perception does not know."""
+    the model's metadata does not; `unknown_classes`: keep or drop classes perception does not know;
+    `padding`: where the letterbox pads, `centre` (as ultralytics trains and predicts) or `corner`
+    (right and bottom, as this project's model was trained); `auto`: centre for an export carrying
+    ultralytics' metadata (`stride`), else corner."""
 
     def __init__(
         self,
@@ -40,6 +44,7 @@ class Yolov5Detector:
         overlap: float = OVERLAP,
         classes: str = "",
         unknown_classes: str = "keep",
+        padding: str = "auto",
     ):
         path = Path(model).expanduser() if model else WEIGHTS
         if not path.is_file():
@@ -51,6 +56,8 @@ class Yolov5Detector:
             raise PluginError(
                 f"{WHO}: confidence must lie in (0, 1) and overlap in (0, 1], got {confidence} and {overlap}"
             )
+        if padding not in PADDINGS:
+            raise PluginError(f"{WHO}: padding must be one of {', '.join(PADDINGS)}, got {padding!r}")
         try:
             self.session = model_session(str(path), WHO)
         except PluginError as error:
@@ -65,6 +72,9 @@ class Yolov5Detector:
             names = self._own_class_names(path)
         self.classes = perception_classes(names, unknown_classes, str(path))
         self.kept = np.array([c is not None for c in self.classes])
+        self.centred = padding == "centre" or (padding == "auto" and "stride" in metadata)
+        half = self.session.get_inputs()[0].type == "tensor(float16)"  # an export with half=True
+        self.input_type = np.float16 if half else np.float32
         self.confidence, self.overlap = confidence, overlap
 
     def _own_class_names(self, path: Path) -> list[str]:
@@ -78,13 +88,20 @@ class Yolov5Detector:
         return list(CLASSES[:count])
 
     def detect(self, image: np.ndarray) -> list[Element]:
-        fitted, scale = letterbox(image, self.input_size)
-        batch = np.ascontiguousarray(fitted.transpose(2, 0, 1)[None], dtype=np.float32) / 255.0
-        output = self.session.run(None, {self.session.get_inputs()[0].name: batch})[0][0]
+        if self.centred:
+            fitted, scale, offset = centred_letterbox(image, self.input_size)
+        else:
+            (fitted, scale), offset = letterbox(image, self.input_size), (0, 0)
+        batch = (np.ascontiguousarray(fitted.transpose(2, 0, 1)[None], dtype=np.float32) / 255.0).astype(
+            self.input_type
+        )
+        output = self.session.run(None, {self.session.get_inputs()[0].name: batch})[0][0].astype(np.float32, copy=False)
         rows = output if self.format.channels_last else output.T
         boxes, _, classes = detections(rows, self.confidence, self.overlap, self.format.objectness, self.kept)
         height, width = image.shape[:2]
         found = []
+        boxes[:, [0, 2]] -= offset[0]
+        boxes[:, [1, 3]] -= offset[1]
         for box, k in zip(boxes / scale, classes):
             name = self.classes[int(k)]
             clipped = Box(*box.tolist()).clipped(width, height)

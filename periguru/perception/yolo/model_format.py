@@ -60,7 +60,11 @@ def output_format(shape, names: int | None, model: Path, input_wh: tuple[int, in
     if len(dims) != 3 or dims[0] not in (1, None) or (dims[1] is None and dims[2] is None):
         raise PluginError(f"{WHO}: {model} gives an output of shape {tuple(shape)}; expected {EXPECTED_OUTPUT}")
     a, b = dims[1], dims[2]
-    channels_last = a is None or (b is not None and b < a)
+    fits = {4 + names, 5 + names} if names is not None else set()
+    if b in fits or a in fits:  # the names say which axis holds a box's values
+        channels_last = b in fits
+    else:  # the boxes are the longer axis
+        channels_last = a is None or (b is not None and b < a)
     channels = int(b if channels_last else a)  # type: ignore[arg-type]
     if names is not None:
         if channels == 5 + names:
