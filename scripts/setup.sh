@@ -10,7 +10,7 @@ usage() {
 usage: bash scripts/setup.sh [--local-llm] [--train] [--mujoco] [--browser] [--dev] [--all]
   (plain)      the core, the test/sweep/report extras and every plugin without a flag below
   --local-llm  plugins/llamacpp: builds llama-cpp-python from source (about 6 min on 2 cores)
-  --train      the [train] extra: torch==2.13.0 (CPU) and onnx, to retrain the shipped models
+  --train      the [train] extra: torch==2.13.0 (CPU) and onnx, and Debian font packages, to retrain the shipped models
   --mujoco     plugins/mujoco: the MuJoCo rig simulator, with Debian's headless GL (EGL, OSMesa) and ffmpeg
   --browser    Debian's chromium, for the test that opens the episode report in a headless browser
   --dev        the [dev] extra: ruff, mypy and pre-commit (what .ci/run checks with)
@@ -63,6 +63,9 @@ fi
 # Debian packages: fonts and OCR for the simulated phone; headless GL and ffmpeg for MuJoCo; chromium.
 APT_PACKAGES=(fonts-roboto fonts-material-design-icons-iconfont fonts-dejavu-core
               tesseract-ocr tesseract-ocr-eng libgl1 libglib2.0-0)
+# Training draws its varied screens in many font families and scripts (fewer fonts still train).
+[ "$TRAIN" = 1 ] && APT_PACKAGES+=(fonts-noto-core fonts-noto-cjk fonts-liberation2 fonts-lato fonts-open-sans
+                                   fonts-cantarell fonts-freefont-ttf fonts-droid-fallback)
 [ "$MUJOCO" = 1 ] && APT_PACKAGES+=(libegl1 libgl1-mesa-dri libosmesa6 ffmpeg)
 [ "$BROWSER" = 1 ] && APT_PACKAGES+=(chromium)
 missing=()
