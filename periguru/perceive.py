@@ -42,7 +42,7 @@ class Request:
     pictures: list[Path]
     format: str
     out: Path | None
-    rectifier: str
+    rectifier: str | None
     overrides: list[str] = field(default_factory=list)
 
 
@@ -60,14 +60,18 @@ def argument_parser(rectifiers: list[str]) -> argparse.ArgumentParser:
         "Exit status: 0 all perceived, 1 some failed, 2 usage/config error or none perceived, 3 a bug.",
     )
     parser.add_argument("inputs", nargs="*", metavar="IMAGE", help="pictures (files or folders of them)")
-    parser.add_argument("--format", choices=FORMATS, default="document", help="what to print (default: document)")
+    parser.add_argument(
+        "--format",
+        choices=FORMATS,
+        default="document",
+        help="what to print: the screen document the LLM sees (default), one line per element, or JSON (one object a line)",
+    )
     parser.add_argument("--out", type=Path, metavar="DIR", help="write DIR/<stem>.png (annotated) and DIR/<stem>.json")
     parser.add_argument(
         "--rectifier",
         choices=rectifiers,
-        default="identity",
         help="turn a camera photo into the screen first: markers (the phone case's ArUco markers) or "
-        "contour (the screen's outline); default identity (the picture is a screenshot)",
+        "contour (the screen's outline); default: the config's, identity (the picture is a screenshot)",
     )
     return parser
 
@@ -222,7 +226,8 @@ def perceive_command(argv: list[str]) -> int:
             say(f"error: {why}")
         if not pictures:
             return EXIT_USAGE
-        cfg = composed([f"+rectifier={request.rectifier}", *request.overrides])
+        chosen = [f"+rectifier={request.rectifier}"] if request.rectifier else []
+        cfg = composed([*chosen, *request.overrides])
         quiet_third_party_loggers()
         stages = build(cfg, request.out)
     except PeriguruError as error:

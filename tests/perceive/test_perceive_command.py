@@ -146,6 +146,13 @@ def test_a_camera_photo_is_rectified_first(pictures, tmp_path):
     assert "Morning Post" in record["document"] and "Morning Post" not in plain.stdout
 
 
+@pytest.mark.slow
+def test_a_picture_the_rectifier_cannot_use_is_said_in_one_line(pictures, tmp_path):
+    result = perceive(pictures / "news.png", "--rectifier", "markers", cwd=tmp_path)
+    assert result.returncode == 2  # the only picture failed
+    assert_said_in_one_line(result, "news.png: error: no phone case in view", "1 of 1 picture(s) failed")
+
+
 def test_no_picture_is_a_usage_error(tmp_path):
     result = perceive(cwd=tmp_path)
     assert result.returncode == 2
