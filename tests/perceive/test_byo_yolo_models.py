@@ -148,6 +148,10 @@ def test_the_mapping_table_covers_vins_and_perceptions_own_classes():
         assert PERCEPTION_CLASS[normalised(name)] == name  # containers the document nests into
     assert PERCEPTION_CLASS[normalised("UpperTaskBar")] is None  # perception finds the toolbar itself
     assert normalised("Background Image") == normalised("background_image") == "backgroundimage"
+    # the VINS paper's own names for its classes
+    paper = {"Checked View": "CheckedTextView", "Input Field": "EditText", "Pop-Up Window": "Modal"}
+    for name, cls in {**paper, "Sliding Menu": "Drawer", "Upper Task Bar": None}.items():
+        assert PERCEPTION_CLASS[normalised(name)] == cls
 
 
 def test_a_file_that_is_not_onnx_names_the_file_and_what_was_expected(tmp_path):

@@ -26,8 +26,14 @@ PERCEPTION_CLASS: dict[str, str | None] = {
     "pageindicator": "PageIndicator",
     "modal": "Modal",
     "drawer": "Drawer",
-    # other names for them (VINS, RICO, Android widget names)
+    # other names for them (VINS's paper names, RICO, Android widget names)
     "backgroundimage": "Image",
+    "checkedview": "CheckedTextView",
+    "inputfield": "EditText",
+    "textfield": "EditText",
+    "popupwindow": "Modal",
+    "slidingmenu": "Drawer",
+    "togglebutton": "Switch",
     "textview": "Text",
     "imageview": "Image",
     "video": "Image",
