@@ -5,6 +5,7 @@
     python scripts/label_edit.py ID add Icon 10,20,60,70 [TEXT]
     python scripts/label_edit.py ID tight 4 7           # shrink boxes onto the ink inside them
     python scripts/label_edit.py ID tight all
+    python scripts/label_edit.py ID tight 4 step=15     # a fainter edge (default step 40 grey levels)
     python scripts/label_edit.py ID merge 4 5 [TEXT]    # one box around both (text joined by a space)
     python scripts/label_edit.py ID order               # re-sort into reading order
     python scripts/label_edit.py ID reviewed BY         # mark it reviewed by BY
@@ -36,7 +37,7 @@ def indices(words: list[str], count: int) -> list[int]:
     return out
 
 
-def tightened(pixels: np.ndarray, box: list[float]) -> list[float]:
+def tightened(pixels: np.ndarray, box: list[float], step: int = INK_STEP) -> list[float]:
     """The box shrunk onto the pixels that differ from its border's colour."""
     x0, y0, x1, y1 = (int(round(v)) for v in box)
     crop = pixels[y0:y1, x0:x1].astype(int)
@@ -44,7 +45,7 @@ def tightened(pixels: np.ndarray, box: list[float]) -> list[float]:
         return box
     border = np.concatenate([crop[0], crop[-1], crop[:, 0], crop[:, -1]])
     background = np.median(border, axis=0)
-    ink = np.abs(crop - background).max(axis=2) >= INK_STEP
+    ink = np.abs(crop - background).max(axis=2) >= step
     ys, xs = np.nonzero(ink)
     if len(xs) == 0:
         return box
@@ -90,8 +91,9 @@ def edit(pixels, label, snapshot: list[Element], words: list[str]) -> None:
     elif op == "add":
         label.elements.append(Element(rest[0], [float(v) for v in rest[1].split(",")], " ".join(rest[2:])))
     elif op == "tight":
-        for k in indices(rest, len(els)):
-            els[k].box = [float(v) for v in tightened(pixels, els[k].box)]
+        step = next((int(w[5:]) for w in rest if w.startswith("step=")), INK_STEP)
+        for k in indices([w for w in rest if not w.startswith("step=")], len(els)):
+            els[k].box = [float(v) for v in tightened(pixels, els[k].box, step)]
     elif op == "merge":
         a, b = els[int(rest[0])], els[int(rest[1])]
         a.box = [min(a.box[0], b.box[0]), min(a.box[1], b.box[1]), max(a.box[2], b.box[2]), max(a.box[3], b.box[3])]
