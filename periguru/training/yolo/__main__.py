@@ -44,6 +44,7 @@ def _arguments(argv):
         "--varied", type=float, default=0.4, help="share of varied screens (0: the apps' and generated only)"
     )
     parser.add_argument("--augment", default="shape+colour", choices=CHOICES, help="the paper's augmentations")
+    parser.add_argument("--augment-chance", type=float, default=0.5, help="how often each augmentation is applied")
     parser.add_argument(
         "--init", type=Path, default=None, help="fine-tune from this ONNX model (metrics.json beside it)"
     )
@@ -79,14 +80,14 @@ def _dataset(count: int, seed: int, size, validation: bool, varied: float = 0.0)
     return np.stack([s.image for s in made]), [s.labels for s in made]
 
 
-def _batches(images, labels, batch, rng, kinds=frozenset()):
+def _batches(images, labels, batch, rng, kinds=frozenset(), chance=0.5):
     import torch
 
     order = list(range(len(images)))
     rng.shuffle(order)
     for start in range(0, len(order) - batch + 1, batch):
         picked = order[start : start + batch]
-        changed = [augmented(images[k], labels[k], kinds, rng) for k in picked]
+        changed = [augmented(images[k], labels[k], kinds, rng, chance) for k in picked]
         x = torch.from_numpy(np.stack([c[0] for c in changed])).permute(0, 3, 1, 2).float() / 255.0
         x = _jittered(x, rng)
         rows = []
@@ -188,12 +189,13 @@ def main(argv=None) -> int:
     scheduler = torch.optim.lr_scheduler.LambdaLR(optimiser, schedule)
     ema = ModelEma(model, tau=max(100, total // 10))
     rng = random.Random(args.seed)
-    history, best, best_state = [], -1.0, None
+    history, best = [], -1.0
+    args.out.mkdir(parents=True, exist_ok=True)
     for epoch in range(args.epochs):
         sums, bar = (
             {"box": 0.0, "obj": 0.0, "cls": 0.0},
             tqdm(
-                _batches(images, labels, args.batch, rng, kinds),
+                _batches(images, labels, args.batch, rng, kinds, args.augment_chance),
                 total=steps_per_epoch,
                 desc=f"epoch {epoch + 1}/{args.epochs}",
                 unit="batch",
@@ -216,40 +218,39 @@ def main(argv=None) -> int:
             freeze_batch_norm(model)
         history.append({"epoch": epoch + 1, **{k: round(v / steps_per_epoch, 4) for k, v in sums.items()}, **scores})
         print(json.dumps(history[-1]), file=sys.stderr)
-        if scores["f1_50"] > best:
-            best, best_state = scores["f1_50"], {k: v.clone() for k, v in ema.model.state_dict().items()}
+        if scores["f1_50"] > best:  # the best epoch so far is written at once: a stopped run keeps it
+            best = scores["f1_50"]
+            onnx_path = export_onnx(ema.model, size, args.out / "gui-yolov5.onnx")
+        best_epoch = max(history, key=lambda h: h["f1_50"])
+        report = {
+            "command": "python -m periguru.training.yolo " + " ".join(argv if argv is not None else sys.argv[1:]),
+            "seed": args.seed,
+            "images": args.images,
+            "validation_images": args.val,
+            "varied": args.varied,
+            "augment": args.augment,
+            "augment_chance": args.augment_chance,
+            "init": str(args.init) if args.init else None,
+            "validation": "held-out themes (periguru.evaluation.held_out.HELD_OUT_THEMES), detector alone",
+            "input": list(size),
+            "widths": list(args.widths),
+            "epochs": args.epochs,
+            "batch": args.batch,
+            "classes": list(CLASSES),
+            "confidence": CONFIDENCE,
+            "overlap": OVERLAP,
+            "anchors": np.round(anchors, 2).tolist(),
+            "anchor_recall": round(bpr, 4),
+            "parameters": sum(p.numel() for p in model.parameters()),
+            "best": best_epoch,
+            "history": history,
+            "onnx_bytes": onnx_path.stat().st_size,
+            "train_minutes": round((time.time() - started) / 60, 1),
+            "torch": torch.__version__,
+        }
+        (args.out / "metrics.json").write_text(json.dumps(report, indent=1) + "\n")
+        (args.out / "TRAINING.md").write_text(training_note(report))
 
-    model.load_state_dict(best_state)
-    args.out.mkdir(parents=True, exist_ok=True)
-    onnx_path = export_onnx(model, size, args.out / "gui-yolov5.onnx")
-    best_epoch = max(history, key=lambda h: h["f1_50"])
-    report = {
-        "command": "python -m periguru.training.yolo " + " ".join(argv if argv is not None else sys.argv[1:]),
-        "seed": args.seed,
-        "images": args.images,
-        "validation_images": args.val,
-        "varied": args.varied,
-        "augment": args.augment,
-        "init": str(args.init) if args.init else None,
-        "validation": "held-out themes (periguru.evaluation.held_out.HELD_OUT_THEMES), detector alone",
-        "input": list(size),
-        "widths": list(args.widths),
-        "epochs": args.epochs,
-        "batch": args.batch,
-        "classes": list(CLASSES),
-        "confidence": CONFIDENCE,
-        "overlap": OVERLAP,
-        "anchors": np.round(anchors, 2).tolist(),
-        "anchor_recall": round(bpr, 4),
-        "parameters": sum(p.numel() for p in model.parameters()),
-        "best": best_epoch,
-        "history": history,
-        "onnx_bytes": onnx_path.stat().st_size,
-        "train_minutes": round((time.time() - started) / 60, 1),
-        "torch": torch.__version__,
-    }
-    (args.out / "metrics.json").write_text(json.dumps(report, indent=1) + "\n")
-    (args.out / "TRAINING.md").write_text(training_note(report))
     print(
         json.dumps(
             {
