@@ -25,7 +25,8 @@ from periguru.sim.runtime.phone import Phone
 pytestmark = pytest.mark.skipif(not WEIGHTS.is_file(), reason="no trained model shipped")
 OWN_NAMES = dict(enumerate(CLASSES))
 # VINS's names (and two it does not have) in the shipped model's slots: Image's slot is called
-# BackgroundImage, TextButton's Button, Key's UpperTaskBar (dropped) and Block's Slider (unknown).
+# BackgroundImage (kept), TextButton's Button (mapped), Key's UpperTaskBar (dropped) and Block's
+# Slider (unknown).
 VINS_NAMES = {
     0: "Text",
     1: "Icon",
@@ -105,12 +106,12 @@ def test_vins_names_are_mapped_and_an_unknown_one_is_kept_with_one_warning(tmp_p
         detector = Yolov5Detector(model=str(model), padding="corner")  # as the shipped model was trained
     warnings = [r.getMessage() for r in caplog.records if r.levelno == logging.WARNING]
     assert len(warnings) == 1 and "Slider" in warnings[0] and "unknown_classes=drop" in warnings[0]
-    assert detector.classes[:4] == ["Text", "Icon", "Image", "TextButton"]
+    assert detector.classes[:4] == ["Text", "Icon", "BackgroundImage", "TextButton"]
     assert detector.classes[8] is None and detector.classes[9] == "Slider"
 
     image = screenshot()
     theirs = {(cls, *box) for cls, *box in found(shipped, image)}
-    renamed = {"Block": "Slider"}
+    renamed = {"Block": "Slider", "Image": "BackgroundImage"}
     for cls, *box in found(detector, image):
         assert (next(k for k, v in renamed.items() if v == cls) if cls in renamed.values() else cls, *box) in theirs
     assert any(cls == "Slider" for cls, *_ in found(detector, image))
@@ -142,9 +143,9 @@ def test_an_ultralytics_export_is_padded_in_the_centre_as_ultralytics_predicts(t
 
 
 def test_the_mapping_table_covers_vins_and_perceptions_own_classes():
-    for name in ("BackgroundImage", "CheckedTextView", "Icon", "EditText", "Image", "Text", "TextButton"):
-        assert PERCEPTION_CLASS[normalised(name)] is not None
-    for name in ("Drawer", "Modal"):
+    for name in ("CheckedTextView", "Icon", "EditText", "Image", "Text", "TextButton"):
+        assert PERCEPTION_CLASS[normalised(name)] == name
+    for name in ("Drawer", "Modal", "BackgroundImage"):
         assert PERCEPTION_CLASS[normalised(name)] == name  # containers the document nests into
     assert PERCEPTION_CLASS[normalised("UpperTaskBar")] is None  # perception finds the toolbar itself
     assert normalised("Background Image") == normalised("background_image") == "backgroundimage"

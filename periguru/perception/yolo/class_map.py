@@ -4,8 +4,9 @@
 
 A class mapped to None is dropped: perception finds those itself (the toolbar and tab rows from the
 widgets in them, the system bars, the keyboard from its keys) or they are no one thing on the screen.
-`Modal` and `Drawer` stay containers (the screen document nests what lies in them); `Block` is the
-card hint list grouping uses (see perception/hints.py)."""
+`Modal`, `Drawer` and `BackgroundImage` stay containers (the screen document nests what lies in them;
+a background kept apart from `Image`, which list grouping takes for a card); `Block` is the card hint
+list grouping uses (see perception/hints.py)."""
 
 from __future__ import annotations
 
@@ -26,8 +27,8 @@ PERCEPTION_CLASS: dict[str, str | None] = {
     "pageindicator": "PageIndicator",
     "modal": "Modal",
     "drawer": "Drawer",
+    "backgroundimage": "BackgroundImage",
     # other names for them (VINS's paper names, RICO, Android widget names)
-    "backgroundimage": "Image",
     "checkedview": "CheckedTextView",
     "inputfield": "EditText",
     "textfield": "EditText",
