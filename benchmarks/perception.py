@@ -1,10 +1,15 @@
-"""Perception against the simulated phone's ground truth, on themes the perception was not tuned on.
+"""Perception against ground truth: the simulated phone's screens in held-out themes, or real screens.
 
     python benchmarks/perception.py --json
+    python benchmarks/perception.py --screens real --json
 
-Every screen of every app (and, where a screen has a text field, that screen with the soft
-keyboard open) is rendered in held-out themes; perception's elements are matched to the phone's
-hierarchy by IoU. The last line of stdout is one JSON object.
+`--screens sim` (the default): every screen of every app (and, where a screen has a text field,
+that screen with the soft keyboard open) is rendered in held-out themes; perception's elements are
+matched to the phone's hierarchy by IoU. `--screens real`: the hand-labelled real screenshots of
+data/real_screens (a development set, see its README), scored by the same code. Both report
+`max_prediction_ratio`, the most elements perception reported on one screen per labelled element,
+and with --verbose each screen's misses and false alarms, worst screens last. The last line of
+stdout is one JSON object.
 """
 
 from __future__ import annotations
@@ -18,6 +23,7 @@ import time
 
 import yaml
 
+from periguru.evaluation import real_screens
 from periguru.evaluation.held_out import HELD_OUT_THEMES
 from periguru.evaluation.scoring import score_screen, summary, truths_from_nodes
 from periguru.perception.pipeline import Perception
@@ -82,9 +88,26 @@ def samples(apps, themes, per_screen, size, seed, keyboards):
                             yield f"{name}/keyboard", shown
 
 
+def simulated(args):
+    """(name, image, truths, list items) of the simulated phone's screens."""
+    size = tuple(args.size)
+    for name, phone in samples(args.apps, args.themes, args.per_screen, size, args.seed, not args.no_keyboard):
+        truths, items = truths_from_nodes(phone.hierarchy(), size)
+        yield name, phone.screenshot(), truths, items
+
+
+def real(args):
+    """(name, image, truths, no list items) of the labelled real screens."""
+    for name, image, truths in real_screens.screens(args.real_root, ids=args.ids):
+        yield name, image, truths, []
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--json", action="store_true", help="end with one JSON line (always printed)")
+    parser.add_argument("--screens", choices=("sim", "real"), default="sim", help="simulated or real screens")
+    parser.add_argument("--real-root", help="the real screens' folder (default data/real_screens)")
+    parser.add_argument("--ids", nargs="*", help="with --screens real: only these screens")
     parser.add_argument("--apps", nargs="*", help="app ids (default: all)")
     parser.add_argument("--themes", nargs="*", default=list(HELD_OUT_THEMES))
     parser.add_argument("--per-screen", type=int, default=2, help="themes each screen is rendered in")
@@ -115,34 +138,38 @@ def main(argv=None) -> int:
     perception = Perception(*(registry.create(s, configs[s]) for s in STAGES))
     scores, latencies, cpu_times, stage_times = [], [], [], {}
     warm = False
-    for name, phone in samples(
-        args.apps, args.themes, args.per_screen, tuple(args.size), args.seed, not args.no_keyboard
-    ):
-        image = phone.screenshot()
-        if not warm:  # models load on the first call: not part of any screen's latency
-            perception.perceive(image)
-            warm = True
-        start, cpu = time.perf_counter(), time.process_time()
-        screen = perception.perceive(image)
-        latencies.append((time.perf_counter() - start) * 1000)
-        cpu_times.append((time.process_time() - cpu) * 1000)
-        for stage, ms in screen.timings.items():
-            stage_times.setdefault(stage, []).append(ms)
-        truths, items = truths_from_nodes(phone.hierarchy(), tuple(args.size))
-        score = score_screen(screen, truths, items)
-        scores.append(score)
-        if args.verbose:
+    ratios, offenders = [], []
+    try:
+        for name, image, truths, items in (real if args.screens == "real" else simulated)(args):
+            if not warm:  # models load on the first call: not part of any screen's latency
+                perception.perceive(image)
+                warm = True
+            start, cpu = time.perf_counter(), time.process_time()
+            screen = perception.perceive(image)
+            latencies.append((time.perf_counter() - start) * 1000)
+            cpu_times.append((time.process_time() - cpu) * 1000)
+            for stage, ms in screen.timings.items():
+                stage_times.setdefault(stage, []).append(ms)
+            score = score_screen(screen, truths, items)
+            scores.append(score)
+            ratios.append((score.predictions / max(1, score.truths), name))
+            offenders.append((len(score.missed) + len(score.spurious), name, score, latencies[-1]))
+            if args.limit and len(scores) >= args.limit:
+                break
+    except real_screens.LabelError as exc:
+        print(json.dumps({"error": str(exc)}))
+        return 1
+    if args.verbose:
+        for _, name, score, ms in sorted(offenders, key=lambda o: o[0]):
             print(
                 f"{name}: {score.matched[0.5]}/{score.truths} matched, {len(score.spurious)} spurious, "
-                f"{latencies[-1]:.0f} ms",
+                f"{score.predictions} predicted, {ms:.0f} ms",
                 file=sys.stderr,
             )
             for t in score.missed:
                 print(f"   miss {t.cls} {t.text[:40]!r} {t.box.rounded()}", file=sys.stderr)
             for e in score.spurious:
                 print(f"   false {e.cls} {e.text[:40]!r} {e.box.rounded()}", file=sys.stderr)
-        if args.limit and len(scores) >= args.limit:
-            break
     if not scores:
         print(json.dumps({"error": "no screens were rendered"}))
         return 1
@@ -156,8 +183,11 @@ def main(argv=None) -> int:
             # CPU time of the whole process (all threads): a shared machine's load does not inflate it
             "cpu_ms_p50": round(statistics.median(cpu_times), 1),
             "load_average": round(os.getloadavg()[0], 2),
+            "max_prediction_ratio": round(max(ratios)[0], 2),
+            "max_prediction_screen": max(ratios)[1],
             "screens": len(scores),
-            "themes": list(args.themes),
+            "screen_set": args.screens,
+            "themes": list(args.themes) if args.screens == "sim" else [],
             "elements": sum(s.truths for s in scores),
             "stages": configs,
         }
