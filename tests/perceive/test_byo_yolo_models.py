@@ -222,3 +222,36 @@ def test_the_command_runs_a_brought_model_as_the_shipped_one(tmp_path):
     wrong = perceive("news.png", "+detector=yolov5", f"detector.model={names}", cwd=tmp_path)
     assert wrong.returncode == 2 and "Traceback" not in wrong.stderr
     assert "data.yaml" in wrong.stderr and "expected a YOLOv5 or YOLOv8 detection model" in wrong.stderr
+
+
+def test_the_agents_command_takes_the_same_parameters(tmp_path):
+    names = tmp_path / "data.yaml"
+    result = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "periguru.cli",
+            "+detector=yolov5",
+            "detector.model=mine.onnx",
+            f"detector.classes={names}",
+            "detector.unknown_classes=drop",
+            "detector.padding=centre",
+            "--cfg",
+            "job",
+        ],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert result.returncode == 0, result.stderr
+    detector = yaml.safe_load(result.stdout)["detector"]
+    assert detector == {
+        "name": "yolov5",
+        "model": "mine.onnx",
+        "confidence": 0.65,
+        "overlap": 0.6,
+        "classes": str(names),
+        "unknown_classes": "drop",
+        "padding": "centre",
+    }
