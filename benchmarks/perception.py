@@ -25,7 +25,7 @@ import yaml
 
 from periguru.evaluation import real_screens
 from periguru.evaluation.held_out import HELD_OUT_THEMES
-from periguru.evaluation.scoring import score_screen, summary, truths_from_nodes
+from periguru.evaluation.scoring import GROUPS, match, score_screen, summary, truths_from_nodes
 from periguru.perception.pipeline import Perception
 from periguru.plugins import get_registry
 
@@ -88,6 +88,35 @@ def samples(apps, themes, per_screen, size, seed, keyboards):
                             yield f"{name}/keyboard", shown
 
 
+def fits(screen, truths) -> list[tuple[str, float, float, float]]:
+    """(class, IoU, height ratio, width ratio: perceived over true) of each pair matched at IoU 0.5."""
+    elements = [e for e in screen.walk() if e.cls not in GROUPS]
+    pairs = match([t.box for t in truths], [e.box for e in elements], 0.5)
+    return [
+        (
+            truths[i].cls,
+            truths[i].box.iou(elements[j].box),
+            elements[j].box.height / truths[i].box.height,
+            elements[j].box.width / truths[i].box.width,
+        )
+        for i, j in pairs
+    ]
+
+
+def print_fits(found: list[tuple[str, float, float, float]]) -> None:
+    """How well matched boxes fit, class by class: why a screen set scores low at IoU 0.75."""
+    print("box fit of the pairs matched at IoU 0.5 (ratios: perceived / true):", file=sys.stderr)
+    for cls in sorted({f[0] for f in found}):
+        rows = [f for f in found if f[0] == cls]
+        ious = [f[1] for f in rows]
+        print(
+            f"   {cls:16} {len(rows):5} pairs  IoU median {statistics.median(ious):.2f}  "
+            f">= 0.75 {sum(v >= 0.75 for v in ious) / len(ious):.0%}  "
+            f"height x{statistics.median(f[2] for f in rows):.2f}  width x{statistics.median(f[3] for f in rows):.2f}",
+            file=sys.stderr,
+        )
+
+
 def simulated(args):
     """(name, image, truths, list items) of the simulated phone's screens."""
     size = tuple(args.size)
@@ -138,7 +167,7 @@ def main(argv=None) -> int:
     perception = Perception(*(registry.create(s, configs[s]) for s in STAGES))
     scores, latencies, cpu_times, stage_times = [], [], [], {}
     warm = False
-    ratios, offenders = [], []
+    ratios, offenders, found = [], [], []
     try:
         for name, image, truths, items in (real if args.screens == "real" else simulated)(args):
             if not warm:  # models load on the first call: not part of any screen's latency
@@ -154,6 +183,8 @@ def main(argv=None) -> int:
             scores.append(score)
             ratios.append((score.predictions / max(1, score.truths), name))
             offenders.append((len(score.missed) + len(score.spurious), name, score, latencies[-1]))
+            if args.verbose:
+                found += fits(screen, truths)
             if args.limit and len(scores) >= args.limit:
                 break
     except real_screens.LabelError as exc:
@@ -170,6 +201,8 @@ def main(argv=None) -> int:
                 print(f"   miss {t.cls} {t.text[:40]!r} {t.box.rounded()}", file=sys.stderr)
             for e in score.spurious:
                 print(f"   false {e.cls} {e.text[:40]!r} {e.box.rounded()}", file=sys.stderr)
+        if found:
+            print_fits(found)
     if not scores:
         print(json.dumps({"error": "no screens were rendered"}))
         return 1
