@@ -154,6 +154,8 @@ def tiny_run(tmp_path_factory):
                 "1",
                 "--seed",
                 "3",
+                "--reject-per-glyph",
+                "1",
                 "--out",
                 str(out),
             ]
@@ -175,6 +177,9 @@ def test_a_tiny_training_run_exports_a_model_the_plugin_loads(tiny_run):
     assert report["drawn_alike"].get("photo_camera") == "camera_alt"
     assert not set(report["drawn_alike"]) & set(labels)
     assert report["samples"]["drawn"] == 2 * (len(labels) - 1) and report["samples"]["screen_crops"] > 0
+    assert report["samples"]["drawn_other_families"] > 2000 and report["samples"]["drawn_not_an_icon"] > 1500
+    assert 0 < report["confidence"] < 1 and report["tuning_family"] == "phosphor"
+    assert "## Saying nothing when unsure" in (tiny_run / "TRAINING.md").read_text()
     assert len(report["history"]) == 1 and report["history"][0]["loss"] > 0
     assert "--per-glyph 2" in report["command"] and report["command"] in (tiny_run / "TRAINING.md").read_text()
     classifier = IconClassifier(model=str(tiny_run / "icon-classifier.onnx"), confidence=0.0)

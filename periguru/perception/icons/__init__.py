@@ -1,7 +1,9 @@
 """Icon labeller `classifier`: a small CNN trained on the simulated phone's icon glyphs
 (`python -m periguru.training.icons`, see weights/TRAINING.md), run by onnxruntime. Every
 `Icon` gets the spoken name of its glyph ("shopping cart"), as weights/labels.json gives it, when
-the network is sure enough."""
+the network is sure enough; otherwise it stays unlabelled. It learnt to say nothing for glyphs of
+other icon families, and its default confidence was chosen on one of those (weights/TRAINING.md), so
+that an icon it does not know gets no label rather than a wrong one (benchmarks/icons.py)."""
 
 from __future__ import annotations
 
@@ -75,13 +77,20 @@ class IconClassifier:
         icons = [e for root in elements for e in root.walk() if e.cls == "Icon"]
         if not icons:
             return elements
-        batch = np.stack([icon_input(image, e.box, self.side) for e in icons])[:, None]
-        scores = self.session.run(None, {self.input_name: batch})[0]
-        for element, row in zip(icons, scores):
-            best = int(np.argmax(row))
-            if row[best] >= self.confidence and self.classes[best].glyph:
-                element.label = self.classes[best].spoken
+        chosen = self.choose(np.stack([icon_input(image, e.box, self.side) for e in icons]))
+        for element, k in zip(icons, chosen):
+            if k is not None:
+                element.label = self.classes[k].spoken
         return elements
+
+    def choose(self, inputs: np.ndarray) -> list[int | None]:
+        """For (n, side, side) maps of `icon_input`, each one's class, or None where the network is
+        not sure enough or sees no known glyph: then the icon stays unlabelled."""
+        if not len(inputs):
+            return []
+        scores = self.session.run(None, {self.input_name: inputs.astype(np.float32)[:, None]})[0]
+        best = scores.argmax(1)
+        return [int(k) if row[k] >= self.confidence and self.classes[k].glyph else None for k, row in zip(best, scores)]
 
 
 @hookimpl

@@ -20,6 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ...errors import PeriguruError
 from ...perception.icons import LABELS_FILE, WEIGHTS
 from ..shared import seed_everything, torch_or_explain
 from .labels import write_labels
@@ -37,6 +38,13 @@ def _arguments(argv):
     parser.add_argument("--val-per-screen", type=int, default=2, help="held-out themes each app screen is drawn in")
     parser.add_argument("--val-generated", type=int, default=60, help="generated held-out screens")
     parser.add_argument("--val-limit", type=int, default=0, help="held-out screens at most (0: all)")
+    parser.add_argument(
+        "--reject-per-glyph", type=int, default=4, help="drawn crops of each glyph of the reject families (0: none)"
+    )
+    parser.add_argument("--tune-per-glyph", type=int, default=1, help="drawn crops of each tuning-family glyph")
+    parser.add_argument(
+        "--target-wrong", type=float, default=0.03, help="wrong-label share on the tuning family the confidence keeps"
+    )
     parser.add_argument("--epochs", type=int, default=8)
     parser.add_argument("--batch", type=int, default=128)
     parser.add_argument("--lr", type=float, default=4e-3)
@@ -54,7 +62,9 @@ def _arguments(argv):
 def _data(args, classes):
     from tqdm import tqdm
 
+    from .families import REJECT_FAMILIES, TUNING_FAMILY
     from .glyphs import glyph_samples
+    from .rejects import reject_crops, tuning_crops
     from .screens import screen_crops
     from .validation import validation_crops
 
@@ -62,9 +72,15 @@ def _data(args, classes):
     drawn = glyph_samples(list(classes.names), args.per_glyph, args.seed, args.side)
     with tqdm(total=args.screens, desc="training screens", unit="screen", file=sys.stderr) as bar:
         real = screen_crops(args.screens, args.seed, classes, args.side, args.jitter, bar.update).arrays()
+    others = (np.zeros((0, args.side, args.side), np.uint8), np.zeros(0, np.int64))
+    if args.reject_per_glyph:
+        print(f"drawing {args.reject_per_glyph} crops of each glyph of {', '.join(REJECT_FAMILIES)}", file=sys.stderr)
+        others = reject_crops(classes, args.reject_per_glyph, args.seed, args.side)
+    print(f"drawing the tuning family {TUNING_FAMILY}", file=sys.stderr)
+    tuning = tuning_crops(args.tune_per_glyph, args.seed, args.side)
     print("cutting out held-out icons", file=sys.stderr)
     held_out = validation_crops(classes, args.side, args.val_per_screen, args.val_generated, args.seed, args.val_limit)
-    return drawn, real, [crops.arrays() for crops in held_out]
+    return drawn, others, real, [crops.arrays() for crops in held_out], tuning
 
 
 def _selection_score(epoch: dict) -> float:
@@ -113,6 +129,14 @@ def _scores(model, images, classes, confidence: float = 0.5) -> dict:
     }
 
 
+def _open_set(model, tuning, labels, confidence: float) -> dict:
+    """Wrong and right label shares on the tuning family's glyphs at a confidence."""
+    from .open_set import decisions, open_set_scores
+
+    crops, right = tuning
+    return open_set_scores(decisions(_probabilities(model, crops), labels, confidence), right)
+
+
 def _confusions(model, images, classes, labels, top: int = 12) -> list[str]:
     if not len(images):
         return []
@@ -132,20 +156,29 @@ def main(argv=None) -> int:
 
     from .classes import icon_classes
     from .export import export_onnx
+    from .families import TUNING_FAMILY
     from .model import IconNet
     from .notes import training_notes
+    from .open_set import least_confidence
 
     started = time.time()
     seed_everything(torch, args.seed, args.threads)
     classes = icon_classes()
     labels = classes.labels
-    drawn, real, held_out = _data(args, classes)
-    images = np.concatenate((drawn[0], real[0])) if len(real[0]) else drawn[0]
-    targets = np.concatenate((drawn[1], real[1]))
+    try:
+        drawn, others, real, held_out, tuning = _data(args, classes)
+    except PeriguruError as error:  # the other icon families missing (qtawesome)
+        print(f"error: {error}", file=sys.stderr)
+        return 2
+    images = np.concatenate((drawn[0], others[0], real[0]))
+    targets = np.concatenate((drawn[1], others[1], real[1]))
     counts = {
         "drawn": int(len(drawn[0])),
         "screen_crops": int(len(real[0])),
         "screen_not_an_icon": int((real[1] == classes.background).sum()),
+        "drawn_other_families": int(len(others[0])),
+        "drawn_not_an_icon": int((others[1] == classes.background).sum()),
+        "tuning_family_crops": len(tuning[1]),
         "screens": args.screens,
         "held_out_generated_screens": args.val_generated,
         **{f"held_out_{part}": int(len(crops)) for part, (crops, _) in zip(HELD_OUT_PARTS, held_out)},
@@ -184,6 +217,7 @@ def main(argv=None) -> int:
             loss_sum += float(loss.detach())
             bar.set_postfix(loss=f"{float(loss.detach()):.3f}")
         scores = {part: _scores(model, *crops) for part, crops in zip(HELD_OUT_PARTS, held_out)}
+        scores["tuning_family"] = _open_set(model, tuning, labels, 0.5)
         history.append({"epoch": epoch + 1, "loss": round(loss_sum / max(steps_per_epoch, 1), 4), **scores})
         print(json.dumps(history[-1]), file=sys.stderr)
         score = _selection_score(history[-1])
@@ -191,6 +225,9 @@ def main(argv=None) -> int:
             best, best_state = score, {k: v.clone() for k, v in model.state_dict().items()}
 
     model.load_state_dict(best_state)
+    tuned = least_confidence(_probabilities(model, tuning[0]), labels, tuning[1], args.target_wrong)
+    at_tuned = {part: _scores(model, *crops, confidence=tuned) for part, crops in zip(HELD_OUT_PARTS, held_out)}
+    at_tuned["tuning_family"] = _open_set(model, tuning, labels, tuned)
     args.out.mkdir(parents=True, exist_ok=True)
     onnx_path = export_onnx(model, args.side, args.out / "icon-classifier.onnx")
     write_labels(args.out / LABELS_FILE, labels)
@@ -212,6 +249,10 @@ def main(argv=None) -> int:
         "(periguru.evaluation.held_out.HELD_OUT_THEMES), at their own boxes and at uied's boxes",
         "parameters": sum(p.numel() for p in model.parameters()),
         "best": best_epoch,
+        "confidence": tuned,
+        "tuning_family": TUNING_FAMILY,
+        "target_wrong": args.target_wrong,
+        "at_confidence": at_tuned,
         "history": history,
         "confusions": _confusions(model, *(np.concatenate(a) for a in zip(*held_out)), labels),
         "onnx_bytes": onnx_path.stat().st_size,
@@ -226,6 +267,7 @@ def main(argv=None) -> int:
                 "onnx": str(onnx_path),
                 "epoch": best_epoch["epoch"],
                 **{f"held_out_top1_{part}": best_epoch[part]["top1"] for part in HELD_OUT_PARTS},
+                "confidence": tuned,
                 "train_minutes": report["train_minutes"],
             }
         )

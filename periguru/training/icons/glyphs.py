@@ -70,11 +70,13 @@ def glyph_crop(rng: random.Random, painter, name: str, themes, side: int) -> np.
     return icon_input(image, box, side)
 
 
-def glyph_samples(names: list[str], per_name: int, seed: int, side: int):
-    """(crops (n, side, side) uint8, class indices (n,)): `per_name` crops of every name."""
+def glyph_samples(names: list[str], per_name: int, seed: int, side: int, themes=None):
+    """(crops (n, side, side) uint8, class indices (n,)): `per_name` crops of every name, drawn on
+    `themes`' colours (parsed themes; default: the training themes)."""
     from ...sim.render.painter import Painter
 
-    rng, painter, themes = random.Random(f"periguru-icons-glyphs:{seed}"), Painter(seed), training_theme_styles()
+    rng, painter = random.Random(f"periguru-icons-glyphs:{seed}"), Painter(seed)
+    themes = themes or training_theme_styles()
     crops = np.zeros((len(names) * per_name, side, side), np.uint8)
     classes = np.repeat(np.arange(len(names)), per_name)
     for i, k in enumerate(classes):

@@ -14,6 +14,32 @@ def _row(title: str, scores: dict) -> str:
     return f"| {title} | {scores['count']} | {scores['top1']:.3f} | {scores['labelled']:.3f} | {right} |"
 
 
+def _open_set_notes(report: dict) -> str:
+    if "confidence" not in report:
+        return ""
+    tuned, counts = report["at_confidence"], report["samples"]
+    rows = "\n".join(_row(ROWS[part], tuned[part]) for part in ROWS)
+    tuning = tuned["tuning_family"]
+    return f"""
+## Saying nothing when unsure
+
+- {counts.get("drawn_not_an_icon", 0)} of the drawn crops are glyphs of other icon families (Remix, Codicons,
+  Elusive from the qtawesome package; `rejects.py`, `meanings.py`) that mean none of the glyphs above: they
+  learn `""`, and those that do mean one (Remix's search-line, Codicons' settings-gear) learn that glyph.
+- The labeller's confidence, {report["confidence"]}, is the least one that keeps wrong labels at or under
+  {report["target_wrong"]:.0%} of the {tuning["count"]} crops of the tuning family ({report["tuning_family"]},
+  drawn on training themes): there it labels {tuning["wrong_rate"]:.1%} wrong and names
+  {tuning["right_rate"]:.1%} of the {tuning["answerable"]} that mean a known glyph. Font Awesome, the family
+  `benchmarks/icons.py` reports, is never trained or tuned on.
+
+At that confidence, on the held-out crops above:
+
+| held-out crops | count | top-1 | given a label (confidence {report["confidence"]}) | right when labelled |
+|---|---|---|---|---|
+{rows}
+"""
+
+
 def training_notes(report: dict) -> str:
     best, counts = report["best"], report["samples"]
     glyphs = len(report["classes"]) - 1
@@ -60,4 +86,4 @@ Network: `train/model.py` (widths {report["widths"]}, {report["parameters"]} par
 held-out crops:
 
 {confusions}
-"""
+{_open_set_notes(report)}"""
