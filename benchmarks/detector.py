@@ -1,77 +1,268 @@
-"""Detectors alone against the phone's atomic widgets (text, icons, images, buttons, fields, keys,
-system-bar contents; not the hints to list grouping), on the perception benchmark's screens in held-out themes: precision / recall /
-F1 at IoU 0.5, 0.75 and 0.95, as the paper's detection table, which is printed beside.
+"""Detectors alone, scored as the paper's Table II: precision / recall / F1 at IoU 0.5, 0.75 and 0.95,
+class-agnostic and with the class, one row per model, the paper's figures beside.
 
-    python benchmarks/detector.py --json                  # uied and yolov5
-    python benchmarks/detector.py --detectors yolov5 --limit 40
+    python benchmarks/detector.py --json                                   # the shipped yolov5, screenshots
+    python benchmarks/detector.py --screens camera --json                  # through the MuJoCo rig's camera
+    python benchmarks/detector.py --screens real --json                    # the hand-labelled real screens
+    python benchmarks/detector.py --screens camera --models baseline=runs/table2/none/gui-yolov5.onnx \\
+        shape=runs/table2/shape/gui-yolov5.onnx colour=runs/table2/colour/gui-yolov5.onnx \\
+        shape+colour=runs/table2/shape+colour/gui-yolov5.onnx
+    python benchmarks/detector.py --detectors uied yolov5 --limit 40       # the classic-CV detector too
+
+Screens (`--screens`):
+- `sim`: every app's screens (and with the keyboard up) in held-out themes, from the phone's own
+  screenshots. Truth: the phone's atomic widgets (text, icons, images, buttons, fields, switches,
+  keys, system-bar contents; periguru.evaluation.widget_truths), not the list-item hints.
+- `camera`: the same held-out screens (one theme each, no keyboard; benchmarks/rig.py's perception
+  screens) shown on the `+rig=mujoco` rig, captured by its camera (`--camera WIDTH HEIGHT`, default
+  the rig's 1920x1080) and rectified by its rectifier, with the same truth. Rendering is slow: the
+  set is kept in `--cache DIR` (periguru.evaluation.camera_screens) and made once; the default folder
+  is named after the settings, so a changed rig makes a new set.
+- `real`: data/real_screens (periguru.evaluation.real_screens), reviewed labels only.
+
+Models (`--models NAME=PATH.onnx ...`): each a row, run by the `yolov5` detector (`detector.model=`);
+default the shipped model, row `yolov5`. A row named baseline, shape, colour or shape+colour is
+printed with the paper's row beneath it. `--detectors` adds other detectors' rows (e.g. `uied`).
+
+The four variants of Table II, trained the same way but for `--augment` (see benchmarks/TABLE_II.md).
+ALWAYS pass `--out`: without it the trainer overwrites the shipped model. Full size, from scratch,
+the shipped model's recipe (about 50 min each on one core):
+
+    for a in none shape colour shape+colour; do
+      python -m periguru.training.yolo --images 2000 --val 100 --epochs 14 --seed 0 --threads 1 \\
+          --varied 0 --augment $a --out runs/table2/$a
+    done
+
+Small, on a CPU in about 10 min each: the shipped model (itself trained without these
+augmentations) fine-tuned on 400 screens for 3 epochs, the same for every row (`none` is the
+control: as much more training, no augmentation):
+
+    for a in none shape colour shape+colour; do
+      python -m periguru.training.yolo --init periguru/perception/yolo/weights/gui-yolov5.onnx \\
+          --images 400 --val 40 --epochs 3 --seed 0 --threads 1 --varied 0 --augment $a --out runs/table2-small/$a
+    done
+
+The last line of stdout is one JSON object: per row the class-agnostic scores (`"0.5": {precision,
+recall, f1}`, ..., `latency_ms_p50`), `with_class` the same with the class, `paper_table_ii` the
+paper's figures (`paper_source` says where from).
 """
 
 from __future__ import annotations
 
 import argparse
+import hashlib
+import itertools
 import json
+import os
 import statistics
 import sys
 import time
+from pathlib import Path
+from types import SimpleNamespace
 
-from perception import samples  # the perception benchmark's screens, next to this file
-
+from periguru.errors import PeriguruError
+from periguru.evaluation.detection_table import PAPER_SOURCE, PAPER_TABLE_II, DetectionCounts, table
 from periguru.evaluation.held_out import HELD_OUT_THEMES
-from periguru.evaluation.scoring import match
-from periguru.geometry import Box
+from periguru.evaluation.widget_truths import widget_truths
 from periguru.perception.hints import HINTS
-from periguru.perception.yolo.classes import CLASSES
 from periguru.plugins import get_registry
-from periguru.training.yolo.data import labels_of
 
-THRESHOLDS = (0.5, 0.75, 0.95)
-# The paper's YOLOv5 on camera screenshots (best row, shape + colour augmentation): P / R / F1.
-PAPER = {"0.5": (0.788, 0.863, 0.824), "0.75": (0.779, 0.849, 0.812), "0.95": (0.799, 0.710, 0.752)}
+SIZE = (1080, 2340)
+CAMERA_SCREENS = 40  # the camera set's default size (benchmarks/rig.py's full perception part)
+RESERVED = {
+    "screens",
+    "screen_set",
+    "rows",
+    "models",
+    "with_class",
+    "truths",
+    "camera",
+    "paper_table_ii",
+    "paper_source",
+    "paper_yolov5",
+    "error",
+}
+MODEL_FORM = "NAME=PATH.onnx (e.g. shape+colour=runs/table2/shape+colour/gui-yolov5.onnx)"
 
 
-def _prf(hits: int, predicted: int, truths: int) -> dict:
-    p, r = hits / max(predicted, 1), hits / max(truths, 1)
-    return {"precision": round(p, 3), "recall": round(r, 3), "f1": round(2 * p * r / max(p + r, 1e-9), 3)}
+class ModelListError(ValueError):
+    """A --models entry that cannot be a row; the message says which and why."""
+
+
+def parse_models(items: list[str]) -> dict[str, Path]:
+    """--models NAME=PATH.onnx ... as {row name: model file}, every entry checked."""
+    models: dict[str, Path] = {}
+    for item in items:
+        name, sep, path = item.partition("=")
+        name, path = name.strip(), path.strip()
+        if not sep or not name or not path:
+            raise ModelListError(f"--models takes {MODEL_FORM}, not {item!r}")
+        if name in models:
+            raise ModelListError(f"--models names the row {name!r} twice ({models[name]} and {path})")
+        if name in RESERVED:
+            raise ModelListError(f"--models: {name!r} is a key of the result, not a row name; call it otherwise")
+        file = Path(path).expanduser()
+        if file.suffix.lower() != ".onnx":
+            raise ModelListError(f"--models {item}: {path} is not an ONNX file (.onnx); give {MODEL_FORM}")
+        if not file.is_file():
+            raise ModelListError(f"--models {item}: no model file at {file}")
+        models[name] = file
+    return models
+
+
+def _rows(detectors: list[str], models: dict[str, Path]) -> dict[str, dict]:
+    """Row name -> the detector's config: yolov5 is one row per model (the shipped one by default)."""
+    rows: dict[str, dict] = {}
+    for name in detectors if "yolov5" in detectors or not models else [*detectors, "yolov5"]:
+        if name != "yolov5":
+            rows[name] = {"name": name}
+        elif models:
+            rows.update({row: {"name": "yolov5", "model": str(path)} for row, path in models.items()})
+        else:
+            rows["yolov5"] = {"name": "yolov5"}
+    return rows
+
+
+# ------------------------------------------------------------------ the screens: (name, image, truths)
+def simulated(args):
+    from perception import samples  # the perception benchmark's screens, next to this file
+
+    for name, phone in samples(None, args.themes, 2, SIZE, args.seed, True):
+        yield name, phone.screenshot(), widget_truths(phone)
+
+
+def real(args):
+    from periguru.evaluation import real_screens
+
+    yield from real_screens.screens(args.real_root, ids=args.ids)
+
+
+def camera_settings(args) -> tuple[dict, dict]:
+    """(how the camera set is made, the rectifier's config): the rig `+rig=mujoco` composes at the
+    camera's size, its rectifier, the screens and their truth."""
+    from omegaconf import OmegaConf
+    from rig import composed, settings_grid  # benchmarks/rig.py, next to this file
+
+    width, height = args.camera
+    rig_section = settings_grid(True, width, height)[0][1]  # the default pose and light
+    rectifier = OmegaConf.to_container(composed("periguru", ["+rig=mujoco"]).rectifier, resolve=True)
+    rectifier = get_registry().effective("rectifier", {**rectifier, "width": SIZE[0], "height": SIZE[1]})
+    settings = {
+        "rig": rig_section,
+        "rectifier": rectifier,
+        "screens": "benchmarks/rig.py perception_samples: every app screen once, held-out themes, no keyboard",
+        "themes": list(HELD_OUT_THEMES),
+        "seed": args.seed,
+        "truth": "periguru.evaluation.widget_truths",
+    }
+    return settings, rectifier
+
+
+def default_cache(settings: dict) -> Path:
+    digest = hashlib.sha1(json.dumps(settings, sort_keys=True).encode()).hexdigest()[:10]
+    base = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache")
+    width, height = settings["rig"]["camera"]["width"], settings["rig"]["camera"]["height"]
+    return base / "periguru" / "camera_screens" / f"{width}x{height}-seed{settings['seed']}-{digest}"
+
+
+def camera(args):
+    os.environ.setdefault("MUJOCO_GL", "egl")
+    from rig import new_rig, perception_samples
+    from tqdm import tqdm
+
+    from periguru.evaluation.camera_screens import cached_screens, capture_screens
+
+    settings, rectifier_config = camera_settings(args)
+    folder = Path(args.cache) if args.cache else default_cache(settings)
+    count = args.limit or CAMERA_SCREENS
+    rectifier = get_registry().create("rectifier", rectifier_config)
+
+    def make(skip: int):
+        screens = perception_samples(SimpleNamespace(seed=args.seed, perception_screens=count))
+        rig = lambda phone: new_rig(phone, settings["rig"], seed=args.seed)
+        return capture_screens(itertools.islice(screens, skip, None), rig, rectifier, widget_truths)
+
+    with tqdm(desc=f"camera frames into {folder}", file=sys.stderr, mininterval=2, unit="frame") as bar:
+        screens = cached_screens(folder, settings, count, make, on_screen=lambda _: bar.update(1))
+    args.camera_report = {
+        "width": args.camera[0],
+        "height": args.camera[1],
+        "cache": str(folder),
+        "refused": sum(bool(s.refused) for s in screens),
+    }
+    for screen in screens:
+        if screen.refused:
+            print(f"camera: {screen.name}: the rectifier refused the frame: {screen.refused}", file=sys.stderr)
+        yield screen.name, screen.image, screen.truths
+
+
+SOURCES = {"sim": simulated, "camera": camera, "real": real}
 
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--json", action="store_true", help="end with one JSON line (always printed)")
-    parser.add_argument("--detectors", nargs="*", default=["uied", "yolov5"])
-    parser.add_argument("--themes", nargs="*", default=list(HELD_OUT_THEMES))
-    parser.add_argument("--limit", type=int, default=0, help="stop after this many screens")
+    parser.add_argument("--screens", choices=tuple(SOURCES), default="sim")
+    parser.add_argument("--models", nargs="*", default=[], metavar="NAME=PATH.onnx", help="yolov5 rows")
+    parser.add_argument("--detectors", nargs="*", default=["yolov5"], help="detectors (yolov5: one row per model)")
+    parser.add_argument("--themes", nargs="*", default=list(HELD_OUT_THEMES), help="--screens sim: themes")
+    parser.add_argument("--limit", type=int, default=0, help=f"stop after this many screens (camera: {CAMERA_SCREENS})")
+    parser.add_argument("--camera", type=int, nargs=2, default=(1920, 1080), metavar=("WIDTH", "HEIGHT"))
+    parser.add_argument("--cache", default="", help="--screens camera: the set's folder (made once, read back)")
+    parser.add_argument("--real-root", help="--screens real: the real screens' folder (default data/real_screens)")
+    parser.add_argument("--ids", nargs="*", help="--screens real: only these screens")
+    parser.add_argument("--seed", type=int, default=0)
     args = parser.parse_args(argv)
+    try:
+        models = parse_models(args.models)
+    except ModelListError as error:
+        parser.error(str(error))
     registry = get_registry()
-    detectors = {name: registry.create("detector", {"name": name}) for name in args.detectors}
-    counts = {name: {t: [0, 0, 0] for t in THRESHOLDS} for name in detectors}  # hits, predicted, truths
-    times = {name: [] for name in detectors}
+    rows = _rows(args.detectors, models)
+    detectors = {row: registry.create("detector", config) for row, config in rows.items()}
+    counts = {row: DetectionCounts() for row in detectors}
+    times: dict[str, list[float]] = {row: [] for row in detectors}
     screens = 0
-    for _, phone in samples(None, args.themes, 2, (1080, 2340), 0, True):
-        image = phone.screenshot()
-        truths = [Box(*row[1:5]) for row in labels_of(phone, 1.0).tolist() if CLASSES[int(row[0])] not in HINTS]
-        for name, detector in detectors.items():
-            start = time.perf_counter()
-            found = [e.box for e in detector.detect(image) if e.cls not in HINTS]
-            times[name].append((time.perf_counter() - start) * 1000)
-            for t in THRESHOLDS:
-                c = counts[name][t]
-                c[0] += len(match(truths, found, t))
-                c[1] += len(found)
-                c[2] += len(truths)
-        screens += 1
-        if args.limit and screens >= args.limit:
-            break
-    result = {"screens": screens, "paper_yolov5": PAPER}
-    for name in detectors:
-        result[name] = {str(t): _prf(*counts[name][t]) for t in THRESHOLDS}
-        result[name]["latency_ms_p50"] = round(statistics.median(times[name][1:] or times[name]), 1)
-    for name in detectors:
-        row = "  ".join(
-            f"IoU {t}: {v['precision']:.3f} / {v['recall']:.3f} / {v['f1']:.3f}"
-            for t, v in result[name].items()
-            if t != "latency_ms_p50"
-        )
-        print(f"{name:8s} {row}  ({result[name]['latency_ms_p50']} ms)", file=sys.stderr)
+    try:
+        for _, image, truths in SOURCES[args.screens](args):
+            for row, detector in detectors.items():
+                found = []
+                if image is not None:  # None: a camera frame the rectifier refused
+                    start = time.perf_counter()
+                    found = [(e.cls, e.box) for e in detector.detect(image) if e.cls not in HINTS]
+                    times[row].append((time.perf_counter() - start) * 1000)
+                counts[row].add(truths, found)
+            screens += 1
+            if args.limit and screens >= args.limit:
+                break
+    except PeriguruError as error:  # a camera set made otherwise, a broken label file, no rig installed
+        print(f"detector benchmark: {error}", file=sys.stderr)
+        print(json.dumps({"error": str(error)}))
+        return 1
+    if not screens:
+        print(json.dumps({"error": f"no {args.screens} screens to score"}))
+        return 1
+    result: dict = {
+        "screens": screens,
+        "screen_set": args.screens,
+        "truths": next(iter(counts.values())).truths,
+        "rows": list(rows),
+        "models": {row: config.get("model") or config["name"] for row, config in rows.items()},
+    }
+    for row in detectors:
+        latency = statistics.median(times[row][1:] or times[row]) if times[row] else None
+        result[row] = {**counts[row].scores(), "latency_ms_p50": round(latency, 1) if latency is not None else None}
+    result["with_class"] = {row: counts[row].scores(with_class=True) for row in detectors}
+    if args.screens == "camera":
+        result["camera"] = args.camera_report
+    result["paper_table_ii"] = PAPER_TABLE_II
+    result["paper_source"] = PAPER_SOURCE
+    result["paper_yolov5"] = PAPER_TABLE_II["shape+colour"]  # the paper's best row
+    where = {"sim": "screenshots", "camera": "screens through the camera", "real": "real screens"}[args.screens]
+    for with_class in (False, True):
+        scores = {row: counts[row].scores(with_class) for row in detectors}
+        kind = "the class right too" if with_class else "class-agnostic"
+        print(table(scores, f"Detection on {screens} {where} ({kind}), P / R / F1:") + "\n")
     print(json.dumps(result))
     return 0
 
