@@ -15,10 +15,11 @@ from ..icon_boxes import ICON_PAD, icon_box
 from .classify import Rules, classify
 from .components import Component, components, is_separator
 from .dots import page_indicators
-from .edges import edge_map, without_bar_tops, work_copy
+from .edges import edge_map, step_map, without_bar_tops, work_copy
 from .grouping import merge_pieces, nest
 from .shape import fill_ratio
 from .soft_edges import soft_outlines, with_outlines
+from .texture import TextureContext, grainy
 
 BAR_DEPTH = 0.008  # of the width (~3 dp): flat rows under the top edge of a bar or a keyboard
 
@@ -39,12 +40,29 @@ class UiedDetector:
         soft_reach: int = 0,
         soft_min_long: float = 0.14,
         soft_min_short: float = 0.1,
+        # pictures (photos, wallpapers, noise): their insides, where this share of a window (a share
+        # of the width) steps >= texture_step, lose their edges (0 turns it off); around them, where
+        # texture_loose of a window steps, a component is kept only with an outline this contrasted
+        texture_density: float = 0.8,
+        texture_loose: float = 0.6,
+        texture_step: int = 3,
+        texture_window: float = 0.028,
+        texture_min_side: float = 0.06,
+        texture_contrast: float = 60,
+        texture_edge_step: int = 40,
     ):
         if work_width < 64:
             raise PluginError(f"detector 'uied': work_width must be at least 64 px, got {work_width}")
         self.work_width, self.min_step = work_width, min_step
         self.min_side, self.merge_gap, self.icon_pad = min_side, merge_gap, icon_pad
         self.soft_reach, self.soft_min_long, self.soft_min_short = soft_reach, soft_min_long, soft_min_short
+        self.texture_density, self.texture_loose, self.texture_step = texture_density, texture_loose, texture_step
+        self.texture_window, self.texture_min_side, self.texture_contrast = (
+            texture_window,
+            texture_min_side,
+            texture_contrast,
+        )
+        self.texture_edge_step = texture_edge_step
         self.rules = Rules(
             icon_max=icon_max, text_max_height=text_max_height, field_max_height=field_max_height, min_step=min_step
         )
@@ -52,11 +70,23 @@ class UiedDetector:
     def detect(self, image: np.ndarray) -> list[Element]:
         small, scale = work_copy(image, self.work_width)
         width = float(small.shape[1])
-        edges = edge_map(small, self.min_step)
+        screen_area = float(small.shape[0] * small.shape[1])
+        steps = step_map(small)
+        edges = edge_map(small, self.min_step, steps)
         cut = without_bar_tops(edges, small, max(2, round(BAR_DEPTH * width)))
-        parts = [
-            c for c in components(cut, self.min_side * width) if not is_separator(c.box, width, thin=0.004 * width + 1)
-        ]
+        texture = self._texture(steps, width)
+        pictures: set[tuple] = set()
+        if texture is not None:
+            faint = texture.faint_edges(edges, self.texture_edge_step, max(3, round(0.08 * width)))
+            for c in self._parts(cut, width):
+                if texture.set_apart(c.box, self.rules.screen_share_max * screen_area):
+                    x0, y0, x1, y1 = c.box.rounded()
+                    faint[y0:y1, x0:x1] = False  # a picture set on the page keeps what it shows
+                    if min(c.box.width, c.box.height) > self.rules.icon_max * width:
+                        pictures.add(c.box.rounded())
+            edges[faint] = 0
+            cut[faint] = 0
+        parts = self._parts(cut, width)
         if self.soft_reach > 1:
             soft = soft_outlines(
                 small,
@@ -70,17 +100,17 @@ class UiedDetector:
             if soft:
                 edges = with_outlines(edges, soft)
                 cut = with_outlines(cut, soft)
-                parts = [
-                    c
-                    for c in components(cut, self.min_side * width)
-                    if not is_separator(c.box, width, thin=0.004 * width + 1)
-                ]
+                parts = self._parts(cut, width)
                 for c in parts:
                     c.soft = any(c.box.iou(b) >= 0.9 for b in soft)
+        for c in parts:
+            c.picture = c.box.rounded() in pictures
         parts = merge_pieces(parts, self.merge_gap * width, self.rules.icon_max * width)
+        if texture is not None:
+            least = self.rules.speck_max * width
+            parts = [c for c in parts if not texture.is_piece(c.box, self.texture_contrast, least)]
         indicators, parts = page_indicators(parts, 0.03 * width, 0.01 * width)
         found = [self._element("PageIndicator", c, edges, scale, image) for c in indicators]
-        screen_area = float(small.shape[0] * small.shape[1])
         todo = nest(parts)
         while todo:
             comp = todo.pop()
@@ -90,6 +120,26 @@ class UiedDetector:
             if not owns_insides:
                 todo.extend(comp.inside)
         return found
+
+    def _parts(self, cut: np.ndarray, width: float) -> list[Component]:
+        """The components of the edge map, separators left out."""
+        thin = 0.004 * width + 1
+        return [c for c in components(cut, self.min_side * width) if not is_separator(c.box, width, thin=thin)]
+
+    def _texture(self, steps: np.ndarray, width: float) -> TextureContext | None:
+        if self.texture_density <= 0 or grainy(steps):
+            return None
+        window = max(3, round(self.texture_window * width) | 1)
+        texture = TextureContext(
+            steps,
+            self.texture_step,
+            self.min_step,
+            window,
+            self.texture_density,
+            self.texture_loose,
+            self.texture_min_side * width,
+        )
+        return texture if texture.any else None
 
     def _element(self, cls: str, comp: Component, edges: np.ndarray, scale: float, image: np.ndarray) -> Element:
         box = comp.box

@@ -17,6 +17,7 @@ from .shape import fill_ratio, glyph_like, peak_step, shading_share
 @dataclass(frozen=True)
 class Rules:
     icon_max: float = 0.14  # the largest icon side
+    app_icon_max: float = 0.2  # the largest side of an app's icon (a tile holding its glyph)
     text_max_height: float = 0.07  # a line of glyphs is at most this tall
     field_max_height: float = 0.17  # buttons and text fields are at most this tall
     screen_share_max: float = 0.4  # a component covering more of the screen is a background
@@ -81,6 +82,17 @@ def _switch(comp: Component, edges: np.ndarray, width: float) -> bool:
     return round_ and at_end and fill_ratio(edges, thumb) >= 0.7
 
 
+def _app_icon(comp: Component, edges: np.ndarray, width: float, rules: Rules) -> bool:
+    """A launcher's app icon: a square (or round) closed tile larger than an icon glyph, holding
+    only what is much smaller than itself and no line of text."""
+    box = comp.box
+    side, aspect = max(box.width, box.height), box.width / max(box.height, 1.0)
+    if not (rules.icon_max * width < side <= rules.app_icon_max * width and 0.8 <= aspect <= 1.25):
+        return False
+    small = all(max(c.box.width, c.box.height) <= 0.75 * side for c in comp.inside)
+    return small and not _children_text(comp, width, rules) and fill_ratio(edges, box) >= 0.85
+
+
 def _check_box(comp: Component, edges: np.ndarray, width: float) -> bool:
     box = comp.box
     side, aspect = max(box.width, box.height), box.width / max(box.height, 1.0)
@@ -99,6 +111,8 @@ def classify(
     box, width = comp.box, float(image.shape[1])
     if box.area > rules.screen_share_max * screen_area:
         return None, False
+    if comp.picture:
+        return "Image", True
     if (
         not comp.inside
         and max(box.width, box.height) <= rules.speck_max * width
@@ -132,6 +146,8 @@ def classify(
         ):
             # a label (and an icon) on a block: they stand alone until OCR has read the label
             return _text_bearing_class(box, comp.inside, width), False
+        if _app_icon(comp, edges, width, rules):
+            return "Icon", True
         if len(comp.inside) == 1 and not texts and aspect >= 1.5 and box.height <= 0.12 * width:
             return None, False  # a highlight behind one icon (the selected tab of a bottom bar)
         if side <= rules.icon_max * width and 0.5 <= aspect <= 2.0:

@@ -16,6 +16,7 @@ class Component:
     pieces: list[Box] = field(default_factory=list)  # the connected components merged into it
     inside: list[Component] = field(default_factory=list)
     soft: bool = False  # its outline was seen only over a wide stencil (soft_edges)
+    picture: bool = False  # a textured picture set on a plain page (texture)
 
 
 def components(edges: np.ndarray, min_side: float) -> list[Component]:

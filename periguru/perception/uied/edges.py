@@ -6,13 +6,19 @@ import cv2
 import numpy as np
 
 
-def edge_map(image: np.ndarray, min_step: int) -> np.ndarray:
-    """uint8 mask (255 at edges) of an RGB image; `min_step` is the smallest jump in grey levels
-    between a pixel's neighbours on either side (an antialiased edge spreads over two pixels)."""
+def step_map(image: np.ndarray) -> np.ndarray:
+    """Per pixel of an RGB image, the largest jump in grey levels (any channel) between its
+    neighbours on either side, across or down (an antialiased edge spreads over two pixels)."""
     pixels = np.pad(image.astype(np.int16), ((1, 1), (1, 1), (0, 0)), mode="edge")
     dx = np.abs(pixels[1:-1, 2:] - pixels[1:-1, :-2]).max(axis=2)
     dy = np.abs(pixels[2:, 1:-1] - pixels[:-2, 1:-1]).max(axis=2)
-    return ((np.maximum(dx, dy) >= min_step) * 255).astype(np.uint8)
+    return np.maximum(dx, dy)
+
+
+def edge_map(image: np.ndarray, min_step: int, steps: np.ndarray | None = None) -> np.ndarray:
+    """uint8 mask (255 at edges) of an RGB image: where a pixel's neighbours step at least `min_step`."""
+    steps = step_map(image) if steps is None else steps
+    return ((steps >= min_step) * 255).astype(np.uint8)
 
 
 def work_copy(image: np.ndarray, work_width: int) -> tuple[np.ndarray, float]:
