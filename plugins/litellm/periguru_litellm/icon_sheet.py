@@ -18,8 +18,10 @@ MARGIN = 0.15  # of the box's long side, kept around each icon
 
 
 def icon_crop(image: np.ndarray, box: Box) -> np.ndarray:
-    """The icon's box and a margin, clipped to the image (at least one pixel)."""
+    """The icon's box and a margin, clipped to the image; empty when the box lies outside it."""
     height, width = image.shape[:2]
+    if box.x1 <= 0 or box.y1 <= 0 or box.x0 >= width or box.y0 >= height or box.width <= 0 or box.height <= 0:
+        return np.zeros((0, 0, 3), np.uint8)
     pad = MARGIN * max(box.width, box.height)
     x0, y0 = max(0, math.floor(box.x0 - pad)), max(0, math.floor(box.y0 - pad))
     x1, y1 = min(width, max(x0 + 1, math.ceil(box.x1 + pad))), min(height, max(y0 + 1, math.ceil(box.y1 + pad)))

@@ -79,6 +79,7 @@ class VlmIconLabeller:
     def label(self, image: np.ndarray, elements: list[Element]) -> list[Element]:
         icons = [e for root in elements for e in root.walk() if e.cls == "Icon"]
         crops = {id(e): icon_crop(image, e.box) for e in icons}
+        icons = [e for e in icons if crops[id(e)].size]  # a box outside the picture shows nothing to name
         keys = {id(e): crop_key(crops[id(e)]) for e in icons}
         unseen: dict[str, np.ndarray] = {}
         for e in icons:

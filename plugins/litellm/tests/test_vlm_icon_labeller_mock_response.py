@@ -12,6 +12,7 @@ from hydra import compose, initialize_config_module
 
 from periguru.elements import Element
 from periguru.errors import PeriguruError
+from periguru.geometry import Box
 from periguru.plugins import get_registry
 from periguru.sim.runtime.node import walk_all
 from periguru.sim.runtime.phone import Phone
@@ -98,8 +99,10 @@ def test_mock_response_error_leaves_icons_unlabelled_with_a_warning(bazaar, open
 def test_mock_response_the_screen_without_icons_sends_nothing(bazaar, openai_key):
     image, nodes = bazaar
     vlm = labeller('{"1": "x"}')
-    vlm.label(image, [Element(1, "Text", nodes[0].bounds, text="Shop")])
-    assert vlm.requests == 0
+    h, w = image.shape[:2]
+    outside = [Element(2, "Icon", Box(w + 5, h + 5, w + 50, h + 50)), Element(3, "Icon", Box(-40, -40, -5, -5))]
+    vlm.label(image, [Element(1, "Text", nodes[0].bounds, text="Shop"), *outside])
+    assert vlm.requests == 0 and all(not e.label for e in outside)
 
 
 def test_a_missing_key_names_the_variable_and_the_setting(monkeypatch):
