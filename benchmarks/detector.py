@@ -15,7 +15,8 @@ Screens (`--screens`):
   keys, system-bar contents; periguru.evaluation.widget_truths), not the list-item hints.
 - `camera`: the same held-out screens (one theme each, no keyboard; benchmarks/rig.py's perception
   screens) shown on the `+rig=mujoco` rig, captured by its camera (`--camera WIDTH HEIGHT`, default
-  the rig's 1920x1080) and rectified by its rectifier, with the same truth. Rendering is slow: the
+  the rig's 1920x1080; `--rig-setting POSE/LIGHT`, one of benchmarks/rig.py's poses and lights,
+  default default/default) and rectified by its rectifier, with the same truth. Rendering is slow: the
   set is kept in `--cache DIR` (periguru.evaluation.camera_screens) and made once; the default folder
   is named after the settings, so a changed rig makes a new set.
 - `real`: data/real_screens (periguru.evaluation.real_screens), reviewed labels only.
@@ -59,6 +60,8 @@ import sys
 import time
 from pathlib import Path
 from types import SimpleNamespace
+
+from rig import LIGHTS, POSES  # benchmarks/rig.py, next to this file
 
 from periguru.errors import PeriguruError
 from periguru.evaluation.detection_table import PAPER_SOURCE, PAPER_TABLE_II, DetectionCounts, table
@@ -144,10 +147,11 @@ def camera_settings(args) -> tuple[dict, dict]:
     from rig import composed, settings_grid  # benchmarks/rig.py, next to this file
 
     width, height = args.camera
-    rig_section = settings_grid(True, width, height)[0][1]  # the default pose and light
+    rig_section = dict(settings_grid(False, width, height))[args.rig_setting]  # a pose and a light of rig.py
     rectifier = OmegaConf.to_container(composed("periguru", ["+rig=mujoco"]).rectifier, resolve=True)
     rectifier = get_registry().effective("rectifier", {**rectifier, "width": SIZE[0], "height": SIZE[1]})
     settings = {
+        "rig_setting": args.rig_setting,
         "rig": rig_section,
         "rectifier": rectifier,
         "screens": "benchmarks/rig.py perception_samples: every app screen once, held-out themes, no keyboard",
@@ -162,7 +166,8 @@ def default_cache(settings: dict) -> Path:
     digest = hashlib.sha1(json.dumps(settings, sort_keys=True).encode()).hexdigest()[:10]
     base = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache")
     width, height = settings["rig"]["camera"]["width"], settings["rig"]["camera"]["height"]
-    return base / "periguru" / "camera_screens" / f"{width}x{height}-seed{settings['seed']}-{digest}"
+    setting = settings["rig_setting"].replace("/", "-")
+    return base / "periguru" / "camera_screens" / f"{width}x{height}-{setting}-seed{settings['seed']}-{digest}"
 
 
 def camera(args):
@@ -182,7 +187,7 @@ def camera(args):
         rig = lambda phone: new_rig(phone, settings["rig"], seed=args.seed)
         return capture_screens(itertools.islice(screens, skip, None), rig, rectifier, widget_truths)
 
-    with tqdm(desc=f"camera frames into {folder}", file=sys.stderr, mininterval=2, unit="frame") as bar:
+    with tqdm(desc=f"camera set {folder}: frames made", file=sys.stderr, mininterval=2, unit="frame") as bar:
         screens = cached_screens(folder, settings, count, make, on_screen=lambda _: bar.update(1))
     args.camera_report = {
         "width": args.camera[0],
@@ -208,11 +213,22 @@ def main(argv=None) -> int:
     parser.add_argument("--themes", nargs="*", default=list(HELD_OUT_THEMES), help="--screens sim: themes")
     parser.add_argument("--limit", type=int, default=0, help=f"stop after this many screens (camera: {CAMERA_SCREENS})")
     parser.add_argument("--camera", type=int, nargs=2, default=(1920, 1080), metavar=("WIDTH", "HEIGHT"))
+    parser.add_argument(
+        "--rig-setting",
+        default="default/default",
+        metavar="POSE/LIGHT",
+        help=f"--screens camera: benchmarks/rig.py's camera pose ({', '.join(POSES)}) and light ({', '.join(LIGHTS)})",
+    )
     parser.add_argument("--cache", default="", help="--screens camera: the set's folder (made once, read back)")
     parser.add_argument("--real-root", help="--screens real: the real screens' folder (default data/real_screens)")
     parser.add_argument("--ids", nargs="*", help="--screens real: only these screens")
     parser.add_argument("--seed", type=int, default=0)
     args = parser.parse_args(argv)
+    pose, _, light = args.rig_setting.partition("/")
+    if pose not in POSES or light not in LIGHTS:
+        parser.error(
+            f"--rig-setting takes POSE/LIGHT, a pose of {', '.join(POSES)} and a light of {', '.join(LIGHTS)}, not {args.rig_setting!r}"
+        )
     try:
         models = parse_models(args.models)
     except ModelListError as error:

@@ -86,6 +86,11 @@ def test_a_model_list_it_cannot_use_is_refused_saying_what_is_wrong(models, what
     assert done.returncode == 2 and what in done.stderr, done.stderr[-1000:]
 
 
+def test_a_rig_setting_it_does_not_know_is_refused_with_the_known_ones():
+    done = run_benchmark("--screens", "camera", "--rig-setting", "sideways/dim")
+    assert done.returncode == 2 and "a pose of default, steeper, oblique" in done.stderr, done.stderr[-1000:]
+
+
 @pytest.mark.slow
 def test_the_json_gives_each_models_row_at_three_ious_with_and_without_the_class():
     done = run_benchmark("--screens", "sim", "--limit", "1", "--models", f"shape+colour={WEIGHTS}", f"other={WEIGHTS}")
