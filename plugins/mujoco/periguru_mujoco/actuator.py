@@ -41,7 +41,8 @@ class MujocoActuator:
     """`scroll_fraction`: how much of the scrollable area one Scroll swipes; `back`: "button" (tap the
     navigation bar's back button) or "edge" (the edge swipe); `verify_text`: after typing, read the
     screen through the camera (rectifier `markers`, OCR `rapidocr`) and say when the text is not seen;
-    `correct_text`: then, once, delete back to the last character read right and type the rest again."""
+    `correct_text`: then delete back to the last character read right and type the rest again, and read
+    the field again, up to this many times (true = 1; 0 or false: never)."""
 
     simulated = True  # nothing it touches is real: the guard applies guard.simulated
 
@@ -51,7 +52,7 @@ class MujocoActuator:
         scroll_fraction: float = 0.5,
         back: str = "button",
         verify_text: bool = True,
-        correct_text: bool = True,
+        correct_text: int = 3,
     ):
         if back not in ("button", "edge"):
             raise PluginError(f"actuator.back is 'button' or 'edge', not {back!r}")
@@ -60,7 +61,9 @@ class MujocoActuator:
         self.rig = rig_of(session)
         self.calibration = load_calibration(self.rig)
         self.scroll_fraction, self.back, self.verify_text = scroll_fraction, back, verify_text
-        self.correct_text = correct_text
+        if int(correct_text) < 0:
+            raise PluginError(f"actuator.correct_text is how many corrections to try (0 or more), not {correct_text}")
+        self.correct_text = int(correct_text)
         self.last_touch: TouchLog | None = None  # what the stylus did in the last action (for benchmarks)
         self._reader = None
 
@@ -222,10 +225,14 @@ class MujocoActuator:
         if not self.verify_text:
             return Outcome(True, "", _rounded(last), changed=True)
         seen, note, lines = self._check_typed(text)
-        seen = None if seen is None else seen.rstrip("|").rstrip()  # the field's cursor is no text
-        if self.correct_text and seen is not None and seen != text and _similarity(text, seen) >= FIELD_MATCH:
-            # one correction (the check above forgives case and one slip; this one does not): delete back
-            # to the last character read right, and type the rest again
+        read_before: set[str] = set()
+        for _ in range(self.correct_text):
+            seen = None if seen is None else seen.rstrip("|").rstrip()  # the field's cursor is no text
+            if seen is None or seen == text or _similarity(text, seen) < FIELD_MATCH or seen in read_before:
+                break  # right, unread, not the field, or read the same after a correction (the OCR's slip)
+            read_before.add(seen)
+            # a correction (the check above forgives case and one slip; this one does not): delete back to
+            # the last character read right, and type the rest again
             kept = _common_prefix(text, seen)
             fix = ["backspace"] * (len(seen) - kept) + plan_typing(text[kept:])
             if SYMBOLS_PAGE_KEY in lines:  # the key back to the letters was missed: the symbols are up
@@ -235,7 +242,11 @@ class MujocoActuator:
             if failed is not None:
                 return failed
             last = fixed_last or last
-            _, note, _ = self._check_typed(text)
+            seen, note, lines = self._check_typed(text)
+        if SYMBOLS_PAGE_KEY in lines:  # typing ends on the letters: their key was missed, the next Text needs them
+            failed, _ = self._tap_keys(["letters"], keyboard.box, screen, text, before, "symbols")
+            if failed is not None:
+                return failed
         return Outcome(True, note, _rounded(last), changed=True)
 
     def _tap_keys(

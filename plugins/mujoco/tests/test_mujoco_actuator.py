@@ -143,3 +143,23 @@ def test_text_checks_the_field_through_the_camera_and_says_when_a_key_was_missed
     else:  # a key was missed: the camera sees it
         assert "does not show it" in outcome.feedback, (typed_text(phone), outcome.feedback)
     session.close()
+
+
+def test_text_corrects_what_the_camera_reads_wrong_in_the_field(rig_config, tmp_path):
+    precise = {**rig_config, "arm": {"repeatability_deg": 0.2, "backlash_deg": 0.1}}  # no slip of its own
+    session, actuator = start(precise, tmp_path, verify_text=True)
+    phone = session.phone
+    open_keyboard(actuator, phone)
+    phone.press_key("x")  # a key an earlier Text() hit by mistake
+    outcome = actuator.perform(Text("Ocean"), seen(phone))
+    assert outcome.ok and outcome.changed, outcome.feedback
+    assert typed_text(phone) == "Ocean", outcome.feedback  # deleted back to the start, typed again
+    session.close()
+
+    session, actuator = start(precise, tmp_path, verify_text=True, correct_text=0)
+    phone = session.phone
+    open_keyboard(actuator, phone)
+    phone.press_key("x")
+    actuator.perform(Text("Ocean"), seen(phone))
+    assert typed_text(phone) == "xOcean"
+    session.close()

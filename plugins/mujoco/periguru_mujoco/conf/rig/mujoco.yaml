@@ -34,6 +34,7 @@ rig:
     backlash_deg: 0.5
     touch_force: 0.3                  # N: a lighter press does not register
     press_depth: 0.006                # m past the glass
+    press_along_axis: true            # down the leaning stylus's own axis (false: straight down, the tip slides)
   calibration:
     dir: ""                           # default $PERIGURU_CALIBRATION_DIR, else ~/.cache/periguru/calibration
     path: ""
