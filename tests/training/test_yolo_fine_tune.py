@@ -88,5 +88,5 @@ def test_compare_scores_the_shipped_model_on_both_sets(capsys):
     assert compare.main([str(WEIGHTS), "--count", "2", "--augment", "shape+colour"]) == 0
     report = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     sets = report["models"][str(WEIGHTS)]
-    assert set(sets) == {"apps_held_out_themes", "varied_unseen"}
+    assert {"apps_held_out_themes", "varied_unseen"} <= set(sets)  # and "real" where data/real_screens is
     assert all(0 <= s["f1_50"] <= 1 and s["truths"] > 0 for s in sets.values())

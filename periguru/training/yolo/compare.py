@@ -1,6 +1,8 @@
 """Detector-alone scores of exported models side by side, on the validation screens (the ten apps in
-held-out themes) and on varied screens of a seed the training never draws, each optionally through
-the paper's augmentations (as a camera would change them).
+held-out themes), on varied screens of a seed the training never draws, each optionally through
+the paper's augmentations (as a camera would change them), and on the real development set
+(data/real_screens) where it is there: its labels have no list items and no keyboard keys, so
+predicted Blocks and Keys are left out there (perception groups them; they are not scored).
 
     python -m periguru.training.yolo.compare periguru/perception/yolo/weights/gui-yolov5.onnx /tmp/new/gui-yolov5.onnx
 
@@ -16,7 +18,9 @@ from pathlib import Path
 
 import numpy as np
 
+from ...perception.yolo.classes import CLASSES
 from ...perception.yolo.decode import CONFIDENCE, OVERLAP
+from ...perception.yolo.letterbox import letterbox
 from .augment import CHOICES, augmented, parse_augment
 from .data import _varied_sample
 from .evaluate import detector_scores
@@ -39,6 +43,33 @@ def _sets(count: int, size, augment: str) -> dict:
     return out
 
 
+UNSCORED_ON_REAL = (CLASSES.index("Block"), CLASSES.index("Key"))
+
+
+def real_set(size) -> tuple[np.ndarray, list[np.ndarray]] | None:
+    """The reviewed real screens, letterboxed, with their labels in the detector's classes."""
+    from ...evaluation.real_screens import LabelError, screens
+
+    images, labels = [], []
+    try:
+        for _name, image, truths in screens():
+            boxed, scale = letterbox(image, size)
+            rows = [
+                (CLASSES.index(t.cls), *(v * scale for v in (t.box.x0, t.box.y0, t.box.x1, t.box.y1)))
+                for t in truths
+                if t.cls in CLASSES
+            ]
+            images.append(boxed)
+            labels.append(np.asarray(rows, np.float32).reshape(-1, 5))
+    except LabelError:
+        return None
+    return (np.stack(images), labels) if images else None
+
+
+def _scored_on_real(rows: np.ndarray) -> np.ndarray:
+    return rows[~np.isin(rows[:, 5:].argmax(1), UNSCORED_ON_REAL)]
+
+
 def scores(model: Path, sets: dict) -> dict:
     import onnxruntime as ort
 
@@ -50,7 +81,8 @@ def scores(model: Path, sets: dict) -> dict:
         decoded = []
         for image in images:
             x = image.transpose(2, 0, 1)[None].astype(np.float32) / 255.0
-            decoded.append(session.run(None, {"images": x})[0][0])
+            rows = session.run(None, {"images": x})[0][0]
+            decoded.append(_scored_on_real(rows) if name == "real" else rows)
         out[name] = detector_scores(decoded, labels, CONFIDENCE, OVERLAP)
     return out
 
@@ -65,6 +97,9 @@ def main(argv=None) -> int:
     parser.add_argument("--input", type=int, nargs=2, default=(320, 704), metavar=("WIDTH", "HEIGHT"))
     args = parser.parse_args(argv)
     sets = _sets(args.count, tuple(args.input), args.augment)
+    real = real_set(tuple(args.input))
+    if real is not None:
+        sets["real"] = real
     report = {"count": args.count, "augment": args.augment, "models": {}}
     for model in args.models:
         report["models"][str(model)] = scores(model, sets)

@@ -95,12 +95,13 @@ def carousel(sheet: Sheet, top: float, bottom: float) -> float:
 def interstitial(sheet: Sheet) -> None:
     """A full-screen ad over a dimmed page: a picture, a headline, a button and a small close icon."""
     rng = sheet.rng
-    dim = sheet.image.point(lambda v: int(v * 0.35))
+    dim = sheet.image.point(lambda v: int(v * 0.45))
     sheet.image.paste(dim)
-    sheet.labels.clear()  # what lies under the scrim is no longer an element
     margin = sheet.dp(rng.choice((0, 24, 32)))
     top = sheet.dp(rng.uniform(60, 140)) if margin else 0
     box = Box(margin, top, sheet.width - margin, sheet.height - top)
+    # what the ad covers is gone; what shows dimmed round it is still labelled, as on real screens
+    sheet.labels[:] = [(cls, b) for cls, b in sheet.labels if b.intersection(box) <= 0]
     sheet.rect(box, (255, 255, 255) if rng.random() < 0.6 else (25, 25, 30), sheet.dp(16) if margin else 0)
     ink = (20, 20, 20) if sum(sheet.image.getpixel((round(box.center.x), round(box.y0) + 4))) > 500 else (240, 240, 240)
     pic = Box(
