@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from periguru.errors import PeriguruError
-from periguru.rig.kinematics import JOINTS, ArmGeometry, BasePose, UnreachableError, forward, reachable, solve
+from periguru.rig.kinematics import JOINTS, ArmGeometry, BasePose, UnreachableError, forward, reachable, solve, tilt_of
 
 ARM = ArmGeometry()
 GLASS = 0.015  # the tip ball's centre when it rests on the glass
@@ -90,3 +90,20 @@ def test_base_pose_round_trip():
     p = np.array([0.01, 0.05, 0.012])
     assert np.allclose(base.from_arm(base.to_arm(p)), p)
     assert np.allclose(base.to_arm([0.12, -0.01, 0.0]), [0, 0, 0])
+
+
+def test_a_lean_can_be_asked_for_and_an_exact_one_refused_when_out_of_reach():
+    target = np.array([0.14, 0.03, GLASS])
+    q = solve(ARM, target, tilt=math.radians(20), exact_tilt=True)
+    assert tilt_of(q) == pytest.approx(math.radians(20))
+    assert np.allclose(forward(ARM, q).tip, target, atol=1e-9)
+    far = np.array([0.28, 0.0, GLASS])  # reachable only leaning far out
+    assert tilt_of(solve(ARM, far)) > math.radians(20)
+    with pytest.raises(UnreachableError, match="leaning 0 deg"):
+        solve(ARM, far, tilt=0.0, exact_tilt=True)
+
+
+def test_the_lean_of_a_pose_is_between_minus_and_plus_pi():
+    q = np.array([0.0, math.radians(200), math.radians(100), math.radians(90), 0.0])  # 180 - 390 deg: 150 deg
+    assert tilt_of(q) == pytest.approx(math.radians(150))
+    assert math.isclose(math.cos(tilt_of(q)), math.cos(math.pi - sum(q[1:4])), abs_tol=1e-12)
