@@ -35,12 +35,14 @@ the shipped model's recipe (about 50 min each on one core):
     done
 
 Small, on a CPU in about 10 min each: the shipped model (itself trained without these
-augmentations) fine-tuned on 400 screens for 3 epochs, the same for every row (`none` is the
-control: as much more training, no augmentation):
+augmentations) fine-tuned on 400 screens for 3 epochs at a fine-tune's learning rate (one step
+at the default 3e-3 took its validation F1@0.5 to 0.25), the same for every row (`none` is the control:
+as much more training, no augmentation):
 
     for a in none shape colour shape+colour; do
       python -m periguru.training.yolo --init periguru/perception/yolo/weights/gui-yolov5.onnx \\
-          --images 400 --val 40 --epochs 3 --seed 0 --threads 1 --varied 0 --augment $a --out runs/table2-small/$a
+          --images 400 --val 40 --epochs 3 --lr 7e-4 --seed 0 --threads 1 --varied 0 --augment $a \\
+          --out runs/table2-small/$a
     done
 
 The last line of stdout is one JSON object: per row the class-agnostic scores (`"0.5": {precision,
