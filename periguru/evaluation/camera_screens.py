@@ -77,7 +77,7 @@ def capture_screens(
             rig.close()
 
 
-def _truth_json(truth: Truth) -> dict:
+def _truth_json(truth: Truth) -> dict[str, Any]:
     box = truth.box
     return {
         "cls": truth.cls,
@@ -88,13 +88,13 @@ def _truth_json(truth: Truth) -> dict:
     }
 
 
-def _truth_of(record: dict) -> Truth:
+def _truth_of(record: dict[str, Any]) -> Truth:
     return Truth(
         record["cls"], Box(*record["box"]), record.get("text", ""), record.get("rank", 0), record.get("readable", True)
     )
 
 
-def _comparable(settings: dict) -> Any:
+def _comparable(settings: dict[str, Any]) -> Any:
     return json.loads(json.dumps(settings, sort_keys=True))  # tuples and lists alike, as the file has them
 
 
@@ -108,7 +108,7 @@ def _differences(made: Any, asked: Any, where: str = "") -> list[str]:
     return [] if made == asked else [f"{where or 'settings'}: made with {made!r}, asked for {asked!r}"]
 
 
-def _read_index(folder: Path) -> dict | None:
+def _read_index(folder: Path) -> dict[str, Any] | None:
     path = folder / SET_FILE
     if not path.exists():
         return None
@@ -151,7 +151,7 @@ def read_screen(folder: Path, stem: str) -> CameraScreen:
     return CameraScreen(record.get("name", stem), image, truths, record.get("refused", ""))
 
 
-def read_set(folder: str | Path, settings: dict | None = None) -> list[CameraScreen]:
+def read_set(folder: str | Path, settings: dict[str, Any] | None = None) -> list[CameraScreen]:
     """The screens of the set in `folder`; with `settings`, only if it was made with those."""
     folder = Path(folder)
     index = _read_index(folder)
@@ -168,7 +168,7 @@ def read_set(folder: str | Path, settings: dict | None = None) -> list[CameraScr
 
 def cached_screens(
     folder: str | Path,
-    settings: dict,
+    settings: dict[str, Any],
     count: int,
     make: Callable[[int], Iterable[CameraScreen]],
     on_screen: Callable[[CameraScreen], None] | None = None,

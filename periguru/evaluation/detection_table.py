@@ -5,6 +5,7 @@ and the table printed with the paper's figures beside."""
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 from ..geometry import Box
 from .scoring import Truth, match
@@ -35,7 +36,7 @@ def paper_row(name: str) -> str | None:
     return key if key in PAPER_TABLE_II else None
 
 
-def prf(hits: int, predicted: int, truths: int) -> dict:
+def prf(hits: int, predicted: int, truths: int) -> dict[str, Any]:
     p, r = hits / max(predicted, 1), hits / max(truths, 1)
     return {"precision": round(p, 3), "recall": round(r, 3), "f1": round(2 * p * r / max(p + r, 1e-9), 3)}
 
@@ -46,8 +47,8 @@ class DetectionCounts:
 
     predicted: int = 0
     truths: int = 0
-    hits: dict = field(default_factory=lambda: dict.fromkeys(THRESHOLDS, 0))
-    class_hits: dict = field(default_factory=lambda: dict.fromkeys(THRESHOLDS, 0))
+    hits: dict[float, int] = field(default_factory=lambda: dict.fromkeys(THRESHOLDS, 0))
+    class_hits: dict[float, int] = field(default_factory=lambda: dict.fromkeys(THRESHOLDS, 0))
 
     def add(self, truths: list[Truth], found: list[tuple[str, Box]]) -> None:
         """One screen: its truths and the detector's (class, box) pairs."""
@@ -59,13 +60,13 @@ class DetectionCounts:
             self.hits[threshold] += len(pairs)
             self.class_hits[threshold] += sum(truths[i].cls == found[j][0] for i, j in pairs)
 
-    def scores(self, with_class: bool = False) -> dict:
+    def scores(self, with_class: bool = False) -> dict[str, Any]:
         """{"0.5": {"precision", "recall", "f1"}, "0.75": ..., "0.95": ...}"""
         hits = self.class_hits if with_class else self.hits
         return {str(t): prf(hits[t], self.predicted, self.truths) for t in THRESHOLDS}
 
 
-def _cells(scores: dict | None) -> str:
+def _cells(scores: dict[str, Any] | None) -> str:
     if scores is None:
         return "  ".join(f"{'-':^21s}" for _ in THRESHOLDS)
     return "  ".join(
@@ -74,7 +75,7 @@ def _cells(scores: dict | None) -> str:
     )
 
 
-def table(rows: dict[str, dict], title: str) -> str:
+def table(rows: dict[str, dict[str, Any]], title: str) -> str:
     """Rows (name -> scores as `DetectionCounts.scores` gives them), each with the paper's row of the
     same variant beneath it; the paper's rows no measured row names follow."""
     width = max([*(len(n) + 2 for n in rows), *(len(label) + 4 for label in PAPER_LABELS.values())])
@@ -98,5 +99,5 @@ def table(rows: dict[str, dict], title: str) -> str:
     return "\n".join(lines)
 
 
-def paper_scores(row: str) -> dict:
+def paper_scores(row: str) -> dict[str, Any]:
     return {t: dict(zip(("precision", "recall", "f1"), v)) for t, v in PAPER_TABLE_II[row].items()}

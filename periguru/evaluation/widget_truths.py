@@ -5,17 +5,19 @@ perception names them (a keyboard key is reported as a TextButton)."""
 
 from __future__ import annotations
 
+from typing import Any
+
 from ..geometry import Box
 from .scoring import Truth
 
 
-def widget_truths(phone) -> list[Truth]:
+def widget_truths(phone: Any) -> list[Truth]:
     from ..perception.hints import HINTS
     from ..perception.yolo.class_map import PERCEPTION_CLASS
     from ..perception.yolo.classes import CLASSES
     from ..training.yolo.data import labels_of
 
-    truths = []
+    truths: list[Truth] = []
     for row in labels_of(phone, 1.0).tolist():
         learnt = CLASSES[int(row[0])]
         if learnt in HINTS:
