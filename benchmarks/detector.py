@@ -46,7 +46,8 @@ as much more training, no augmentation):
     done
 
 The last line of stdout is one JSON object: per row the class-agnostic scores (`"0.5": {precision,
-recall, f1}`, ..., `latency_ms_p50`), `with_class` the same with the class, `paper_table_ii` the
+recall, f1}`, ..., `latency_ms_p50`), `with_class` the same with the class, with `--screenshots` `screenshot` the same screens from the
+phone's own screenshots, `paper_table_ii` the
 paper's figures (`paper_source` says where from).
 """
 
@@ -85,6 +86,7 @@ RESERVED = {
     "paper_table_ii",
     "paper_source",
     "paper_yolov5",
+    "screenshot",
     "error",
 }
 MODEL_FORM = "NAME=PATH.onnx (e.g. shape+colour=runs/table2/shape+colour/gui-yolov5.onnx)"
@@ -203,7 +205,39 @@ def camera(args):
         yield screen.name, screen.image, screen.truths
 
 
+def camera_screenshots(args, names: list[str]):
+    """The camera set's screens (`names`, in its order) from the phone's own screenshots."""
+    from rig import perception_samples
+
+    samples = perception_samples(SimpleNamespace(seed=args.seed, perception_screens=len(names)))
+    for expected, (name, phone) in zip(names, samples):
+        if name != expected:
+            raise PeriguruError(
+                f"the camera set's screen {expected!r} is not the screen rig.py renders there ({name!r})"
+            )
+        yield name, phone.screenshot(), widget_truths(phone)
+
+
 SOURCES = {"sim": simulated, "camera": camera, "real": real}
+
+
+def score(detectors: dict, source, limit: int, names: list[str]):
+    """Each detector over the screens: ({row: DetectionCounts}, {row: detection ms}); `names`
+    gets the screens' names."""
+    counts = {row: DetectionCounts() for row in detectors}
+    times: dict[str, list[float]] = {row: [] for row in detectors}
+    for name, image, truths in source:
+        for row, detector in detectors.items():
+            found = []
+            if image is not None:  # None: a camera frame the rectifier refused
+                start = time.perf_counter()
+                found = [(e.cls, e.box) for e in detector.detect(image) if e.cls not in HINTS]
+                times[row].append((time.perf_counter() - start) * 1000)
+            counts[row].add(truths, found)
+        names.append(name)
+        if limit and len(names) >= limit:
+            break
+    return counts, times
 
 
 def main(argv=None) -> int:
@@ -220,6 +254,11 @@ def main(argv=None) -> int:
         default="default/default",
         metavar="POSE/LIGHT",
         help=f"--screens camera: benchmarks/rig.py's camera pose ({', '.join(POSES)}) and light ({', '.join(LIGHTS)})",
+    )
+    parser.add_argument(
+        "--screenshots",
+        action="store_true",
+        help="--screens camera: also the same screens from the phone's own screenshots (what the camera costs)",
     )
     parser.add_argument("--cache", default="", help="--screens camera: the set's folder (made once, read back)")
     parser.add_argument("--real-root", help="--screens real: the real screens' folder (default data/real_screens)")
@@ -238,25 +277,16 @@ def main(argv=None) -> int:
     registry = get_registry()
     rows = _rows(args.detectors, models)
     detectors = {row: registry.create("detector", config) for row, config in rows.items()}
-    counts = {row: DetectionCounts() for row in detectors}
-    times: dict[str, list[float]] = {row: [] for row in detectors}
-    screens = 0
+    names: list[str] = []
     try:
-        for _, image, truths in SOURCES[args.screens](args):
-            for row, detector in detectors.items():
-                found = []
-                if image is not None:  # None: a camera frame the rectifier refused
-                    start = time.perf_counter()
-                    found = [(e.cls, e.box) for e in detector.detect(image) if e.cls not in HINTS]
-                    times[row].append((time.perf_counter() - start) * 1000)
-                counts[row].add(truths, found)
-            screens += 1
-            if args.limit and screens >= args.limit:
-                break
+        counts, times = score(detectors, SOURCES[args.screens](args), args.limit, names)
+        if args.screenshots and names:
+            shot_counts, _ = score(detectors, camera_screenshots(args, names), len(names), [])
     except PeriguruError as error:  # a camera set made otherwise, a broken label file, no rig installed
         print(f"detector benchmark: {error}", file=sys.stderr)
         print(json.dumps({"error": str(error)}))
         return 1
+    screens = len(names)
     if not screens:
         print(json.dumps({"error": f"no {args.screens} screens to score"}))
         return 1
@@ -273,6 +303,8 @@ def main(argv=None) -> int:
     result["with_class"] = {row: counts[row].scores(with_class=True) for row in detectors}
     if args.screens == "camera":
         result["camera"] = args.camera_report
+        if args.screenshots:
+            result["screenshot"] = {row: shot_counts[row].scores() for row in detectors}
     result["paper_table_ii"] = PAPER_TABLE_II
     result["paper_source"] = PAPER_SOURCE
     result["paper_yolov5"] = PAPER_TABLE_II["shape+colour"]  # the paper's best row
@@ -281,6 +313,9 @@ def main(argv=None) -> int:
         scores = {row: counts[row].scores(with_class) for row in detectors}
         kind = "the class right too" if with_class else "class-agnostic"
         print(table(scores, f"Detection on {screens} {where} ({kind}), P / R / F1:") + "\n")
+    if args.screens == "camera" and args.screenshots:
+        scores = {row: shot_counts[row].scores() for row in detectors}
+        print(table(scores, f"The same {screens} screens from the phone's screenshots (class-agnostic):", paper=False))
     print(json.dumps(result))
     return 0
 

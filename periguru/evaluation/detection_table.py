@@ -75,9 +75,9 @@ def _cells(scores: dict[str, Any] | None) -> str:
     )
 
 
-def table(rows: dict[str, dict[str, Any]], title: str) -> str:
+def table(rows: dict[str, dict[str, Any]], title: str, paper: bool = True) -> str:
     """Rows (name -> scores as `DetectionCounts.scores` gives them), each with the paper's row of the
-    same variant beneath it; the paper's rows no measured row names follow."""
+    same variant beneath it; the paper's rows no measured row names follow (`paper`: False, none)."""
     width = max([*(len(n) + 2 for n in rows), *(len(label) + 4 for label in PAPER_LABELS.values())])
     head = "  ".join(f"{'IoU ' + str(t):^21s}" for t in THRESHOLDS)
     lines = [
@@ -88,11 +88,11 @@ def table(rows: dict[str, dict[str, Any]], title: str) -> str:
     compared = set()
     for name, scores in rows.items():
         lines.append(f"{name:{width}s}{_cells(scores)}")
-        paper = paper_row(name)
-        if paper is not None:
-            compared.add(paper)
-            lines.append(f"{'  paper':{width}s}{_cells(paper_scores(paper))}")
-    rest = [k for k in PAPER_TABLE_II if k not in compared]
+        same = paper_row(name) if paper else None
+        if same is not None:
+            compared.add(same)
+            lines.append(f"{'  paper':{width}s}{_cells(paper_scores(same))}")
+    rest = [k for k in PAPER_TABLE_II if k not in compared] if paper else []
     if rest:
         lines.append(f"the paper ({PAPER_SOURCE}):")
         lines += [f"{'  ' + PAPER_LABELS[k]:{width}s}{_cells(paper_scores(k))}" for k in rest]

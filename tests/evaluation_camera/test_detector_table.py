@@ -47,6 +47,7 @@ def test_the_paper_row_is_found_by_the_variant_name_however_it_is_written():
 
 def test_the_table_puts_the_papers_row_under_the_measured_one_and_lists_the_rest():
     scores = DetectionCounts().scores()
+    assert "paper" not in table({"shape": scores}, "title", paper=False)
     printed = table({"shape": scores, "yolov5": scores}, "title").splitlines()
     shape = next(k for k, line in enumerate(printed) if line.startswith("shape "))
     assert printed[shape + 1].split() == [
@@ -121,7 +122,8 @@ def test_the_camera_screens_are_rendered_once_into_the_cache_and_scored(tmp_path
     assert result["camera"] == {"width": 960, "height": 540, "cache": str(cache), "refused": 0}
     assert 0 < result["yolov5"]["0.5"]["f1"] <= 1 and (cache / "000.png").exists()
     stamp = (cache / "000.png").stat().st_mtime_ns
-    again = run_benchmark(*arguments)
+    again = run_benchmark(*arguments, "--screenshots")
     read_back = json.loads(again.stdout.strip().splitlines()[-1])
+    assert set(read_back["screenshot"]) == {"yolov5"} and 0 < read_back["screenshot"]["yolov5"]["0.5"]["f1"] <= 1
     assert read_back["with_class"] == result["with_class"] and read_back["yolov5"]["0.95"] == result["yolov5"]["0.95"]
     assert (cache / "000.png").stat().st_mtime_ns == stamp  # read back, not rendered again
