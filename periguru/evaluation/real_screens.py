@@ -15,8 +15,12 @@ from __future__ import annotations
 
 import json
 import os
+from collections.abc import Iterator
 from dataclasses import asdict, dataclass
 from pathlib import Path
+from typing import Any
+
+import numpy as np
 
 from ..errors import PeriguruError
 from ..geometry import Box
@@ -84,7 +88,7 @@ class Label:
         return f'{head}, "elements": [\n{lines}\n]}}\n'
 
 
-def root(path: str | os.PathLike | None = None) -> Path:
+def root(path: str | os.PathLike[str] | None = None) -> Path:
     """The set's folder: `path`, else $PERIGURU_REAL_SCREENS, else data/real_screens in the checkout."""
     return Path(path or os.environ.get(ROOT_VARIABLE) or DEFAULT_ROOT)
 
@@ -113,7 +117,7 @@ def write_sources(folder: Path, sources: list[Source]) -> None:
     (folder / "SOURCES.md").write_text("\n".join(rows) + "\n")
 
 
-def label_problems(data: dict, image_size: tuple[int, int] | None = None) -> list[str]:
+def label_problems(data: dict[str, Any], image_size: tuple[int, int] | None = None) -> list[str]:
     """What is wrong with a label file's content (empty when nothing is)."""
     problems = []
     for key in ("image", "size", "platform", "theme", "elements"):
@@ -187,7 +191,9 @@ def truths(label: Label) -> list[Truth]:
     return [Truth(e.cls, Box(*e.box), e.text, rank=k) for k, e in enumerate(label.elements)]
 
 
-def screens(folder: str | os.PathLike | None = None, reviewed_only: bool = True, ids: list[str] | None = None):
+def screens(
+    folder: str | os.PathLike[str] | None = None, reviewed_only: bool = True, ids: list[str] | None = None
+) -> Iterator[tuple[str, np.ndarray, list[Truth]]]:
     """(name, RGB image, truths) for each labelled screen, in name order; screens whose labels are
     not reviewed yet are left out unless `reviewed_only` is False."""
     from ..perception.image_checks import read_image_file
