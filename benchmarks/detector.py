@@ -276,13 +276,13 @@ def main(argv=None) -> int:
         parser.error(str(error))
     registry = get_registry()
     rows = _rows(args.detectors, models)
-    detectors = {row: registry.create("detector", config) for row, config in rows.items()}
     names: list[str] = []
-    try:
+    try:  # a model that is no detector, a camera set made otherwise, a broken label file, no rig installed
+        detectors = {row: registry.create("detector", config) for row, config in rows.items()}
         counts, times = score(detectors, SOURCES[args.screens](args), args.limit, names)
         if args.screenshots and names:
             shot_counts, _ = score(detectors, camera_screenshots(args, names), len(names), [])
-    except PeriguruError as error:  # a camera set made otherwise, a broken label file, no rig installed
+    except PeriguruError as error:
         print(f"detector benchmark: {error}", file=sys.stderr)
         print(json.dumps({"error": str(error)}))
         return 1

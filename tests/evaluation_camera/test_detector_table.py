@@ -87,6 +87,14 @@ def test_a_model_list_it_cannot_use_is_refused_saying_what_is_wrong(models, what
     assert done.returncode == 2 and what in done.stderr, done.stderr[-1000:]
 
 
+def test_a_file_that_is_no_model_is_refused_with_the_loaders_reason(tmp_path):
+    fake = tmp_path / "shape.onnx"
+    fake.write_text("not a network")
+    done = run_benchmark("--models", f"shape={fake}")
+    result = json.loads(done.stdout.strip().splitlines()[-1])
+    assert done.returncode == 1 and "cannot load the model" in result["error"] and str(fake) in result["error"]
+
+
 def test_a_rig_setting_it_does_not_know_is_refused_with_the_known_ones():
     done = run_benchmark("--screens", "camera", "--rig-setting", "sideways/dim")
     assert done.returncode == 2 and "a pose of default, steeper, oblique" in done.stderr, done.stderr[-1000:]
