@@ -18,9 +18,10 @@ def test_a_plugin_of_another_package_names_that_package(periguru):
 
 
 @pytest.mark.slow
-def test_a_planned_plugin_says_it_is_not_built_yet(periguru):
-    result = periguru("icon_labeller.name=vlm")
-    assert result.returncode == 2 and "not built yet" in result.stderr
+def test_the_vlm_icon_labeller_without_its_key_names_the_variable(periguru):
+    result = periguru("icon_labeller.name=vlm", env={"OPENAI_API_KEY": ""})
+    assert result.returncode == 2 and "OPENAI_API_KEY" in result.stderr and "icon_labeller.api_key_env" in result.stderr
+    assert "Traceback" not in result.stderr
 
 
 @pytest.mark.slow
