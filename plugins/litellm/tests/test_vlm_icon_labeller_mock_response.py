@@ -123,3 +123,24 @@ def test_the_group_file_picks_vlm_with_its_model(openai_key):
     assert cfg.icon_labeller.name == "vlm"
     made = get_registry().create("icon_labeller", cfg.icon_labeller)
     assert isinstance(made, VlmIconLabeller) and made.llm.model == "gpt-4o-mini"
+
+
+@pytest.mark.slow
+def test_mock_response_labels_show_in_the_screen_document_of_the_whole_perception(bazaar, openai_key):
+    from periguru.formatters.document import render_document
+    from periguru.perception.pipeline import Perception
+
+    registry = get_registry()
+    stages = {s: registry.create(s, {"name": n}) for s, n in (("detector", "uied"), ("ocr", "rapidocr"))}
+    reply = "{" + ", ".join(f'"{k}": "thing {k}"' for k in range(1, 65)) + "}"
+    perception = Perception(
+        stages["detector"],
+        stages["ocr"],
+        labeller(reply),
+        registry.create("clusterer", {"name": "dbscan"}),
+        registry.create("sorter", {"name": "xycut"}),
+    )
+    screen = perception.perceive(bazaar[0])
+    icons = [e for e in screen.walk() if e.cls == "Icon"]
+    assert icons and all(e.label.startswith("thing ") for e in icons)
+    assert 'class="Icon">thing ' in render_document(screen)
