@@ -19,8 +19,9 @@ from .edges import edge_map, step_map, without_bar_tops, work_copy
 from .grouping import merge_pieces, nest
 from .shape import fill_ratio
 from .soft_edges import soft_outlines, with_outlines
-from .texture import TextureContext, grainy
+from .texture import TextureContext, framed, grainy
 
+KEY_MIN = 0.05  # of the width: a framed box this large (a key, a card, a photo) keeps its insides
 BAR_DEPTH = 0.008  # of the width (~3 dp): flat rows under the top edge of a bar or a keyboard
 
 
@@ -50,6 +51,7 @@ class UiedDetector:
         texture_min_side: float = 0.06,
         texture_contrast: float = 60,
         texture_edge_step: int = 40,
+        texture_background: float = 0.25,
     ):
         if work_width < 64:
             raise PluginError(f"detector 'uied': work_width must be at least 64 px, got {work_width}")
@@ -62,7 +64,7 @@ class UiedDetector:
             texture_min_side,
             texture_contrast,
         )
-        self.texture_edge_step = texture_edge_step
+        self.texture_edge_step, self.texture_background = texture_edge_step, texture_background
         self.rules = Rules(
             icon_max=icon_max, text_max_height=text_max_height, field_max_height=field_max_height, min_step=min_step
         )
@@ -79,10 +81,13 @@ class UiedDetector:
         if texture is not None:
             faint = texture.faint_edges(edges, self.texture_edge_step, max(3, round(0.08 * width)))
             for c in self._parts(cut, width):
-                if texture.set_apart(c.box, self.rules.screen_share_max * screen_area):
+                if c.box.area > self.rules.screen_share_max * screen_area:
+                    continue
+                set_apart = texture.set_apart(c.box, self.rules.screen_share_max * screen_area)
+                if set_apart or (min(c.box.width, c.box.height) > KEY_MIN * width and framed(edges, c.box)):
                     x0, y0, x1, y1 = c.box.rounded()
                     faint[y0:y1, x0:x1] = False  # a picture set on the page keeps what it shows
-                    if min(c.box.width, c.box.height) > self.rules.icon_max * width:
+                    if set_apart and min(c.box.width, c.box.height) > self.rules.icon_max * width:
                         pictures.add(c.box.rounded())
             edges[faint] = 0
             cut[faint] = 0
@@ -138,6 +143,7 @@ class UiedDetector:
             self.texture_density,
             self.texture_loose,
             self.texture_min_side * width,
+            self.texture_background,
         )
         return texture if texture.any else None
 

@@ -11,7 +11,7 @@ import numpy as np
 from ...geometry import Box
 from ..hints import BLOCK
 from .components import Component
-from .shape import fill_ratio, glyph_like, peak_step, shading_share
+from .shape import fill_ratio, filled, glyph_like, peak_step, shading_share
 
 
 @dataclass(frozen=True)
@@ -82,7 +82,7 @@ def _switch(comp: Component, edges: np.ndarray, width: float) -> bool:
     return round_ and at_end and fill_ratio(edges, thumb) >= 0.7
 
 
-def _app_icon(comp: Component, edges: np.ndarray, width: float, rules: Rules) -> bool:
+def _app_icon(comp: Component, image: np.ndarray, edges: np.ndarray, width: float, rules: Rules) -> bool:
     """A launcher's app icon: a square (or round) closed tile larger than an icon glyph, holding
     only what is much smaller than itself and no line of text."""
     box = comp.box
@@ -90,7 +90,9 @@ def _app_icon(comp: Component, edges: np.ndarray, width: float, rules: Rules) ->
     if not (rules.icon_max * width < side <= rules.app_icon_max * width and 0.8 <= aspect <= 1.25):
         return False
     small = all(max(c.box.width, c.box.height) <= 0.75 * side for c in comp.inside)
-    return small and not _children_text(comp, width, rules) and fill_ratio(edges, box) >= 0.85
+    if not small or _children_text(comp, width, rules) or fill_ratio(edges, box) < 0.85:
+        return False
+    return filled(image, box)  # an outlined square around a glyph is a button; its glyph is the icon
 
 
 def _check_box(comp: Component, edges: np.ndarray, width: float) -> bool:
@@ -146,7 +148,7 @@ def classify(
         ):
             # a label (and an icon) on a block: they stand alone until OCR has read the label
             return _text_bearing_class(box, comp.inside, width), False
-        if _app_icon(comp, edges, width, rules):
+        if _app_icon(comp, image, edges, width, rules):
             return "Icon", True
         if len(comp.inside) == 1 and not texts and aspect >= 1.5 and box.height <= 0.12 * width:
             return None, False  # a highlight behind one icon (the selected tab of a bottom bar)

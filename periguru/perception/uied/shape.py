@@ -66,3 +66,19 @@ def peak_step(image: np.ndarray, box: Box) -> int:
     dx = np.abs(crop[1:-1, 2:] - crop[1:-1, :-2]).max()
     dy = np.abs(crop[2:, 1:-1] - crop[:-2, 1:-1]).max()
     return int(max(dx, dy))
+
+
+def filled(image: np.ndarray, box: Box, step: int = 30) -> bool:
+    """Whether a shape is a filled tile: just inside its border its colour differs from the ground
+    just outside it (an outlined square is the ground's colour inside its line)."""
+    x0, y0, x1, y1 = (int(v) for v in box.rounded())
+    height, width = image.shape[:2]
+    inset = max(3, round(0.08 * min(x1 - x0, y1 - y0)))
+    if x1 - x0 <= 2 * inset + 2 or y1 - y0 <= 2 * inset + 2 or x0 < 2 or y0 < 2 or x1 > width - 2 or y1 > height - 2:
+        return False
+    pixels = image.astype(np.int16)
+    inside = np.concatenate(
+        [pixels[y0 + inset, x0 + inset : x1 - inset], pixels[y1 - 1 - inset, x0 + inset : x1 - inset]]
+    )
+    outside = np.concatenate([pixels[y0 - 2, x0:x1], pixels[y1 + 1, x0:x1]])
+    return bool(np.abs(np.median(inside, axis=0) - np.median(outside, axis=0)).max() > step)

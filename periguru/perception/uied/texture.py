@@ -2,9 +2,9 @@
 neighbours. Rendered UI is flat between its outlines (a glyph's antialiasing touches only the
 pixels next to its strokes), so a window in which nearly every pixel steps is a picture's inside.
 
-Its edges are the picture's detail, not widgets: they are left out of the edge map, and what is
-still found on or around a picture is kept only when it stands out of it as a widget does, with
-a crisp, high-contrast outline (an app's icon, a label on a wallpaper, a play button on a cover)."""
+The edges of a picture behind the screen are its detail, not widgets: they are left out of the
+edge map, and what is still found on or around it is kept only when it stands out of it as a
+widget does, with a crisp, high-contrast outline (an app's icon, a label on a wallpaper)."""
 
 from __future__ import annotations
 
@@ -13,6 +13,7 @@ import numpy as np
 
 from ...geometry import Box
 
+FRAMED = 0.6  # share of each side of a box that its outline must run along
 PLAIN_RING = 0.2  # below this share of soft steps around it, a thing sits on a plain (rendered) ground
 
 
@@ -24,11 +25,24 @@ def grainy(steps: np.ndarray) -> bool:
     return bool(counts[0] < 0.1 and counts[1] + counts[2] > 0.4)
 
 
-def busy_share(steps: np.ndarray, low_step: int, window: int) -> np.ndarray:
-    """Per pixel, the share of the `window` x `window` pixels around it that step at least
-    `low_step` grey levels (float32, 0..1)."""
-    busy = (steps >= low_step).astype(np.float32)
-    return cv2.blur(busy, (window, window), borderType=cv2.BORDER_REFLECT)
+def busy_share(busy: np.ndarray, window: int) -> np.ndarray:
+    """Per pixel, the share of the `window` x `window` pixels around it that are busy (float32, 0..1)."""
+    return cv2.blur(busy.astype(np.float32), (window, window), borderType=cv2.BORDER_REFLECT)
+
+
+def framed(edges: np.ndarray, box: Box, band: int = 2) -> bool:
+    """Whether edges run along most of the box's border (a photo or a card with its own outline,
+    which the classifier names by itself; a blob of a picture's detail has no such frame)."""
+    x0, y0, x1, y1 = _clipped(box, edges.shape)
+    if x1 - x0 <= 2 * band or y1 - y0 <= 2 * band:
+        return False
+    crop = edges[y0:y1, x0:x1] > 0
+    ring = np.concatenate(
+        [crop[:band].ravel(), crop[-band:].ravel(), crop[band:-band, :band].ravel(), crop[band:-band, -band:].ravel()]
+    )
+    sides = [crop[:band].any(axis=0).mean(), crop[-band:].any(axis=0).mean()]
+    sides += [crop[:, :band].any(axis=1).mean(), crop[:, -band:].any(axis=1).mean()]
+    return bool(ring.size and min(sides) >= FRAMED)
 
 
 def large_regions(mask: np.ndarray, min_side: float) -> np.ndarray:
@@ -37,6 +51,16 @@ def large_regions(mask: np.ndarray, min_side: float) -> np.ndarray:
     count, labels, stats, _ = cv2.connectedComponentsWithStats(mask.astype(np.uint8), connectivity=8)
     keep = np.zeros(count, dtype=bool)
     keep[1:] = np.minimum(stats[1:, cv2.CC_STAT_WIDTH], stats[1:, cv2.CC_STAT_HEIGHT]) >= min_side
+    return keep[labels]
+
+
+def backgrounds(mask: np.ndarray, share: float) -> np.ndarray:
+    """The connected regions of a bool mask whose box covers at least `share` of the screen: a
+    picture behind the screen (a wallpaper, a photo viewer), which no outline holds. A smaller
+    picture has its own frame, and the classifier names it from that."""
+    count, labels, stats, _ = cv2.connectedComponentsWithStats(mask.astype(np.uint8), connectivity=8)
+    keep = np.zeros(count, dtype=bool)
+    keep[1:] = stats[1:, cv2.CC_STAT_WIDTH] * stats[1:, cv2.CC_STAT_HEIGHT] >= share * mask.size
     return keep[labels]
 
 
@@ -52,10 +76,12 @@ def holding(mask: np.ndarray, seeds: np.ndarray) -> np.ndarray:
 class TextureContext:
     """Where the pictures of a screen are, and whether a component is a piece of one.
 
-    `core`: the pictures' insides (at least `density` of each window steps), whose edges are
-    dropped; `near`: the looser surroundings of those (at least `loose` of the window, in one
-    region with a core), widened by a window, in which a component must stand out to count (a
-    camera's grain over a whole screen is loose, but holds no core)."""
+    Pictures are where at least `density` of each window steps. A picture as large as a
+    background (its box `background` of the screen or more: a wallpaper, a photo viewer) is a
+    `core`, whose edges are dropped; `near`: the looser surroundings of a core (at least `loose`
+    of the window, in one region with it), widened by a window, in which a component must stand
+    out to count. A smaller picture keeps its edges: it has a frame of its own, and the
+    classifier names it from that (or it is set apart on a plain ground, and is one Image)."""
 
     def __init__(
         self,
@@ -66,16 +92,18 @@ class TextureContext:
         density: float,
         loose: float,
         min_side: float,
+        background: float,
     ):
-        share = busy_share(steps, low_step, window)
+        share = busy_share(steps >= low_step, window)
         self.steps, self.min_step, self.window, self.reach = steps, min_step, window, max(2, window // 3)
-        self.core = large_regions(share >= density, min_side)
+        pictures = large_regions(share >= density, min_side)
+        self.core = backgrounds(pictures, background)
         near = holding(large_regions(share >= loose, min_side), self.core)
         if near.any():
             near = cv2.dilate(near.astype(np.uint8), np.ones((window, window), np.uint8)) > 0
-        self.near, self.any = near, bool(near.any())
+        self.near, self.any = near, bool(pictures.any())
         flat = steps < low_step
-        self._near, self._core = cv2.integral(near.astype(np.uint8)), cv2.integral(self.core.astype(np.uint8))
+        self._near, self._pictures = cv2.integral(near.astype(np.uint8)), cv2.integral(pictures.astype(np.uint8))
         self._flat, self._plain = cv2.integral(flat.astype(np.uint8)), cv2.integral((steps < min_step).astype(np.uint8))
 
     def _share(self, table: np.ndarray, box: Box) -> float:
@@ -111,7 +139,7 @@ class TextureContext:
     def set_apart(self, box: Box, max_area: float) -> bool:
         """A picture (or an avatar, a thumbnail) set on the page: mostly textured inside, on a
         plain ground (a wallpaper's piece between two cards is textured around too)."""
-        return box.area <= max_area and self._share(self._core, box) >= 0.5 and self.ring_shading(box) < PLAIN_RING
+        return box.area <= max_area and self._share(self._pictures, box) >= 0.5 and self.ring_shading(box) < PLAIN_RING
 
     def contrast(self, box: Box) -> float:
         """The median step of the box's edge pixels: a widget's outline steps far more than the
