@@ -165,7 +165,7 @@ def calibrate(rig):
     return (lambda u, v: calibration.to_arm(u, v, width, height)), calibration
 
 
-LIGHT = {"how": "none"}  # the rectifier's light correction (--light)
+LIGHT = {"how": ""}  # the rectifier's light correction (--light; "": the rectifier's own default)
 
 
 def markers_rectifier(size: tuple[int, int]):
@@ -173,7 +173,8 @@ def markers_rectifier(size: tuple[int, int]):
         from periguru.rectifiers.markers import MarkersRectifier
     except ImportError as error:
         raise MissingApi(f"no markers rectifier yet ({error})") from error
-    return MarkersRectifier(width=size[0], height=size[1], light=LIGHT["how"])
+    light = {"light": LIGHT["how"]} if LIGHT["how"] else {}
+    return MarkersRectifier(width=size[0], height=size[1], **light)
 
 
 def rectify_scoring():
@@ -348,37 +349,59 @@ def perception_samples(args):
         yield name, phone
 
 
+def camera_route(size: tuple[int, int]):
+    """What `+rig=mujoco` captures and rectifies with: the mujoco camera's burst and the rectifier's
+    config node (its defaults unless the group sets them; --light overrides the light correction)."""
+    from periguru.plugins import get_registry
+
+    try:
+        from periguru_mujoco.camera import BURST, burst_capture
+    except ImportError as error:
+        raise MissingApi(f"periguru_mujoco has no camera yet ({error})") from error
+    try:
+        from omegaconf import OmegaConf
+
+        cfg = composed("periguru", ["+rig=mujoco"])
+        camera = OmegaConf.to_container(cfg.camera, resolve=True)
+        rectifier = OmegaConf.to_container(cfg.rectifier, resolve=True)
+    except Exception as error:
+        print(f"rig benchmark: +rig=mujoco does not compose ({error}); markers with its defaults", file=sys.stderr)
+        camera, rectifier = {}, {"name": "markers"}
+    rectifier.update(width=size[0], height=size[1], **({"light": LIGHT["how"]} if LIGHT["how"] else {}))
+    burst = int(camera.get("burst", BURST))
+    return (lambda rig: burst_capture(rig, burst)), get_registry().create("rectifier", rectifier)
+
+
 def part_perception(args, bar) -> dict:
 
     from periguru.assembly import PERCEPTION_STAGES
+    from periguru.errors import PeriguruError
     from periguru.evaluation.scoring import score_screen, summary, truths_from_nodes
     from periguru.perception.pipeline import Perception
     from periguru.plugins import get_registry
-    from periguru.screen import Frame
+    from periguru.screen import Screen
 
     cfg = composed("periguru", [])
     registry = get_registry()
     perceive = Perception(*(registry.create(stage, cfg[stage]) for stage in PERCEPTION_STAGES)).perceive
-    rig, rectifier = None, None
+    rig, capture, rectifier = None, None, None
     camera_scores, shot_scores, refused = [], [], 0
     try:
         for name, phone in perception_samples(args):
             if rig is None:
                 rig = new_rig(phone, settings_grid(True, args.width, args.height)[0][1], seed=args.seed)
-                rectifier = markers_rectifier((phone.width, phone.height))
+                capture, rectifier = camera_route((phone.width, phone.height))
             show(rig, phone)
             truths, items = truths_from_nodes(phone.hierarchy(), (phone.width, phone.height))
             shot_scores.append(score_screen(perceive(phone.screenshot()), truths, items))
-            frame = rig.capture()
             try:
-                rectified = rectifier.rectify(Frame(frame.image, frame.source, frame.timestamp))
-            except Exception as error:  # a refused frame counts as a screen with nothing found
+                rectified = rectifier.rectify(capture(rig))
+            except PeriguruError as error:  # a refused frame counts as a screen with nothing found
                 print(f"perception: {name}: the rectifier refused the frame: {error}", file=sys.stderr)
                 refused += 1
-                from periguru.screen import Screen
-
-                rectified_screen = Screen(image=None, width=phone.width, height=phone.height)
-                camera_scores.append(score_screen(rectified_screen, truths, items))
+                camera_scores.append(
+                    score_screen(Screen(image=None, width=phone.width, height=phone.height), truths, items)
+                )
                 bar.update(1)
                 continue
             camera_scores.append(score_screen(perceive(rectified), truths, items))
@@ -404,7 +427,7 @@ def part_oracle(args) -> dict:
 
     overrides = [
         "+rig=mujoco",
-        f"++rectifier.light={args.light}",
+        *([f"++rectifier.light={args.light}"] if args.light else []),
         "llm.name=oracle",
         "bench.suites=[single,multi]",
         "bench.routes=[execution]",
@@ -490,8 +513,9 @@ def main(argv=None) -> int:
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument(
         "--light",
-        default="none",
-        help="the markers rectifier's light correction: none, flat_field, unsharp, both (perception and SSIM)",
+        default="",
+        help="the markers rectifier's light correction: none, gain, flat_field, unsharp, all (default: the "
+        "rectifier's own, gain)",
     )
     parser.add_argument("--out", default="", help="folder for the oracle's benchmark run (default a temporary one)")
     args = parser.parse_args(argv)

@@ -14,6 +14,7 @@ from ..errors import RectifyError
 from ..perception.image_checks import checked_image
 from ..rig.phone_case import PhoneCase
 from ..screen import Frame
+from .bezel_bleed import BLEED_CAMERA_PX, check_bleed, without_bezel_bleed
 from .bright_quads import find_bright_quads
 from .denoise import check_denoise, warp_denoised
 from .edge_refine import MIN_EDGE_SEEN, refine_quad
@@ -43,7 +44,9 @@ class ContourRectifier:
     (gain, the default; none, flat_field, unsharp, all);
     `max_glare`: the largest saturated patch tolerated, as a share of the screen; `min_screen_px`:
     the screen's shortest side in the frame; `denoise`: the camera's noise removed before the warp
-    (periguru.rectifiers.denoise: none, the default; bilateral; nl_means)."""
+    (periguru.rectifiers.denoise: bilateral, the default; nl_means; none); `bezel_bleed`: how far (camera
+    px) the bezel's blur reaches into the screen's border, replaced by the screen's own pixels
+    (periguru.rectifiers.bezel_bleed; 0 keeps it)."""
 
     def __init__(
         self,
@@ -55,10 +58,11 @@ class ContourRectifier:
         light: str = "gain",
         max_glare: float = 0.01,
         min_screen_px: float = 120.0,
-        denoise: str = "none",
+        denoise: str = "bilateral",
+        bezel_bleed: float = BLEED_CAMERA_PX,
     ):
         self.size = output_size(width, height, PhoneCase())
-        self.denoise = check_denoise(denoise)
+        self.denoise, self.bezel_bleed = check_denoise(denoise), check_bleed(bezel_bleed)
         self.top, self.light = check_top_rule(top), check_light_correction(light)
         if not 0 < aspect_tolerance < 1:
             raise ValueError(f"aspect_tolerance is a share between 0 and 1, not {aspect_tolerance}")
@@ -68,7 +72,8 @@ class ContourRectifier:
 
     def rectify(self, frame: Frame) -> np.ndarray:
         image = checked_image(frame.image)
-        screen = warp_denoised(image, self.locate(image), self.denoise)
+        quad = self.locate(image)
+        screen = without_bezel_bleed(warp_denoised(image, quad, self.denoise), quad, self.bezel_bleed)
         check_screen_readable(screen, self.max_glare)
         return correct_light(screen, self.light)
 

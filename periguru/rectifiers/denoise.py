@@ -1,9 +1,15 @@
 """Sensor noise removed from the camera frame before the warp, chosen by a rectifier's `denoise`:
 - bilateral (the default): an edge-preserving bilateral filter on the screen's part of the frame,
   at the camera's own resolution (the warp then upsamples the screen about twofold, and noise that
-  survives it becomes grains a detector boxes as icons); cheap (tens of ms);
-- nl_means: OpenCV's non-local means, stronger on fine texture but about 5x slower;
-- none: the frame's pixels as they are (a noiseless camera, or a detector trained on noise)."""
+  survives it becomes grains a detector boxes as icons). Gentle: it averages only pixels within a
+  few grey levels of each other (BILATERAL_SIGMA_COLOR), so the ~15-level step between a soft key
+  and its keyboard survives (a strong filter, sigma 60, erased the keys); tens of ms;
+- nl_means: OpenCV's non-local means, stronger on fine texture but about 5x slower (and at this
+  strength it erases the soft keyboard's keys as well);
+- none: the frame's pixels as they are (a noiseless camera, or a detector trained on noise).
+MuJoCo rig, 40 held-out screens (burst of 4 frames, noise 2 grey levels a channel): perception
+F1@0.5 0.858 with none, 0.893 with bilateral; soft keyboards found on 21 / 24 of the keyboard
+screens with none, 24 / 24 with bilateral, 11 / 24 with the old sigma-60 filter."""
 
 from __future__ import annotations
 
@@ -13,9 +19,9 @@ import numpy as np
 from .screen_quad import ScreenQuad
 
 DENOISERS = ("none", "bilateral", "nl_means")
-BILATERAL_DIAMETER = 13  # camera px
-BILATERAL_SIGMA_COLOR = 60.0
-BILATERAL_SIGMA_SPACE = 7.0
+BILATERAL_DIAMETER = 7  # camera px
+BILATERAL_SIGMA_COLOR = 10.0  # grey levels: a few times the sensor's noise, below a key's step
+BILATERAL_SIGMA_SPACE = 4.0
 NL_MEANS_STRENGTH = 10.0
 MARGIN_PX = 8  # camera px around the screen kept in the crop, so the filter sees past its edges
 

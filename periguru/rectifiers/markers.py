@@ -12,6 +12,7 @@ from ..errors import RectifyError
 from ..perception.image_checks import checked_image
 from ..rig.phone_case import PhoneCase
 from ..screen import Frame
+from .bezel_bleed import BLEED_CAMERA_PX, check_bleed, without_bezel_bleed
 from .denoise import check_denoise, warp_denoised
 from .edge_refine import MIN_EDGE_SEEN, refine_quad
 from .frame_quality import check_frame_lit, check_screen_readable, dim_error, luminance
@@ -39,8 +40,10 @@ class MarkersRectifier:
     in the frame; `max_error_px`: the largest mean distance of the marker corners from the fit, in
     screenshot px; `refine_edges`: move the corners onto the screen's edges where all four are clearly
     seen (sub-pixel, within EDGE_REACH_PX of the markers' fit); `denoise`: the camera's noise removed
-    before the warp (periguru.rectifiers.denoise: none, the default; bilateral; nl_means); `case`: the phone case (a PhoneCase or
-    its fields; default the standard one)."""
+    before the warp (periguru.rectifiers.denoise: bilateral, the default; nl_means; none); `bezel_bleed`:
+    how far (camera px) the bezel's blur reaches into the screen's border, replaced by the screen's own
+    pixels (periguru.rectifiers.bezel_bleed; 0 keeps it); `case`: the phone case (a PhoneCase or its
+    fields; default the standard one)."""
 
     def __init__(
         self,
@@ -52,7 +55,8 @@ class MarkersRectifier:
         min_screen_px: float = 120.0,
         max_error_px: float = 6.0,
         refine_edges: bool = True,
-        denoise: str = "none",
+        denoise: str = "bilateral",
+        bezel_bleed: float = BLEED_CAMERA_PX,
         case: PhoneCase | dict | None = None,
     ):
         self.case = PhoneCase(**case) if isinstance(case, dict) else case or PhoneCase()
@@ -62,6 +66,7 @@ class MarkersRectifier:
         self.min_markers, self.light = min_markers, check_light_correction(light)
         self.max_glare, self.min_screen_px, self.max_error_px = max_glare, min_screen_px, max_error_px
         self.refine_edges, self.denoise = refine_edges, check_denoise(denoise)
+        self.bezel_bleed = check_bleed(bezel_bleed)
         self._detector = _detector(self.case)
         sx = self.size[0] / self.case.screen_width_mm
         sy = self.size[1] / self.case.screen_height_mm
@@ -70,7 +75,8 @@ class MarkersRectifier:
 
     def rectify(self, frame: Frame) -> np.ndarray:
         image = checked_image(frame.image)
-        screen = warp_denoised(image, self.locate(image), self.denoise)
+        quad = self.locate(image)
+        screen = without_bezel_bleed(warp_denoised(image, quad, self.denoise), quad, self.bezel_bleed)
         check_screen_readable(screen, self.max_glare)
         return correct_light(screen, self.light)
 

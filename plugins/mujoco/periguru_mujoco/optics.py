@@ -49,6 +49,19 @@ class Sensor:
         if c.blur > 0:
             image = cv2.GaussianBlur(image, (0, 0), c.blur)
         if c.noise > 0 and image.shape == self.noise.shape:
-            cv2.randn(self.noise, 0, c.noise)
+            # per channel: a scalar mean and deviation would give cv2.randn noise in the first channel only
+            cv2.randn(self.noise, (0.0,) * 3, (c.noise,) * 3)
             image = cv2.add(image, self.noise, dtype=cv2.CV_8U)
         return np.ascontiguousarray(image)
+
+    def develop_burst(self, rendered: np.ndarray, frames: int) -> np.ndarray:
+        """The mean of `frames` exposures of one still scene, each with its own noise: a burst
+        averaged cuts the sensor's noise by the square root of `frames` (blur and light stay)."""
+        if frames < 1:
+            raise ValueError(f"a burst has at least 1 frame, not {frames}")
+        if frames == 1:
+            return self.develop(rendered)
+        total = np.zeros(rendered.shape, np.float32)
+        for _ in range(frames):
+            total += self.develop(rendered)
+        return np.ascontiguousarray(np.round(total / frames).astype(np.uint8))
