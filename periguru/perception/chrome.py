@@ -44,13 +44,21 @@ def nav_bar_top(elements: list[Element], size: tuple[int, int]) -> float:
     """The top of a navigation bar at the bottom edge (1 to 5 small marks on one line), else the height."""
     width, height = size
     unit = dp(size)
-    inside = [e.box for e in elements if e.box.y0 >= height - 56 * unit and e.box.height <= 30 * unit]
+    marks = [e for e in elements if e.box.y0 >= height - 56 * unit and e.box.height <= 30 * unit]
+    if _tab_labels(marks, unit) >= 2:  # a bottom tab row's labels, on a screenshot without a nav bar
+        return float(height)
+    inside = [e.box for e in marks]
     if not 1 <= len(inside) <= 5:
         return float(height)
     centre = median(b.center.y for b in inside)
     if any(abs(b.center.y - centre) > 4 * unit for b in inside) or any(b.width > 0.4 * width for b in inside):
         return float(height)
     return max(height - 56 * unit, 2 * centre - height)
+
+
+def _tab_labels(marks: list[Element], unit: float) -> int:
+    """Words among the marks at the bottom edge: a navigation bar holds none."""
+    return sum(e.cls == "Text" and e.box.height >= 6 * unit and e.box.width >= 1.5 * e.box.height for e in marks)
 
 
 def within(elements: list[Element], top: float, bottom: float) -> list[Element]:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import re
 
+import cv2
 import numpy as np
 
 from ..elements import Element
@@ -55,11 +56,34 @@ def _ink(image: np.ndarray, box: Box):
     return x0, y0, crop, np.abs(crop - background).max(axis=2) >= INK_STEP
 
 
+def _own_ink(ink: np.ndarray) -> np.ndarray:
+    """The ink of the line the box was found for: where lines are set close, a detector's box
+    takes in the descenders of the line above and the ascenders (and i-dots) of the line below.
+    Every letter of the box's own line crosses the box's middle; what does not and comes in
+    through the top or bottom edge, or lies wholly below the line's letters, or well above
+    them (farther than an i-dot or an accent), goes."""
+    count, labels, stats, _ = cv2.connectedComponentsWithStats(ink.astype(np.uint8), connectivity=8)
+    if count <= 2:
+        return ink
+    height = ink.shape[0]
+    top, bottom = stats[1:, cv2.CC_STAT_TOP], stats[1:, cv2.CC_STAT_TOP] + stats[1:, cv2.CC_STAT_HEIGHT]
+    in_middle = (top < int(np.ceil(height * 0.6))) & (bottom > int(height * 0.4))
+    if not in_middle.any():
+        return ink
+    line_top, line_bottom = top[in_middle].min(), bottom[in_middle].max()
+    reach = 0.5 * (line_bottom - line_top)  # how far above its letters an accent or a dot sits
+    foreign = ~in_middle & ((top == 0) | (bottom == height) | (top >= line_bottom) | (bottom < line_top - reach))
+    if not foreign.any():
+        return ink
+    return ink & ~np.isin(labels, np.flatnonzero(foreign) + 1)
+
+
 def tighten_to_ink(image: np.ndarray, box: Box) -> Box:
-    """Shrink a text box to the ink inside it."""
+    """Shrink a text box to the ink of its own line."""
     x0, y0, _, ink = _ink(image, box)
     if ink is None:
         return box
+    ink = _own_ink(ink)
     rows, cols = np.flatnonzero(ink.any(axis=1)), np.flatnonzero(ink.any(axis=0))
     if rows.size == 0 or cols.size == 0:
         return box

@@ -13,6 +13,8 @@ from ..elements import Element
 from ..geometry import Box
 from .ocr_boxes import ink_colour, tighten_to_ink
 from .text_lines import merge_lines
+from .text_paragraphs import Paragraphs
+from .text_wrap import room_beside
 
 CAP_EM, X_EM, DESCENT_EM = 0.72, 0.53, 0.21
 MIDDLE_EM = 0.34  # the font's middle line (between ascender and descender) over the baseline
@@ -43,41 +45,10 @@ def as_line_boxes(lines: list[Element], line_em: float = LINE_EM) -> list[Elemen
     return lines
 
 
-SAME_SIZE = 0.08  # line heights of one paragraph differ by at most this share
-SAME_COLOUR = 48  # nor their ink colours by more grey levels in any channel
-LEADING = 0.3  # consecutive line boxes of a paragraph touch, give or take this many line heights
-
-
-def _continues(paragraph: Element, last: Element, line: Element, colours, i_last: int, i_line: int) -> bool:
-    a, b = last.box, line.box
-    if abs(a.height - b.height) > SAME_SIZE * max(a.height, b.height):
-        return False
-    if abs(b.y0 - a.y1) > LEADING * a.height:
-        return False
-    ca, cb = colours[i_last], colours[i_line]
-    if ca is None or cb is None or max(abs(x - y) for x, y in zip(ca, cb)) > SAME_COLOUR:
-        return False
-    em = a.height / LINE_EM
-    p = paragraph.box
-    return abs(b.x0 - p.x0) <= 0.6 * em or abs(b.center.x - p.center.x) <= 0.6 * em
-
-
-def merge_paragraphs(lines: list[Element], colours: list) -> list[Element]:
-    """Lines wrapped from one text (same size, colour and alignment, one under the other) become one."""
-    order = sorted(range(len(lines)), key=lambda i: (lines[i].box.y0, lines[i].box.x0))
-    paragraphs: list[tuple[Element, int]] = []  # (paragraph, index of its last line)
-    for i in order:
-        line = lines[i]
-        home = next(
-            (k for k, (p, last) in enumerate(paragraphs) if _continues(p, lines[last], line, colours, last, i)), None
-        )
-        if home is None:
-            paragraphs.append((Element(0, "Text", line.box, line.text, score=line.score, source=line.source), i))
-            continue
-        p, _ = paragraphs[home]
-        p.box, p.text, p.score = p.box.union(line.box), f"{p.text} {line.text}", min(p.score, line.score)
-        paragraphs[home] = (p, i)
-    return [p for p, _ in paragraphs]
+def merge_paragraphs(lines: list[Element], colours: list, rooms: list | None = None) -> list[Element]:
+    """Lines wrapped from one text become one; see `text_paragraphs.Paragraphs`. `rooms`: each
+    line's free row (left, right) from `text_wrap.room_beside`; without them only looks count."""
+    return Paragraphs(lines, colours, rooms).merged()
 
 
 def text_elements(image: np.ndarray, words: list[Element], line_gap: float, paragraphs: bool = True) -> list[Element]:
@@ -86,5 +57,6 @@ def text_elements(image: np.ndarray, words: list[Element], line_gap: float, para
         word.box = tighten_to_ink(image, word.box)
     lines = merge_lines(words, line_gap)
     colours = [ink_colour(image, line.box) for line in lines]
+    rooms = [room_beside(image, line.box) for line in lines]
     lines = as_line_boxes(lines)
-    return merge_paragraphs(lines, colours) if paragraphs else lines
+    return merge_paragraphs(lines, colours, rooms) if paragraphs else lines
