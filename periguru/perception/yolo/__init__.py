@@ -31,7 +31,8 @@ EXPECTED_MODEL = "a YOLOv5 or YOLOv8 detection model exported to ONNX (ultralyti
 
 
 class Yolov5Detector:
-    """`model`: an ONNX file ("" = the shipped one); `classes`: a data.yaml naming its classes when
+    """`model`: an ONNX file ("" = the shipped one; a bare name such as gui-yolov5-real.onnx picks
+    another file shipped in weights/); `classes`: a data.yaml naming its classes when
     the model's metadata does not; `unknown_classes`: keep or drop classes perception does not know;
     `padding`: where the letterbox pads, `centre` (as ultralytics trains and predicts) or `corner`
     (right and bottom, as this project's model was trained); `auto`: centre for an export carrying
@@ -47,6 +48,8 @@ class Yolov5Detector:
         padding: str = "auto",
     ):
         path = Path(model).expanduser() if model else WEIGHTS
+        if model and not path.is_file() and (WEIGHTS.parent / model).is_file():
+            path = WEIGHTS.parent / model  # one of the shipped models, by its file name
         if not path.is_file():
             raise PluginError(
                 f"{WHO}: no model file at {path}; train one with "
