@@ -144,26 +144,43 @@ def real(args):
     yield from real_screens.screens(args.real_root, ids=args.ids)
 
 
-def camera_settings(args) -> tuple[dict, dict]:
-    """(how the camera set is made, the rectifier's config): the rig `+rig=mujoco` composes at the
-    camera's size, its rectifier, the screens and their truth."""
+def camera_settings(args) -> dict:
+    """How the camera set is made: the rig `+rig=mujoco` composes at the camera's size in one of
+    rig.py's poses and lights, its camera and rectifier, the screens and their truth, the code."""
     from omegaconf import OmegaConf
     from rig import composed, settings_grid  # benchmarks/rig.py, next to this file
 
     width, height = args.camera
-    rig_section = dict(settings_grid(False, width, height))[args.rig_setting]  # a pose and a light of rig.py
-    rectifier = OmegaConf.to_container(composed("periguru", ["+rig=mujoco"]).rectifier, resolve=True)
-    rectifier = get_registry().effective("rectifier", {**rectifier, "width": SIZE[0], "height": SIZE[1]})
-    settings = {
+    cfg = composed("periguru", ["+rig=mujoco"])
+    rectifier = OmegaConf.to_container(cfg.rectifier, resolve=True)
+    return {
         "rig_setting": args.rig_setting,
-        "rig": rig_section,
-        "rectifier": rectifier,
+        "rig": dict(settings_grid(False, width, height))[args.rig_setting],
+        "camera": OmegaConf.to_container(cfg.camera, resolve=True),
+        "rectifier": get_registry().effective("rectifier", {**rectifier, "width": SIZE[0], "height": SIZE[1]}),
         "screens": "benchmarks/rig.py perception_samples: every app screen once, held-out themes, no keyboard",
         "themes": list(HELD_OUT_THEMES),
         "seed": args.seed,
         "truth": "periguru.evaluation.widget_truths",
+        "code": code_digest(),
     }
-    return settings, rectifier
+
+
+def code_digest() -> str:
+    """A digest of the code that makes the frames (the MuJoCo rig, the rectifiers): a set rendered
+    by other code is not reused."""
+    import periguru.rectifiers
+
+    try:
+        import periguru_mujoco
+    except ImportError:
+        raise PeriguruError("--screens camera needs the MuJoCo rig: pip install -e plugins/mujoco") from None
+    digest = hashlib.sha1()
+    for package in (periguru_mujoco, periguru.rectifiers):
+        folder = Path(package.__file__).parent
+        for path in sorted(folder.rglob("*.py")):
+            digest.update(path.relative_to(folder).as_posix().encode() + b"\0" + path.read_bytes())
+    return digest.hexdigest()[:12]
 
 
 def default_cache(settings: dict) -> Path:
@@ -176,20 +193,20 @@ def default_cache(settings: dict) -> Path:
 
 def camera(args):
     os.environ.setdefault("MUJOCO_GL", "egl")
-    from rig import new_rig, perception_samples
+    from rig import camera_route, new_rig, perception_samples
     from tqdm import tqdm
 
     from periguru.evaluation.camera_screens import cached_screens, capture_screens
 
-    settings, rectifier_config = camera_settings(args)
+    settings = camera_settings(args)
     folder = Path(args.cache) if args.cache else default_cache(settings)
     count = args.limit or CAMERA_SCREENS
-    rectifier = get_registry().create("rectifier", rectifier_config)
 
     def make(skip: int):
+        capture, rectifier = camera_route(SIZE)  # what +rig=mujoco captures (a burst) and rectifies with
         screens = perception_samples(SimpleNamespace(seed=args.seed, perception_screens=count))
         rig = lambda phone: new_rig(phone, settings["rig"], seed=args.seed)
-        return capture_screens(itertools.islice(screens, skip, None), rig, rectifier, widget_truths)
+        return capture_screens(itertools.islice(screens, skip, None), rig, rectifier, widget_truths, capture)
 
     with tqdm(desc=f"camera set {folder}: frames made", file=sys.stderr, mininterval=2, unit="frame") as bar:
         screens = cached_screens(folder, settings, count, make, on_screen=lambda _: bar.update(1))

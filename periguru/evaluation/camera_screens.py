@@ -55,16 +55,18 @@ def capture_screens(
     new_rig: Callable[[Any], Rig],
     rectifier: Any,
     truths_of: Callable[[Any], list[Truth]],
+    capture: Callable[[Any], Any] | None = None,
 ) -> Iterator[CameraScreen]:
     """Each (name, phone) shown on one rig (made by `new_rig` from the first phone, closed at the
-    end), its frame rectified by `rectifier.rectify(frame)`, with `truths_of(phone)`."""
+    end), its frame (`capture(rig)`, default `rig.capture()`) rectified by `rectifier.rectify(frame)`,
+    with `truths_of(phone)`."""
     rig = None
     try:
         for name, phone in samples:
             if rig is None:
                 rig = new_rig(phone)
             rig.show(phone)
-            frame = rig.capture()
+            frame = capture(rig) if capture is not None else rig.capture()
             truths = truths_of(phone)
             try:
                 image = rectifier.rectify(frame)
