@@ -38,6 +38,10 @@ class Sensor:
         self.noise = np.empty((camera.height, camera.width, 3), np.int16)
 
     def develop(self, rendered: np.ndarray) -> np.ndarray:
+        return self.expose(self.focus(rendered))
+
+    def focus(self, rendered: np.ndarray) -> np.ndarray:
+        """What reaches the sensor: exposure, the glare's veil and the lens's blur (the same each frame)."""
         c = self.camera
         image = rendered
         if c.exposure_ev:
@@ -48,6 +52,12 @@ class Sensor:
             image[self.window] = cv2.convertScaleAbs(lit)
         if c.blur > 0:
             image = cv2.GaussianBlur(image, (0, 0), c.blur)
+        return image
+
+    def expose(self, focused: np.ndarray) -> np.ndarray:
+        """One exposure: fresh sensor noise on every channel, saturated to 8 bits."""
+        c = self.camera
+        image = focused
         if c.noise > 0 and image.shape == self.noise.shape:
             # per channel: a scalar mean and deviation would give cv2.randn noise in the first channel only
             cv2.randn(self.noise, (0.0,) * 3, (c.noise,) * 3)
@@ -59,9 +69,10 @@ class Sensor:
         averaged cuts the sensor's noise by the square root of `frames` (blur and light stay)."""
         if frames < 1:
             raise ValueError(f"a burst has at least 1 frame, not {frames}")
+        focused = self.focus(rendered)
         if frames == 1:
-            return self.develop(rendered)
-        total = np.zeros(rendered.shape, np.float32)
+            return self.expose(focused)
+        total = np.zeros(focused.shape, np.float32)
         for _ in range(frames):
-            total += self.develop(rendered)
+            total += self.expose(focused)
         return np.ascontiguousarray(np.round(total / frames).astype(np.uint8))
