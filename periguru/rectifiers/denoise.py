@@ -4,12 +4,13 @@
   survives it becomes grains a detector boxes as icons). Gentle: it averages only pixels within a
   few grey levels of each other (BILATERAL_SIGMA_COLOR), so the ~15-level step between a soft key
   and its keyboard survives (a strong filter, sigma 60, erased the keys); tens of ms;
-- nl_means: OpenCV's non-local means, stronger on fine texture but about 5x slower (and at this
-  strength it erases the soft keyboard's keys as well);
+- nl_means: OpenCV's non-local means, stronger on fine texture but about 5x slower (and it hides
+  keys: at h=6 already, single exposures, the keyboard went unseen on 10 of 24 keyboard screens);
 - none: the frame's pixels as they are (a noiseless camera, or a detector trained on noise).
-MuJoCo rig, 40 held-out screens (burst of 4 frames, noise 2 grey levels a channel): perception
-F1@0.5 0.858 with none, 0.893 with bilateral; soft keyboards found on 21 / 24 of the keyboard
-screens with none, 24 / 24 with bilateral, 11 / 24 with the old sigma-60 filter."""
+MuJoCo rig, 40 held-out screens, bursts of 4 exposures (noise 2 grey levels a channel), before
+bezel_bleed: perception F1@0.5 0.858 with none, 0.893 with bilateral; soft keyboards on 24 keyboard
+screens: 21 found with none, 24 with bilateral. Single exposures: 13 with none, 11 with the old
+sigma-60 filter, 24 with a gentle one (diameter 5-9, sigma 10-20)."""
 
 from __future__ import annotations
 
