@@ -14,6 +14,7 @@ from ..elements import Element
 from ..geometry import Box
 from .hints import HINTS
 from .icon_boxes import icon_box
+from .sorters import rows_order
 
 TEXT_INSIDE_WIDGET = 0.8
 GLYPH_INSIDE_TEXT = 0.7
@@ -25,8 +26,8 @@ TEXT_BEARING = ("TextButton", "EditText", "CheckedTextView")
 
 
 def _reading_join(texts: list[Element]) -> str:
-    lines = sorted(texts, key=lambda t: (round(t.box.center.y / max(t.box.height, 1)), t.box.x0))
-    return " ".join(t.text for t in lines)
+    """Lines top to bottom, each left to right (a field's small floating label before its value)."""
+    return " ".join(texts[i].text for i in rows_order([t.box for t in texts]))
 
 
 def _is_glyph_of(widget: Element, text: Element) -> bool:

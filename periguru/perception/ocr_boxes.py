@@ -15,13 +15,29 @@ def _cjk(ch: str) -> bool:
     return "\u2e80" <= ch <= "\u9fff" or "\uf900" <= ch <= "\ufaff" or "\uff00" <= ch <= "\uffef"
 
 
+GLYPHS = "<>←→‹›«»×✕☆★•·●○◦▸▾^|"  # what an arrow, a close cross, a star or a bullet reads as
+_GLYPH = rf"(?:[{re.escape(GLYPHS)}]+|\.)"  # a lone dot too (not an ellipsis)
+_GLYPH_ENDS = re.compile(rf"^{_GLYPH}\s+(?=\S)|(?<=\S)\s+{_GLYPH}$")
+
+
+# a comma between numbers that is no thousands separator ("4.8.2019,20:50", "Mar 28,2018") lost its space
+_DATE_COMMA = re.compile(r"(?<=\d\d),(?=\d)(?!\d{3}(?:\D|$))")
+
+
 def clean_text(text: str) -> str:
     """Collapse spaces; in Latin text, drop CJK characters: PP-OCR's Chinese dictionary reads
-    icon glyphs next to a label as 口, 菲, 文 ... Separator dots get their spaces back."""
+    icon glyphs next to a label as 口, 菲, 文 ... An icon's glyph read at either end of a line
+    ("< Back", "× Edit", "ideas .") goes. Separator dots get their spaces back."""
     text = " ".join(str(text).split())
     if sum(ch.isascii() and ch.isalpha() for ch in text) >= 2:
         text = " ".join("".join(ch for ch in text if not _cjk(ch)).split())
+    text = _DATE_COMMA.sub(", ", without_glyph_ends(text))
     return re.sub(r"\s*·\s*", " · ", text).strip()
+
+
+def without_glyph_ends(text: str) -> str:
+    """A line's text without an icon's glyph read at either end."""
+    return _GLYPH_ENDS.sub("", text) if any(ch.isalnum() for ch in text) else text
 
 
 def text_element(points, text: str, score: float, source: str, offset=(0, 0)) -> Element | None:

@@ -11,7 +11,7 @@ import numpy as np
 
 from ..elements import Element
 from ..geometry import Box
-from .ocr_boxes import ink_colour, tighten_to_ink
+from .ocr_boxes import ink_colour, tighten_to_ink, without_glyph_ends
 from .text_lines import merge_lines
 from .text_paragraphs import Paragraphs
 from .text_wrap import room_beside
@@ -56,6 +56,8 @@ def text_elements(image: np.ndarray, words: list[Element], line_gap: float, para
     for word in words:
         word.box = tighten_to_ink(image, word.box)
     lines = merge_lines(words, line_gap)
+    for line in lines:
+        line.text = without_glyph_ends(line.text)
     colours = [ink_colour(image, line.box) for line in lines]
     rooms = [room_beside(image, line.box) for line in lines]
     lines = as_line_boxes(lines)
