@@ -45,7 +45,7 @@ def nav_bar_top(elements: list[Element], size: tuple[int, int]) -> float:
     width, height = size
     unit = dp(size)
     marks = [e for e in elements if e.box.y0 >= height - 56 * unit and e.box.height <= 30 * unit]
-    if _tab_labels(marks, unit) >= 2:  # a bottom tab row's labels, on a screenshot without a nav bar
+    if _tab_labels(marks, unit):  # a bottom tab row's labels, on a screenshot without a nav bar
         return float(height)
     inside = [e.box for e in marks]
     if not 1 <= len(inside) <= 5:
