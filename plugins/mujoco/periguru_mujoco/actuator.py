@@ -35,6 +35,7 @@ SCROLL_TOP_DP = 80.0  # swipes start below the status and tool bars
 TEXT_MATCH = 0.92  # how alike the typed and the read text must be (OCR slack)
 SYMBOLS_PAGE_KEY = "ABC"  # the label of the symbols page's key back to the letters
 FIELD_MATCH = 0.5  # a read line this like the typed text is the field, mistyped: it is corrected
+CURSOR_GLYPHS = "|][Il1!"  # what OCR makes of the text cursor's bar after the typed text
 
 
 class MujocoActuator:
@@ -227,7 +228,7 @@ class MujocoActuator:
         seen, note, lines = self._check_typed(text)
         read_before: set[str] = set()
         for _ in range(self.correct_text):
-            seen = None if seen is None else seen.rstrip("|").rstrip()  # the field's cursor is no text
+            seen = None if seen is None else _without_cursor(seen, text)
             if seen is None or seen == text or _similarity(text, seen) < FIELD_MATCH or seen in read_before:
                 break  # right, unread, not the field, or read the same after a correction (the OCR's slip)
             read_before.add(seen)
@@ -360,6 +361,15 @@ def _similarity(typed: str, seen: str) -> float:
     # the read line may hold more than the field (a hint, a label): compare with its best-aligned part
     start = max(0, best.b - best.a)
     return SequenceMatcher(None, a, b[start : start + len(a)]).ratio()
+
+
+def _without_cursor(seen: str, typed: str) -> str:
+    """The field's line as read, less the text cursor after it (OCR reads the bar as '|', ']', 'l', ...):
+    a trailing cursor-like glyph goes when the rest is the typed text, or the typed text does not end so."""
+    seen = seen.rstrip()
+    if seen and seen[-1] in CURSOR_GLYPHS and (seen[:-1].rstrip() == typed or not typed.endswith(seen[-1])):
+        return seen[:-1].rstrip()
+    return seen
 
 
 def _common_prefix(wanted: str, seen: str) -> int:

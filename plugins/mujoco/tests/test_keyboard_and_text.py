@@ -46,3 +46,13 @@ def test_typed_text_is_matched_with_ocr_slack_but_not_a_wrong_letter():
     assert _similarity("Ocean", "Ovean") < 0.92
     assert _similarity("hello world", "hello world") == 1.0
     assert _similarity("x", "") == 0.0
+
+
+def test_the_text_cursor_read_after_the_typed_text_is_not_taken_for_a_character():
+    from periguru_mujoco.actuator import _without_cursor
+
+    assert _without_cursor("Ocean]", "Ocean") == "Ocean"
+    assert _without_cursor("Ocean| ", "Ocean") == "Ocean"
+    assert _without_cursor("Congrats!!", "Congrats!") == "Congrats!"
+    assert _without_cursor("Congrats!", "Congrats!") == "Congrats!"  # the text's own last character stays
+    assert _without_cursor("Ocea", "Ocean") == "Ocea"
