@@ -14,6 +14,7 @@ import numpy as np
 from ...geometry import Box
 
 FRAMED = 0.6  # share of each side of a box that its outline must run along
+GRAIN_STEPS = 8  # a sensor's grain steps by less than this almost everywhere; a photo by every amount
 PLAIN_RING = 0.2  # below this share of soft steps around it, a thing sits on a plain (rendered) ground
 
 
@@ -21,8 +22,10 @@ def grainy(steps: np.ndarray) -> bool:
     """A camera's frame, not a screenshot: sensor grain makes nearly every pixel step by a level or
     two, where a rendered screen has surfaces that do not step at all and a photo on it steps by
     every amount. Its grain would read as texture everywhere, so there is none to look for."""
-    counts = np.bincount(np.minimum(steps.ravel(), 3), minlength=4) / max(1, steps.size)
-    return bool(counts[0] < 0.1 and counts[1] + counts[2] > 0.4)
+    counts = np.bincount(np.minimum(steps.ravel(), GRAIN_STEPS + 1), minlength=GRAIN_STEPS + 2) / max(1, steps.size)
+    faint = counts[1] + counts[2] > 0.4
+    stronger_grain = counts[1 : GRAIN_STEPS + 1].sum() > 0.9  # a noisier sensor: still small steps almost everywhere
+    return bool(counts[0] < 0.1 and (faint or stronger_grain))
 
 
 def busy_share(busy: np.ndarray, window: int) -> np.ndarray:
