@@ -7,11 +7,13 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
-import onnx
-from onnx import TensorProto, helper, numpy_helper
+import pytest
 
 from periguru.perception.yolo import WEIGHTS
 from periguru.perception.yolo.classes import CLASSES
+
+onnx = pytest.importorskip("onnx", reason="building ONNX test models needs onnx: bash scripts/setup.sh --train")
+from onnx import TensorProto, helper, numpy_helper  # noqa: E402
 
 
 def _const(graph, name: str, values) -> str:
