@@ -5,12 +5,10 @@ import pytest
 
 from periguru.errors import PluginError
 from periguru.evaluation.scoring import match
-from periguru.geometry import Box
+from periguru.evaluation.widget_truths import widget_truths
 from periguru.perception.hints import HINTS
 from periguru.perception.yolo import WEIGHTS, Yolov5Detector
-from periguru.perception.yolo.classes import CLASSES
 from periguru.sim.runtime.phone import Phone
-from periguru.training.yolo.data import labels_of
 
 pytestmark = pytest.mark.skipif(not WEIGHTS.is_file(), reason="no trained model shipped")
 HELD_OUT_SCREENS = [("headlines", "home", "sunset"), ("bazaar", "home", "slate"), ("chirp", "home", "rose")]
@@ -25,7 +23,7 @@ def test_it_finds_the_widgets_of_screens_in_held_out_themes(detector):
     hits = truths_seen = found_seen = 0
     for app, screen, theme in HELD_OUT_SCREENS:
         phone = Phone(app, theme=theme, start=screen)
-        truths = [Box(*row[1:5]) for row in labels_of(phone, 1.0).tolist() if CLASSES[int(row[0])] not in HINTS]
+        truths = [truth.box for truth in widget_truths(phone)]
         found = [e for e in detector.detect(phone.screenshot()) if e.cls not in HINTS]
         assert all(e.source == "yolov5" and e.cls != "Key" for e in found)
         hits += len(match(truths, [e.box for e in found], 0.5))

@@ -4,13 +4,11 @@ and it still finds the widgets of a simulated screen in a theme it never trained
 from hydra import compose, initialize_config_module
 
 from periguru.evaluation.scoring import match
-from periguru.geometry import Box
+from periguru.evaluation.widget_truths import widget_truths
 from periguru.perception.hints import HINTS
 from periguru.perception.yolo import WEIGHTS, Yolov5Detector
-from periguru.perception.yolo.classes import CLASSES
 from periguru.plugins import get_registry
 from periguru.sim.runtime.phone import Phone
-from periguru.training.yolo.data import labels_of
 
 REAL_WEIGHTS = WEIGHTS.parent / "gui-yolov5-real.onnx"
 
@@ -27,7 +25,7 @@ def test_the_preset_composes_to_the_shipped_real_screen_model():
 def test_the_real_screen_model_finds_a_held_out_screens_widgets():
     detector = Yolov5Detector(model=REAL_WEIGHTS.name)
     phone = Phone("headlines", theme="sunset", start="home")
-    truths = [Box(*row[1:5]) for row in labels_of(phone, 1.0).tolist() if CLASSES[int(row[0])] not in HINTS]
+    truths = [truth.box for truth in widget_truths(phone)]
     found = [e.box for e in detector.detect(phone.screenshot()) if e.cls not in HINTS]
     hits = len(match(truths, found, 0.5))
     assert hits / len(truths) >= 0.8 and hits / len(found) >= 0.8, (hits, len(truths), len(found))
