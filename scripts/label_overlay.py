@@ -13,8 +13,9 @@ import argparse
 import json
 import sys
 
-from PIL import Image, ImageDraw, ImageFont
+from PIL import Image, ImageDraw
 
+from periguru.annotate import label_font
 from periguru.evaluation.real_screens import root
 
 COLOURS = {
@@ -31,19 +32,10 @@ COLOURS = {
 LEGEND = "  ".join(COLOURS)
 
 
-def font(size: int):
-    for name in ("DejaVuSans-Bold.ttf", "/usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf"):
-        try:
-            return ImageFont.truetype(name, size)
-        except OSError:
-            continue
-    return ImageFont.load_default()
-
-
 def drawn(image: Image.Image, elements: list[dict], scale: float) -> Image.Image:
     out = image.convert("RGB").resize((round(image.width * scale), round(image.height * scale)))
     draw = ImageDraw.Draw(out)
-    small = font(max(11, round(13 * scale**0.5)))
+    small = label_font(max(11, round(13 * scale**0.5)))
     for k, e in enumerate(elements):
         colour = COLOURS.get(e["cls"], (0, 0, 0))
         x0, y0, x1, y1 = (v * scale for v in e["box"])
