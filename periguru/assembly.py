@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
 from omegaconf import DictConfig
@@ -15,7 +16,8 @@ from .session import Session
 from .stages import PERCEPTION_STAGES, Llm
 
 
-def build_stages(cfg: DictConfig, session: Session) -> Stages:
+def stage_maker(cfg: DictConfig, session: Session) -> Callable[[str], Any]:
+    """`make(stage)`: the stage's plugin as the config names it, one registry lookup."""
     registry = get_registry()
 
     def make(stage: str) -> Any:
@@ -23,11 +25,19 @@ def build_stages(cfg: DictConfig, session: Session) -> Stages:
             raise PeriguruError(f"the config names no {stage}: add `{stage}: {{name: ...}}` or +{stage}=NAME")
         return registry.create(stage, cfg[stage], session)
 
-    perception = Perception(*(make(stage) for stage in PERCEPTION_STAGES))
+    return make
+
+
+def build_perception(make: Callable[[str], Any]) -> Perception:
+    return Perception(*(make(stage) for stage in PERCEPTION_STAGES))
+
+
+def build_stages(cfg: DictConfig, session: Session) -> Stages:
+    make = stage_maker(cfg, session)
     return Stages(
         camera=make("camera"),
         rectifier=make("rectifier"),
-        perception=perception,
+        perception=build_perception(make),
         formatter=make("formatter"),
         retriever=make("retriever"),
         llm=with_redaction(with_reply_cache(make("llm"), cfg), cfg),

@@ -155,19 +155,13 @@ class Stages:
 def build(cfg: DictConfig, out: Path | None) -> Stages:
     from omegaconf import OmegaConf
 
-    from .perception.pipeline import Perception
-    from .plugins import get_registry
+    from .assembly import build_perception, stage_maker
     from .session import Session
-    from .stages import PERCEPTION_STAGES
 
-    registry = get_registry()
     rig = OmegaConf.to_container(cfg.rig, resolve=True) if cfg.get("rig") else {}
     session = Session(run_dir=out or Path("."), seed=int(cfg.get("seed", 0)), rig=rig if isinstance(rig, dict) else {})
-
-    def make(stage: str) -> Any:
-        return registry.create(stage, cfg[stage], session)
-
-    return Stages(make("rectifier"), Perception(*(make(s) for s in PERCEPTION_STAGES)), make("formatter"))
+    make = stage_maker(cfg, session)
+    return Stages(make("rectifier"), build_perception(make), make("formatter"))
 
 
 def read_picture(path: Path) -> np.ndarray:
