@@ -6,6 +6,7 @@
 
 `--varied` is the share of varied screens (launchers, iOS chrome, ads, many fonts and scripts),
 `--augment` the paper's augmentations applied to each batch (none, shape, colour, shape+colour),
+`--jitter` how often a screen's content is shifted by a few pixels and scaled a little,
 `--init` fine-tunes from an exported model (anchors, widths and input from the metrics.json beside it).
 Writes <out>/gui-yolov5.onnx, <out>/metrics.json (the command, seed, anchors, per-epoch losses and
 the held-out scores) and keeps the best epoch by F1 on validation screens in held-out themes."""
@@ -46,6 +47,9 @@ def _arguments(argv):
     parser.add_argument("--augment", default="shape+colour", choices=CHOICES, help="the paper's augmentations")
     parser.add_argument("--augment-chance", type=float, default=0.5, help="how often each augmentation is applied")
     parser.add_argument(
+        "--jitter", type=float, default=0.5, help="how often the content is shifted and scaled a little (0: never)"
+    )
+    parser.add_argument(
         "--init", type=Path, default=None, help="fine-tune from this ONNX model (metrics.json beside it)"
     )
     parser.add_argument("--out", type=Path, default=DEFAULT_OUT)
@@ -80,14 +84,14 @@ def _dataset(count: int, seed: int, size, validation: bool, varied: float = 0.0)
     return np.stack([s.image for s in made]), [s.labels for s in made]
 
 
-def _batches(images, labels, batch, rng, kinds=frozenset(), chance=0.5):
+def _batches(images, labels, batch, rng, kinds=frozenset(), chance=0.5, jitter=0.0):
     import torch
 
     order = list(range(len(images)))
     rng.shuffle(order)
     for start in range(0, len(order) - batch + 1, batch):
         picked = order[start : start + batch]
-        changed = [augmented(images[k], labels[k], kinds, rng, chance) for k in picked]
+        changed = [augmented(images[k], labels[k], kinds, rng, chance, jitter) for k in picked]
         x = torch.from_numpy(np.stack([c[0] for c in changed])).permute(0, 3, 1, 2).float() / 255.0
         x = _jittered(x, rng)
         rows = []
@@ -195,7 +199,7 @@ def main(argv=None) -> int:
         sums, bar = (
             {"box": 0.0, "obj": 0.0, "cls": 0.0},
             tqdm(
-                _batches(images, labels, args.batch, rng, kinds, args.augment_chance),
+                _batches(images, labels, args.batch, rng, kinds, args.augment_chance, args.jitter),
                 total=steps_per_epoch,
                 desc=f"epoch {epoch + 1}/{args.epochs}",
                 unit="batch",
@@ -230,6 +234,8 @@ def main(argv=None) -> int:
             "varied": args.varied,
             "augment": args.augment,
             "augment_chance": args.augment_chance,
+            "jitter": args.jitter,
+            "labels": "upright boxes of warped elements (augment.py)",
             "init": str(args.init) if args.init else None,
             "validation": "held-out themes (periguru.evaluation.held_out.HELD_OUT_THEMES), detector alone",
             "input": list(size),

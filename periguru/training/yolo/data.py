@@ -95,7 +95,11 @@ def samples(count: int, seed: int, input_size: tuple[int, int], varied: float = 
         if attempts > 3 * count + 10:
             raise RuntimeError(f"only {made} of {count} training screens could be drawn")
         if varied and varied_rng.random() < varied:
-            yield _varied_sample(varied_rng, input_size, made)
+            try:
+                sample = _varied_sample(varied_rng, input_size, made)
+            except Exception:  # a layout that does not fit its screen (a bug to fix, not a reason to stop)
+                continue
+            yield sample
             made += 1
             continue
         theme, size = rng.choice(themes), rng.choice(SIZES)

@@ -132,6 +132,8 @@ def feed(sheet: Sheet, top: float, bottom: float, ad=None) -> None:
                 )
                 sheet.icon(x1 - pad - sheet.dp(12), y + pad + sheet.dp(18), 22, p.muted, "more_vert")
                 y += sheet.dp(36) + 2 * pad
+                if y > bottom - sheet.dp(24):  # the header filled the screen: no room for its picture
+                    break
             sheet.picture(Box(x0, y, x1, min(bottom, y + h)), radius=0 if not margin else sheet.dp(8))
             y += h + pad
             if y > bottom - sheet.dp(24):
