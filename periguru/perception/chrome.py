@@ -8,6 +8,7 @@ Sizes are Android's, in dp: phones are about 411 dp across their shorter side, t
 
 from __future__ import annotations
 
+import re
 from statistics import median
 
 from ..elements import Element
@@ -38,6 +39,24 @@ def status_bar_bottom(elements: list[Element], size: tuple[int, int]) -> float:
     if not inside:
         return 0.0
     return min(34 * unit, max(18 * unit, 2 * median(b.center.y for b in inside)))
+
+
+CLOCK = re.compile(r"\d{1,2}:\d{2}(\D|$)")
+CLOCK_TOP_DP, CLOCK_BOTTOM_DP = 28, 56  # a status bar is 24 dp tall, up to ~52 dp beside a camera cutout
+
+
+def clock_row_bottom(elements: list[Element], size: tuple[int, int], top: float) -> float:
+    """The status bar's bottom read from its clock ("8:17", "12:00 PM") when its icons alone did not
+    show it (a tall bar beside a camera cutout, an iOS bar): the topmost element, a time, at the
+    screen's top edge; the bar's contents are centred in it. Else `top`."""
+    unit = dp(size)
+    texts = [e for e in elements if e.cls in ("Text", "TextButton") and CLOCK.match(e.text.strip())]
+    clock = min(texts, key=lambda e: e.box.y0, default=None)
+    if clock is None or clock.box.y0 > CLOCK_TOP_DP * unit or clock.box.y1 > CLOCK_BOTTOM_DP * unit:
+        return top
+    if clock.box.center.y <= top or any(e.box.center.y < clock.box.y0 for e in elements):
+        return top
+    return max(top, min(2 * clock.box.center.y, clock.box.y1 + clock.box.height))
 
 
 def nav_bar_top(elements: list[Element], size: tuple[int, int]) -> float:

@@ -16,7 +16,7 @@ from ..elements import Element
 from ..geometry import Box
 from ..screen import Screen
 from ..stages import Clusterer, Detector, IconLabeller, Ocr, Sorter
-from .chrome import app_bar, bar_scale, nav_bar_top, status_bar_bottom, tab_row, within
+from .chrome import app_bar, bar_scale, clock_row_bottom, nav_bar_top, status_bar_bottom, tab_row, within
 from .hints import without_hints
 from .image_checks import checked_image
 from .keyboard import find_keyboard, keyboard_element, outside_keyboard
@@ -54,7 +54,9 @@ class Perception:
         texts = outside_keyboard(within(texts, top, bottom), keyboard)
         elements = timed("merge", merge_text_and_widgets, widgets, texts, size)
 
-        scale = bar_scale(top, size)
+        scale = bar_scale(top, size)  # from the bar's icons: a bar found by its clock may be a tall one
+        top = clock_row_bottom(elements, size, top)
+        elements = within(elements, top, bottom)
         toolbar = app_bar(elements, size, top, scale)
         body_top = tab_row(elements, size, toolbar.box.y1 if toolbar else top, scale)
         elements = promote_text_buttons(image, elements, size)

@@ -1,0 +1,42 @@
+"""A status bar its icons did not give away (a tall bar beside a camera cutout, an iOS bar) is
+found by its clock: the topmost element, a time, at the screen's top edge."""
+
+from periguru.elements import Element
+from periguru.geometry import Box
+from periguru.perception.chrome import clock_row_bottom, dp
+
+SIZE = (1080, 2400)
+UNIT = dp(SIZE)
+
+
+def _at(cls: str, x0: float, y0: float, x1: float, y1: float, text: str = "") -> Element:
+    return Element(0, cls, Box(x0 * UNIT, y0 * UNIT, x1 * UNIT, y1 * UNIT), text=text)
+
+
+def test_a_tall_status_bar_ends_at_twice_its_clock_centre():
+    clock = _at("Text", 30, 19, 62, 40, "6:53")
+    battery = _at("Icon", 360, 21, 390, 38)
+    title = _at("Text", 16, 80, 120, 104, "Tools")
+    bottom = clock_row_bottom([clock, battery, title], SIZE, 0.0)
+    assert abs(bottom - 2 * clock.box.center.y) < 1
+    assert battery.box.center.y < bottom < title.box.y0
+
+
+def test_a_clock_with_an_am_pm_and_glued_glyphs_still_reads_as_the_clock():
+    for text in ("1:50 PM", "8:18會", "12:00"):
+        assert clock_row_bottom([_at("Text", 300, 8, 360, 30, text)], SIZE, 0.0) > 0
+
+
+def test_a_time_in_the_app_or_below_another_element_is_no_status_bar():
+    toolbar_time = _at("Text", 16, 60, 60, 84, "10:30")  # too low for a status bar
+    assert clock_row_bottom([toolbar_time], SIZE, 0.0) == 0.0
+    icon_above = _at("Icon", 100, 2, 120, 14)
+    clock = _at("Text", 30, 19, 62, 40, "6:53")
+    assert clock_row_bottom([icon_above, clock], SIZE, 0.0) == 0.0
+    words = _at("Text", 16, 12, 120, 36, "Library")
+    assert clock_row_bottom([words], SIZE, 0.0) == 0.0
+
+
+def test_a_status_bar_found_by_its_icons_is_kept():
+    clock = _at("Text", 30, 4, 62, 20, "9:41")
+    assert clock_row_bottom([clock], SIZE, 24 * UNIT) == 24 * UNIT
