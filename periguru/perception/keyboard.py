@@ -1,6 +1,7 @@
 """Find a soft keyboard: three or more stacked rows of at least seven similar keys in the bottom half,
-keys that nearly touch (a grid of icons has wide gaps). A keyboard drawing letters without key
-shapes is not recognised.
+keys that nearly touch (a grid of icons has wide gaps), as the detector boxes them. Where it boxes no
+such keys (rounded keys with gaps between them, letters without key shapes: most real keyboards) the
+picture itself is looked at: `keyboard_rows` finds stacked rows of evenly spaced keys or letters.
 
 The keyboard becomes one `Keyboard` element (the precondition `Text()` checks) and its keys leave
 the document: the LLM types with `Text()`, it never taps letters."""
@@ -9,8 +10,11 @@ from __future__ import annotations
 
 from statistics import median
 
+import numpy as np
+
 from ..elements import Element
 from ..geometry import Box
+from .keyboard_rows import find_keyboard_rows, strip_top
 
 MIN_KEYS_PER_ROW = 7
 MIN_ROWS = 3
@@ -46,7 +50,19 @@ def _key_row(row: list[Box], width: float) -> bool:
     return span >= ROW_SPREAD * width and covered >= ROW_COVER * span
 
 
-def find_keyboard(elements: list[Element], size: tuple[int, int]) -> Box | None:
+def find_keyboard(elements: list[Element], size: tuple[int, int], image: np.ndarray | None = None) -> Box | None:
+    """The keyboard's box (full width), from the detector's keys, else from the picture's key rows."""
+    found = touching_keys(elements, size)
+    if image is None:
+        return found
+    if found is None:
+        return find_keyboard_rows(image)
+    keys_top, pitch = found.y0, found.width / 10  # a keyboard's ten keys across
+    top = strip_top(image, keys_top, pitch)
+    return found if top is None else Box(found.x0, top, found.x1, found.y1)
+
+
+def touching_keys(elements: list[Element], size: tuple[int, int]) -> Box | None:
     width, height = size
     low, high = KEY_WIDTH[0] * width, KEY_WIDTH[1] * width
     candidates = [

@@ -1,0 +1,25 @@
+import pytest
+
+
+@pytest.fixture(scope="module")
+def sim_keyboard_screen():
+    """The simulated phone's compose screen with its keyboard open (rose theme)."""
+    from periguru.sim.runtime.phone import Phone
+
+    phone = Phone("chirp", theme="rose", size=(1080, 2340), seed=0, start="compose")
+    field = next(n for n in phone.nodes() if n.vins == "EditText" and n.on_tap)
+    phone.tap(field.bounds.center.x, field.bounds.center.y)
+    assert phone.keyboard_visible
+    return phone
+
+
+@pytest.fixture(scope="module")
+def perception_widgets(sim_keyboard_screen):
+    """The simulated keyboard screen's picture, the uied detector's widgets inside the bars, its size."""
+    from periguru.perception.chrome import nav_bar_top, status_bar_bottom, within
+    from periguru.perception.uied import UiedDetector
+
+    image = sim_keyboard_screen.screenshot()
+    size = (image.shape[1], image.shape[0])
+    widgets = UiedDetector().detect(image)
+    return image, within(widgets, status_bar_bottom(widgets, size), nav_bar_top(widgets, size)), size
