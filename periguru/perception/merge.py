@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from ..elements import Element
 from ..geometry import Box
-from .hints import HINTS
+from .hints import BLOCK, HINTS
 from .icon_boxes import icon_box
 from .sorters import rows_order
 
@@ -23,6 +23,7 @@ SYMBOL_WIDTH = 0.14  # of the screen's shorter side
 BADGE_SIDE = 0.06  # a count badge is at most this big (of the shorter side), ~24 dp
 LINE_HEIGHT = 0.1  # of the shorter side: a line of text is never this tall (~40 dp)
 TEXT_BEARING = ("TextButton", "EditText", "CheckedTextView")
+SPREAD = 2.5  # line heights: a button's label and its icon sit closer than this
 
 
 def _reading_join(texts: list[Element]) -> str:
@@ -147,7 +148,31 @@ def merge_text_and_widgets(widgets: list[Element], texts: list[Element], size: t
                 used.add(label)
         merged.append(widget)
     merged.extend(t for i, t in enumerate(texts) if i not in used)
-    return drop_duplicates(merged)
+    return cards_of_many(drop_duplicates(merged))
+
+
+def _far_apart(a: Box, b: Box, line: float) -> bool:
+    """Side by side on one row with more than SPREAD line heights between them."""
+    across = min(a.y1, b.y1) - max(a.y0, b.y0) > 0
+    return across and max(b.x0 - a.x1, a.x0 - b.x1) > SPREAD * line
+
+
+def _holds_many(button: Element, elements: list[Element]) -> bool:
+    """A button holds one label: what holds two texts set far apart along a row (a title and its
+    value, the entries of a legend) is a card."""
+    texts = [e for e in elements if e.cls == "Text" and button.box.ioa(e.box) >= TEXT_INSIDE_WIDGET]
+    if len(texts) < 2:
+        return False
+    line = max(t.box.height for t in texts)
+    return any(_far_apart(a.box, b.box, line) for a in texts for b in texts if a is not b)
+
+
+def cards_of_many(elements: list[Element]) -> list[Element]:
+    """Buttons that are cards (see `_holds_many`) become blocks: what they hold stands alone."""
+    for element in elements:
+        if element.cls == "TextButton" and not element.text and _holds_many(element, elements):
+            element.cls = BLOCK
+    return elements
 
 
 def absorb_labels(elements: list[Element]) -> list[Element]:
@@ -165,5 +190,8 @@ def absorb_labels(elements: list[Element]) -> list[Element]:
         texts = [p for p in inside if p.cls == "Text"]
         if texts and not widget.text:
             widget.text = _reading_join(texts)
-        used.update(id(p) for p in inside)
+        line = max((t.box.height for t in texts), default=0.0)
+        # an icon far from the label (a field's dropdown arrow, a clear button) is its own element
+        apart = [p for p in inside if p.cls == "Icon" and texts and all(_far_apart(p.box, t.box, line) for t in texts)]
+        used.update(id(p) for p in inside if not any(p is a for a in apart))
     return [e for e in elements if id(e) not in used]
