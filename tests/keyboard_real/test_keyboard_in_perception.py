@@ -6,6 +6,7 @@ from pathlib import Path
 import cv2
 import pytest
 from drawn_keyboards import DARK, keyboard_screen
+from sim_keyboard import sim_keyboard_phone, sim_keyboard_widgets
 
 from periguru.perception.keyboard_rows import find_keyboard_rows
 
@@ -45,11 +46,11 @@ def test_a_real_looking_keyboard_is_one_element_and_its_letters_stay_out(percept
 
 
 @pytest.mark.slow
-def test_the_simulated_keyboard_is_found_as_before(perception, sim_keyboard_screen, perception_widgets):
+def test_the_simulated_keyboard_is_found_as_before(perception):
     from periguru.perception.keyboard import touching_keys
 
-    _, widgets, size = perception_widgets
-    screen = perception.perceive(sim_keyboard_screen.screenshot())
+    _, widgets, size = sim_keyboard_widgets()
+    screen = perception.perceive(sim_keyboard_phone().screenshot())
     assert screen.keyboard is not None and screen.keyboard.box == touching_keys(widgets, size)
 
 

@@ -3,6 +3,7 @@ of suggestions, other scripts) are found in the picture; grids of icons and text
 
 import pytest
 from drawn_keyboards import ARABIC, CYRILLIC, DARK, LIGHT, icon_grid_screen, keyboard_screen, paragraph_screen
+from sim_keyboard import sim_keyboard_widgets
 
 from periguru.perception.keyboard import find_keyboard, touching_keys
 from periguru.perception.keyboard_rows import find_keyboard_rows
@@ -41,7 +42,7 @@ def test_a_grid_of_icons_or_a_page_of_text_is_no_keyboard(drawn):
     assert find_keyboard_rows(drawn.image) is None
 
 
-def test_the_detectors_touching_keys_are_tried_first_and_without_a_picture_only_they(perception_widgets):
-    image, widgets, size = perception_widgets
+def test_the_detectors_touching_keys_are_tried_first_and_without_a_picture_only_they():
+    image, widgets, size = sim_keyboard_widgets()
     assert find_keyboard(widgets, size) == touching_keys(widgets, size)
     assert find_keyboard(widgets, size, image) == touching_keys(widgets, size)
