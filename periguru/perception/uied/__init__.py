@@ -17,6 +17,7 @@ from .components import Component, components, is_separator
 from .dots import page_indicators
 from .edges import edge_map, step_map, without_bar_tops, work_copy
 from .grouping import merge_pieces, nest
+from .overlays import split_overlays
 from .shape import fill_ratio
 from .soft_edges import soft_outlines, with_outlines
 from .texture import TextureContext, framed, grainy
@@ -124,7 +125,7 @@ class UiedDetector:
                 found.append(self._element(cls, comp, edges, scale, image))
             if not owns_insides:
                 todo.extend(comp.inside)
-        return found
+        return split_overlays(found, image)  # a FAB or a heart on a picture: its own element
 
     def _parts(self, cut: np.ndarray, width: float) -> list[Component]:
         """The components of the edge map, separators left out."""
