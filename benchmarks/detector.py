@@ -22,7 +22,9 @@ Screens (`--screens`):
 - `real`: data/real_screens (periguru.evaluation.real_screens), reviewed labels only.
 
 Models (`--models NAME=PATH.onnx ...`): each a row, run by the `yolov5` detector (`detector.model=`);
-default the shipped model, row `yolov5`. A row named baseline, shape, colour or shape+colour is
+default the shipped model, row `yolov5`. The detector refines its boxes on the picture
+(periguru/perception/yolo/refine.py); `--refine off` scores the model's own boxes, `--refine both`
+adds a row `<row> unrefined` beside each. A row named baseline, shape, colour or shape+colour is
 printed with the paper's row beneath it. `--detectors` adds other detectors' rows (e.g. `uied`).
 
 The four variants of Table II, trained the same way but for `--augment` (see benchmarks/TABLE_II.md).
@@ -86,6 +88,7 @@ RESERVED = {
     "paper_table_ii",
     "paper_source",
     "paper_yolov5",
+    "refined",
     "screenshot",
     "error",
 }
@@ -117,16 +120,25 @@ def parse_models(items: list[str]) -> dict[str, Path]:
     return models
 
 
-def _rows(detectors: list[str], models: dict[str, Path]) -> dict[str, dict]:
-    """Row name -> the detector's config: yolov5 is one row per model (the shipped one by default)."""
+UNREFINED = " unrefined"  # the suffix of a yolov5 row without box refinement (--refine both)
+
+
+def _rows(detectors: list[str], models: dict[str, Path], refine: str = "on") -> dict[str, dict]:
+    """Row name -> the detector's config: yolov5 is one row per model (the shipped one by default),
+    with its boxes refined (`refine` on), not (off) or both, the unrefined row named '<row> unrefined'."""
     rows: dict[str, dict] = {}
     for name in detectors if "yolov5" in detectors or not models else [*detectors, "yolov5"]:
         if name != "yolov5":
             rows[name] = {"name": name}
-        elif models:
-            rows.update({row: {"name": "yolov5", "model": str(path)} for row, path in models.items()})
-        else:
-            rows["yolov5"] = {"name": "yolov5"}
+            continue
+        yolo = {row: {"name": "yolov5", "model": str(path)} for row, path in models.items()} or {
+            "yolov5": {"name": "yolov5"}
+        }
+        for row, config in yolo.items():
+            if refine in ("on", "both"):
+                rows[row] = config
+            if refine in ("off", "both"):
+                rows[row + (UNREFINED if refine == "both" else "")] = {**config, "refine": False}
     return rows
 
 
@@ -277,6 +289,12 @@ def main(argv=None) -> int:
         action="store_true",
         help="--screens camera: also the same screens from the phone's own screenshots (what the camera costs)",
     )
+    parser.add_argument(
+        "--refine",
+        choices=("on", "off", "both"),
+        default="on",
+        help="yolov5 rows with their boxes refined on the picture (the detector's default), without, or both",
+    )
     parser.add_argument("--cache", default="", help="--screens camera: the set's folder (made once, read back)")
     parser.add_argument("--real-root", help="--screens real: the real screens' folder (default data/real_screens)")
     parser.add_argument("--ids", nargs="*", help="--screens real: only these screens")
@@ -292,7 +310,7 @@ def main(argv=None) -> int:
     except ModelListError as error:
         parser.error(str(error))
     registry = get_registry()
-    rows = _rows(args.detectors, models)
+    rows = _rows(args.detectors, models, args.refine)
     names: list[str] = []
     try:  # a model that is no detector, a camera set made otherwise, a broken label file, no rig installed
         detectors = {row: registry.create("detector", config) for row, config in rows.items()}
@@ -313,6 +331,7 @@ def main(argv=None) -> int:
         "truths": next(iter(counts.values())).truths,
         "rows": list(rows),
         "models": {row: config.get("model") or config["name"] for row, config in rows.items()},
+        "refined": {row: config.get("refine", True) for row, config in rows.items() if config["name"] == "yolov5"},
     }
     for row in detectors:
         latency = statistics.median(times[row][1:] or times[row]) if times[row] else None

@@ -23,6 +23,7 @@ from .classes import CLASSES
 from .decode import CONFIDENCE, OVERLAP, detections
 from .letterbox import centred_letterbox, letterbox
 from .model_format import ModelFormat, input_size, output_format
+from .refine import refined
 
 WEIGHTS = Path(__file__).parent / "weights" / "gui-yolov5.onnx"
 WHO = "detector 'yolov5'"
@@ -34,6 +35,7 @@ class Yolov5Detector:
     """`model`: an ONNX file ("" = the shipped one; a bare name such as gui-yolov5-real.onnx picks
     another file shipped in weights/); `classes`: a data.yaml naming its classes when
     the model's metadata does not; `unknown_classes`: keep or drop classes perception does not know;
+    `refine`: each box's edges snapped to the picture at full resolution (refine.py);
     `padding`: where the letterbox pads, `centre` (as ultralytics trains and predicts) or `corner`
     (right and bottom, as this project's model was trained); `auto`: centre for an export carrying
     ultralytics' metadata (`stride`), else corner."""
@@ -46,6 +48,7 @@ class Yolov5Detector:
         classes: str = "",
         unknown_classes: str = "keep",
         padding: str = "auto",
+        refine: bool = True,
     ):
         path = Path(model).expanduser() if model else WEIGHTS
         if model and not path.is_file() and (WEIGHTS.parent / model).is_file():
@@ -79,6 +82,7 @@ class Yolov5Detector:
         half = self.session.get_inputs()[0].type == "tensor(float16)"  # an export with half=True
         self.input_type = np.float16 if half else np.float32
         self.confidence, self.overlap = confidence, overlap
+        self.refine = refine
 
     def _own_class_names(self, path: Path) -> list[str]:
         """A model without names is taken for one trained here (its classes a prefix of CLASSES)."""
@@ -110,7 +114,7 @@ class Yolov5Detector:
             clipped = Box(*box.tolist()).clipped(width, height)
             if name is not None and clipped.width >= 1 and clipped.height >= 1:
                 found.append(Element(0, name, clipped, source="yolov5"))
-        return found
+        return refined(image, found) if self.refine else found
 
 
 @hookimpl
