@@ -17,6 +17,7 @@ from ..geometry import Box
 from ..screen import Screen
 from ..stages import Clusterer, Detector, IconLabeller, Ocr, Sorter
 from .chrome import app_bar, bar_scale, clock_row_bottom, nav_bar_top, status_bar_bottom, tab_row, within
+from .glued_icons import unglued
 from .hints import without_hints
 from .image_checks import checked_image
 from .keyboard import find_keyboard, keyboard_element, outside_keyboard
@@ -47,11 +48,12 @@ class Perception:
         widgets = timed("detector", self.detector.detect, image)
         top, bottom = status_bar_bottom(widgets, size), nav_bar_top(widgets, size)
         widgets = within(widgets, top, bottom)
-        keyboard = timed("keyboard", find_keyboard, widgets, size)
+        keyboard = timed("keyboard", find_keyboard, widgets, size, image)
         widgets = outside_keyboard(widgets, keyboard)
         app_area = Box(0, top, size[0], keyboard.y0 if keyboard else bottom)
         texts = timed("ocr", read_area, self.ocr, image, app_area)
         texts = outside_keyboard(within(texts, top, bottom), keyboard)
+        texts = unglued(image, texts, widgets)  # an icon OCR took into a line stays an icon
         elements = timed("merge", merge_text_and_widgets, widgets, texts, size)
 
         scale = bar_scale(top, size)  # from the bar's icons: a bar found by its clock may be a tall one

@@ -1,8 +1,11 @@
 """Flat text buttons: a label in the accent colour with no shape around it ("Read comments",
-"Post", a settings action with its icon). It becomes a `TextButton` of Material's size: 40 dp
+"Post", a settings action with its icon); not a long coloured line, code, a link or a handle.
+It becomes a `TextButton` of Material's size: 40 dp
 tall, 12 dp of padding a side, holding its leading icon if it has one."""
 
 from __future__ import annotations
+
+import re
 
 import numpy as np
 
@@ -14,6 +17,9 @@ from .ocr_boxes import ink_colour
 MIN_CHROMA = 40  # grey levels between the strongest and the weakest channel
 MIN_SATURATION = 0.2
 OVERLINE_MARGIN_DP = 24  # a section's overline starts at the screen's margin (16 dp)
+LABEL_WORDS = 4  # a button says what it does in a few words; a longer coloured line is a link or a sentence
+# code (syntax colours), addresses, handles and links: coloured, but no button's label
+NOT_A_LABEL = re.compile(r"[;{}()=@\[\]|<>_#]|\w\.\w|://")
 
 
 def accent(colour) -> bool:
@@ -29,7 +35,8 @@ def _label_like(text: str, box: Box, unit: float) -> bool:
     its settings)."""
     words = text.split()
     overline = text.isupper() and (len(words) > 1 or box.x0 <= OVERLINE_MARGIN_DP * unit)
-    return bool(words) and text[0].isalpha() and not overline
+    short = len(words) <= LABEL_WORDS and not NOT_A_LABEL.search(text)
+    return bool(words) and text[0].isalpha() and not overline and short
 
 
 def _leading_icon(label: Element, elements: list[Element], unit: float) -> Element | None:
