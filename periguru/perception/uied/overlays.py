@@ -145,7 +145,9 @@ def _glyph(
     """The box (tile coordinates) and colour of the one centred glyph of another colour that the
     tile's holes make; None when they make none (a picture's own shape, a face with its features)."""
     h, w = tile.shape
-    holes = (tile > 0) & (region == 0)
+    rim = max(2, round(0.08 * min(w, h)))  # dents of the outline (blur, a shadow) are no glyph
+    inner = cv2.erode(tile, np.ones((2 * rim + 1, 2 * rim + 1), np.uint8)) > 0
+    holes = inner & (region == 0)
     ink = (holes & (np.abs(local - colour).max(axis=2) >= rules.ink_contrast)).astype(np.uint8)
     total = int(ink.sum())
     if not rules.ink_share[0] <= total / max(1, tile.sum()) <= rules.ink_share[1]:
