@@ -104,6 +104,9 @@ def app_bar(elements: list[Element], size: tuple[int, int], top: float, scale: f
     row = top + TOOLBAR_DP / 2 * unit
     in_row = [e for e in elements if abs(e.box.center.y - row) <= 8 * unit and e.box.height <= 40 * unit]
     if not any(_anchored(e, width, unit) for e in in_row):
+        blank = STATUS_BAR_DP * dp(size)  # a status bar with nothing in it (a screenshot tool blanked it)
+        if top <= 0 and not any(e.box.center.y < blank for e in elements):
+            return app_bar(elements, size, blank, scale)
         return None
     bottom = top + TOOLBAR_DP * unit
     texts = [e.box.height for e in elements if e.cls == "Text"]

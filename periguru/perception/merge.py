@@ -24,6 +24,8 @@ BADGE_SIDE = 0.06  # a count badge is at most this big (of the shorter side), ~2
 LINE_HEIGHT = 0.1  # of the shorter side: a line of text is never this tall (~40 dp)
 TEXT_BEARING = ("TextButton", "EditText", "CheckedTextView")
 SPREAD = 2.5  # line heights: a button's label and its icon sit closer than this
+TILE_LINES = 3  # a tile is this many of its label's line heights tall (a button ~2.4)
+CAPTION_BANDS = (0.2, 0.7)  # a picture's caption sits above or below these shares of its height
 
 
 def _reading_join(texts: list[Element]) -> str:
@@ -147,8 +149,21 @@ def merge_text_and_widgets(widgets: list[Element], texts: list[Element], size: t
                 widget.box, widget.text = widget.box.union(texts[label].box), texts[label].text
                 used.add(label)
         merged.append(widget)
-    merged.extend(t for i, t in enumerate(texts) if i not in used)
+    pictures = [w for w in merged if w.cls == "Image"]
+    merged.extend(t for i, t in enumerate(texts) if i not in used and not _drawn_in(t, pictures))
     return cards_of_many(drop_duplicates(merged))
+
+
+def _drawn_in(text: Element, pictures: list[Element]) -> bool:
+    """Text in the middle of a picture is part of what it shows (cover art, an ad's slogan); a
+    caption laid over a picture runs along its top or bottom."""
+    for picture in pictures:
+        p, t = picture.box, text.box
+        if p.ioa(t) >= 0.9 and t.area <= 0.25 * p.area:
+            at = (t.center.y - p.y0) / p.height
+            if CAPTION_BANDS[0] < at < CAPTION_BANDS[1]:
+                return True
+    return False
 
 
 def _far_apart(a: Box, b: Box, line: float) -> bool:
@@ -167,11 +182,31 @@ def _holds_many(button: Element, elements: list[Element]) -> bool:
     return any(_far_apart(a.box, b.box, line) for a in texts for b in texts if a is not b)
 
 
+def _tile(box: Element, elements: list[Element]) -> bool:
+    """A tall box holding an icon and its label: a tile of a grid, if it has a twin beside it."""
+    inside = [e for e in elements if e.cls in ("Text", "Icon") and box.box.ioa(e.box) >= TEXT_INSIDE_WIDGET]
+    texts = [e.box.height for e in inside if e.cls == "Text"]
+    return bool(texts) and any(e.cls == "Icon" for e in inside) and box.box.height >= TILE_LINES * max(texts)
+
+
+def _twins(a: Box, b: Box) -> bool:
+    """Two boxes of one size side by side on one row."""
+    same = abs(a.y0 - b.y0) <= 0.1 * a.height and abs(a.height - b.height) <= 0.1 * a.height
+    return same and abs(a.width - b.width) <= 0.1 * a.width and (b.x0 >= a.x1 or a.x0 >= b.x1)
+
+
 def cards_of_many(elements: list[Element]) -> list[Element]:
-    """Buttons that are cards (see `_holds_many`) become blocks: what they hold stands alone."""
-    for element in elements:
-        if element.cls == "TextButton" and not element.text and _holds_many(element, elements):
+    """Buttons that are cards (see `_holds_many`) and fields or buttons that are tiles of a grid
+    (each an icon over or beside its label, two or more to a row) become blocks: what they hold
+    stands alone."""
+    boxes = [e for e in elements if e.cls in ("TextButton", "EditText") and not e.text]
+    tiles = [e for e in boxes if _tile(e, elements)]
+    for element in boxes:
+        if element.cls == "TextButton" and _holds_many(element, elements):
             element.cls = BLOCK
+    for tile in tiles:
+        if any(other is not tile and _twins(tile.box, other.box) for other in tiles):
+            tile.cls = BLOCK
     return elements
 
 

@@ -35,3 +35,29 @@ def test_a_fields_trailing_arrow_stays_its_own_icon():
     left = absorb_labels([field, hint, value, arrow])
     assert field in left and arrow in left and hint not in left and value not in left
     assert field.text == "Method Digest"
+
+
+def test_tiles_of_a_grid_are_blocks_and_their_icons_and_labels_stand_alone():
+    row = []
+    for x0 in (18, 558):
+        tile = _e("EditText", (x0, 684, x0 + 504, 858))
+        row += [tile, _e("Icon", (x0 + 48, 742, x0 + 106, 800)), _e("Text", (x0 + 138, 745, x0 + 330, 797), "Beacons")]
+    cards_of_many(row)
+    assert [e.cls for e in row[::3]] == [BLOCK, BLOCK]
+
+
+def test_a_lone_field_with_a_leading_icon_stays_a_field():
+    field = _e("EditText", (44, 196, 868, 348))
+    parts = [field, _e("Icon", (85, 247, 135, 297)), _e("Text", (170, 240, 330, 300), "Search")]
+    cards_of_many(parts)
+    assert field.cls == "EditText"
+
+
+def test_text_in_the_middle_of_a_picture_is_part_of_it_and_a_caption_is_not():
+    from periguru.perception.merge import merge_text_and_widgets
+
+    cover = _e("Image", (300, 1000, 540, 1400))
+    slogan = _e("Text", (330, 1150, 510, 1200), "GREEN HORNET")
+    caption = _e("Text", (320, 1340, 500, 1380), "Green Hornet")
+    kept = merge_text_and_widgets([cover], [slogan, caption], (1080, 2340))
+    assert caption in kept and slogan not in kept and cover in kept

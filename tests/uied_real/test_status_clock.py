@@ -40,3 +40,12 @@ def test_a_time_in_the_app_or_below_another_element_is_no_status_bar():
 def test_a_status_bar_found_by_its_icons_is_kept():
     clock = _at("Text", 30, 4, 62, 20, "9:41")
     assert clock_row_bottom([clock], SIZE, 24 * UNIT) == 24 * UNIT
+
+
+def test_a_toolbar_under_a_blank_status_bar_is_still_found():
+    from periguru.perception.chrome import app_bar
+
+    title = _at("Text", 18, 44, 110, 68, "Library")  # its row centred 56 dp down: 24 blank + 32
+    search = _at("Icon", 290, 44, 314, 68)
+    bar = app_bar([title, search], SIZE, 0.0)
+    assert bar is not None and abs(bar.box.y0 - 24 * UNIT) < 1 and abs(bar.box.y1 - 88 * UNIT) < 1
