@@ -63,7 +63,8 @@ def baseline(rows: np.ndarray) -> int | None:
 # the line and how tall capitals and ascenders stand over it, both as shares of the line height
 # (measured on the simulator's fonts, "lm"-anchored lines; one line height serves several sizes).
 TEXT_STYLES = (
-    (16, 0.762, 0.55),  # caption, overline, navigation labels
+    (16, 0.762, 0.55),  # captions, navigation labels
+    (16, 0.714, 0.48),  # overlines (capitals, 11 sp)
     (20, 0.743, 0.505),  # body small, labels
     (22, 0.745, 0.512),  # body
     (24, 0.714, 0.508),  # subtitles, item titles
@@ -185,8 +186,8 @@ def text_box(box: Box, ink: TextInk, lines_of: list[tuple[float, float, float]])
     line box that puts the last line's baseline where it is, as close as any to the model's box."""
     h = box.height
     x0, x1 = ink.left - SIDE_BEARING[0] * h, ink.right + SIDE_BEARING[1] * h
-    if abs(x0 - box.x0) > 0.25 * h or abs(x1 - box.x1) > 0.25 * h:
-        x0, x1 = box.x0, box.x1
+    if x1 - x0 < 0.5 * box.width:
+        x0, x1 = box.x0, box.x1  # ink in a small part of the box: not this text's
     y0, y1 = box.y0, box.y1
     if ink.under is not None:
         cost, top, bottom = _line_fit(box, ink, lines_of)
@@ -219,6 +220,7 @@ def icon_box(image: np.ndarray, box: Box, dp: float | None) -> Box:
 
 
 EDGE_CONTRAST = 16  # grey levels a frame's edge steps by, at least
+FRAME_REACH = 0.06  # how far a frame's edge is looked for, as a share of the element's size
 FRAMED = ("Image", "TextButton", "EditText", "Switch", "CheckedTextView")
 
 
@@ -240,10 +242,10 @@ def _edge(steps: np.ndarray) -> float | None:
 def _side(image: np.ndarray, at: float, reach: float, across: tuple[float, float], vertical: bool) -> float | None:
     """The frame edge nearest `at` (a row, or a column when `vertical`) within `reach`, found on the
     band `across` of columns (rows)."""
-    lo, hi = int(np.floor(at - reach)), int(np.ceil(at + reach)) + 1
-    a0, a1 = int(round(across[0])), int(round(across[1]))
     limit = image.shape[1] if vertical else image.shape[0]
-    if lo < 1 or hi > limit or a1 - a0 < 3:
+    lo, hi = max(1, int(np.floor(at - reach))), min(limit, int(np.ceil(at + reach)) + 1)
+    a0, a1 = int(round(across[0])), int(round(across[1]))
+    if hi - lo < 3 or a1 - a0 < 3:
         return None
     strip = image[a0:a1, lo - 1 : hi] if vertical else image[lo - 1 : hi, a0:a1].transpose(1, 0, 2)
     steps = np.abs(np.diff(strip.astype(np.int16), axis=1)).max(axis=2)  # (band, positions)
@@ -255,13 +257,13 @@ def frame_box(image: np.ndarray, box: Box) -> Box:
     """A framed element's box on the strongest step of its frame near each side, looked for on the
     middle of the side (corners may be round)."""
     w, h = box.width, box.height
-    reach = max(3.0, min(8.0, 0.08 * min(w, h)))
+    reach_x, reach_y = (float(np.clip(FRAME_REACH * extent, 3.0, 48.0)) for extent in (w, h))
     rows = (box.center.y - max(1.5, 0.1 * h), box.center.y + max(1.5, 0.1 * h))
     columns = (box.center.x - max(1.5, 0.1 * w), box.center.x + max(1.5, 0.1 * w))
-    x0 = _side(image, box.x0, reach, rows, True)
-    x1 = _side(image, box.x1, reach, rows, True)
-    y0 = _side(image, box.y0, reach, columns, False)
-    y1 = _side(image, box.y1, reach, columns, False)
+    x0 = _side(image, box.x0, reach_x, rows, True)
+    x1 = _side(image, box.x1, reach_x, rows, True)
+    y0 = _side(image, box.y0, reach_y, columns, False)
+    y1 = _side(image, box.y1, reach_y, columns, False)
     return Box(
         box.x0 if x0 is None else x0,
         box.y0 if y0 is None else y0,
