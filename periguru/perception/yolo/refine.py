@@ -4,12 +4,15 @@ edges are moved onto the evidence of the full-resolution picture, a few pixels a
 
 - text: its ink. The simulator (and Android's TextView) boxes a text by its line box: the pen's
   advance horizontally (the ink starts a side bearing inside it) and the line height vertically,
-  the baseline a fixed share of it down (Material's line heights, in dp of the screen's width);
-- framed elements (images, buttons with a fill or an outline, fields, switches): the strongest edge
-  of the frame along each side;
-- icons: the glyph's ink centre (a glyph is centred in its square box), the model's size kept.
+  the baseline and the capitals' height fixed shares of it (Material's text styles, in dp);
+- framed elements (images, buttons with a fill or an outline, fields, switches, badges): the
+  strongest edge of the frame near each side;
+- icons: a square centred on the glyph's ink (a glyph is centred in its box), its size the model's
+  or the Material icon size (16, 24, ... dp) within 1.5 dp of it.
 
-An edge with no clear evidence stays where the model put it."""
+A screen has one density (dp per pixel): the one its texts' line boxes and its icons' sizes fit
+best. An edge with no clear evidence stays where the model put it; a text no line box fits
+(another font, another size) keeps the model's top and bottom and takes only its ink's sides."""
 
 from __future__ import annotations
 
@@ -35,14 +38,16 @@ def _contrast(crop: np.ndarray) -> np.ndarray:
     rim = np.concatenate(
         [crop[:2].reshape(-1, 3), crop[-2:].reshape(-1, 3), crop[:, :2].reshape(-1, 3), crop[:, -2:].reshape(-1, 3)]
     )
-    background = np.median(rim, axis=0)
-    return np.abs(crop.astype(np.int16) - background.astype(np.int16)).max(axis=2)
+    background = np.median(rim, axis=0).astype(np.int16)
+    steps = np.abs(crop.astype(np.int16) - background)
+    return np.maximum(np.maximum(steps[..., 0], steps[..., 1]), steps[..., 2])
 
 
 def ink_mask(crop: np.ndarray) -> np.ndarray | None:
     """The crop's ink at half its contrast (where a blurred edge lies), None when it has too little."""
     contrast = _contrast(crop)
-    peak = float(np.percentile(contrast, 99.5))
+    flat = contrast.ravel()
+    peak = float(np.partition(flat, int(0.995 * (flat.size - 1)))[int(0.995 * (flat.size - 1))])
     if peak < MIN_CONTRAST:
         return None
     return contrast > peak / 2
