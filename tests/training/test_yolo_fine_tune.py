@@ -90,3 +90,14 @@ def test_compare_scores_the_shipped_model_on_both_sets(capsys):
     sets = report["models"][str(WEIGHTS)]
     assert {"apps_held_out_themes", "varied_unseen"} <= set(sets)  # and "real" where data/real_screens is
     assert all(0 <= s["f1_50"] <= 1 and s["truths"] > 0 for s in sets.values())
+
+
+def test_compare_can_shift_the_screens_it_scores():
+    from periguru.training.yolo import compare
+
+    image = np.full((64, 32, 3), 255, np.uint8)
+    image[10:20, 5:15] = 0
+    labels = np.asarray([[0, 5, 10, 15, 20]], np.float32)
+    moved = compare.shifted({"s": (image[None], [labels])}, 3, 5)["s"]
+    assert np.allclose(moved[1][0], [[0, 8, 15, 18, 25]])
+    assert (moved[0][0][15:25, 8:18] == 0).all() and (moved[0][0][:5] == 114).all()

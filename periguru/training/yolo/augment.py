@@ -101,10 +101,12 @@ def moved_labels(labels: np.ndarray, matrix: np.ndarray, width: int, height: int
     return out[keep]
 
 
-def warped(image: np.ndarray, labels: np.ndarray, matrix: np.ndarray, rng: random.Random):
-    """The picture through `matrix` (the uncovered border plain grey or dark) and its moved labels."""
+def warped(image: np.ndarray, labels: np.ndarray, matrix: np.ndarray, rng: random.Random, border: int | None = None):
+    """The picture through `matrix` and its moved labels; the uncovered border `border`, else by
+    chance the letterbox's grey or dark."""
     height, width = image.shape[:2]
-    border = PAD_VALUE if rng.random() < 0.5 else rng.randint(0, 60)
+    if border is None:
+        border = PAD_VALUE if rng.random() < 0.5 else rng.randint(0, 60)
     out = cv2.warpPerspective(image, matrix, (width, height), flags=cv2.INTER_LINEAR, borderValue=(border,) * 3)
     return out, moved_labels(labels, matrix, width, height)
 

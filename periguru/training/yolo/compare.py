@@ -6,6 +6,9 @@ predicted Blocks and Keys are left out there (perception groups them; they are n
 
     python -m periguru.training.yolo.compare periguru/perception/yolo/weights/gui-yolov5.onnx /tmp/new/gui-yolov5.onnx
 
+`--shift DX DY` moves every screen's content that many input pixels (the padding grey where it
+left), as a camera frame or another letterbox would place it: how position-sensitive a model is.
+
 Prints one JSON object: per model, per set, precision, recall and F1 at IoU 0.5."""
 
 from __future__ import annotations
@@ -20,8 +23,8 @@ import numpy as np
 
 from ...perception.yolo.classes import CLASSES
 from ...perception.yolo.decode import CONFIDENCE, OVERLAP
-from ...perception.yolo.letterbox import letterbox
-from .augment import CHOICES, augmented, parse_augment
+from ...perception.yolo.letterbox import PAD_VALUE, letterbox
+from .augment import CHOICES, augmented, parse_augment, warped
 from .data import _varied_sample
 from .evaluate import detector_scores
 from .validation import validation_samples
@@ -70,6 +73,16 @@ def _scored_on_real(rows: np.ndarray) -> np.ndarray:
     return rows[~np.isin(rows[:, 5:].argmax(1), UNSCORED_ON_REAL)]
 
 
+def shifted(sets: dict, dx: int, dy: int) -> dict:
+    """Every set's pictures and boxes moved by (dx, dy) input pixels."""
+    move = np.float64([[1, 0, dx], [0, 1, dy], [0, 0, 1]])
+    out = {}
+    for name, (images, labels) in sets.items():
+        pairs = [warped(image, rows, move, random.Random(0), PAD_VALUE) for image, rows in zip(images, labels)]
+        out[name] = (np.stack([p[0] for p in pairs]), [p[1] for p in pairs])
+    return out
+
+
 def scores(model: Path, sets: dict) -> dict:
     import onnxruntime as ort
 
@@ -95,12 +108,15 @@ def main(argv=None) -> int:
     parser.add_argument("--count", type=int, default=60, help="screens per set")
     parser.add_argument("--augment", default="none", choices=CHOICES)
     parser.add_argument("--input", type=int, nargs=2, default=(320, 704), metavar=("WIDTH", "HEIGHT"))
+    parser.add_argument("--shift", type=int, nargs=2, default=(0, 0), metavar=("DX", "DY"), help="input pixels")
     args = parser.parse_args(argv)
     sets = _sets(args.count, tuple(args.input), args.augment)
     real = real_set(tuple(args.input))
     if real is not None:
         sets["real"] = real
-    report = {"count": args.count, "augment": args.augment, "models": {}}
+    if any(args.shift):
+        sets = shifted(sets, *args.shift)
+    report = {"count": args.count, "augment": args.augment, "shift": list(args.shift), "models": {}}
     for model in args.models:
         report["models"][str(model)] = scores(model, sets)
         print(json.dumps({str(model): report["models"][str(model)]}), file=sys.stderr)
