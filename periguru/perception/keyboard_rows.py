@@ -5,9 +5,11 @@ AnySoftKeyboard, Simple Keyboard, iOS).
 The marks of the bottom part of the screen (each closed outline or glyph of its edge map) are sorted
 into rows; a key row is a run of at least `MIN_RUN` marks whose centres follow one another at one
 pitch, a tenth of the width or so (a keyboard's 9 to 12 keys across). A keyboard is a stack of such
-rows at the same pitch, at least two of them of `FULL_RUN` keys, all under `MIN_TOP` of the height (a
-grid of icons that fills the screen is no keyboard). Its panel reaches down to the row of the space bar
-and up over the strip of suggestions or tools drawn on the panel's own colour."""
+rows at the same pitch, at least two of them of `FULL_RUN` keys, whose first row starts below `MIN_TOP`
+of the height (a grid of icons that goes on up the screen is no keyboard; one of nine or more columns
+wholly in the bottom half would be taken for one). Its panel reaches down to the row of the space bar
+and up over the strip of suggestions or tools drawn on the panel's own colour. Wide pictures are looked
+at scaled down to `WORK_WIDTH`."""
 
 from __future__ import annotations
 
@@ -26,12 +28,13 @@ MIN_ROWS = 3
 ROW_GAP = 1.5  # pitches: at most this far below the row above (rows are taller than keys are wide)
 MAX_ROWS = 9  # key rows and the rows of small hint glyphs over the letters
 MIN_TOP = 0.45  # of the height: a keyboard's first row starts below this
-SEARCH_FROM = 0.4  # of the height: marks above this are not looked at
+SEARCH_FROM = 0.25  # of the height: marks above are not looked at (a grid reaching up here is no keyboard)
 STRIP = 2.0  # pitches: how far above the keys the panel's strip may reach
 MIN_STRIP = 0.5  # pitches: a strip is at least this tall (less is the panel's margin)
 MARGIN = 0.05  # pitches of panel kept around the keys
 PANEL_SHARE = 0.5  # of a pixel row in the panel's colour: still the panel
 PANEL_COLOUR = 12  # grey levels
+WORK_WIDTH = 540  # px: wider pictures are looked at scaled down to this width
 EDGE = (25, 50)  # Canny's thresholds: a light key on a light panel differs by some 20 grey levels
 
 
@@ -134,8 +137,22 @@ def strip_top(image: np.ndarray, keys_top: float, pitch: float) -> float | None:
 
 def find_keyboard_rows(image: np.ndarray) -> Box | None:
     """The keyboard's panel, full width, where the bottom of the picture shows stacked key rows."""
-    height, width = image.shape[:2]
     gray = cv2.cvtColor(image, cv2.COLOR_RGB2GRAY) if image.ndim == 3 else image
+    scale = min(1.0, WORK_WIDTH / gray.shape[1])
+    if scale < 1.0:
+        gray = cv2.resize(gray, None, fx=scale, fy=scale, interpolation=cv2.INTER_AREA)
+    found = _key_rows_panel(gray)
+    if found is None:
+        return None
+    top, bottom, pitch = (v / scale for v in found)
+    height, width = image.shape[:2]
+    top = strip_top(image, top, pitch) or top - MARGIN * pitch
+    return Box(0, max(0.0, top), width, min(float(height), bottom + MARGIN * pitch))
+
+
+def _key_rows_panel(gray: np.ndarray) -> tuple[float, float, float] | None:
+    """The top of the key rows, the bottom of the space bar's row and the key pitch, or None."""
+    height, width = gray.shape[:2]
     found = marks(gray, int(SEARCH_FROM * height))
     small = [b for b in found if b.width <= PITCH[1] * width and 4 <= b.height <= 2 * PITCH[1] * width]
     runs = [key_run(row, width) for row in _rows(_outermost(small))]
@@ -150,5 +167,4 @@ def find_keyboard_rows(image: np.ndarray) -> Box | None:
     pitch = median(p for _, p in stack)
     reach = last.y1 + 1.5 * pitch  # the row of the space bar under the letters
     bottom = max([last.y1] + [b.y1 for b in found if b.width < 0.95 * width and last.y1 <= b.center.y <= reach])
-    top = strip_top(image, first.y0, pitch) or first.y0 - MARGIN * pitch
-    return Box(0, max(0.0, top), width, min(float(height), bottom + MARGIN * pitch))
+    return first.y0, bottom, pitch

@@ -96,14 +96,17 @@ def keyboard_screen(
     return Drawn(np.asarray(image).copy(), panel, strip_box, top + len(rows) * row_pitch + 46 * u)
 
 
-def icon_grid_screen(width: int = 720, height: int = 1280, columns: int = 10, colours: dict = LIGHT) -> Drawn:
-    """Small round icons in a regular grid over the whole screen, a number under each: no keyboard."""
+def icon_grid_screen(
+    width: int = 720, height: int = 1280, columns: int = 10, colours: dict = LIGHT, top: float = 0.0
+) -> Drawn:
+    """Small round icons in a regular grid from `top` (of the height) down, a number under each: no
+    keyboard."""
     image = Image.new("RGB", (width, height), colours["app"])
     draw = ImageDraw.Draw(image)
     cell = width / columns
-    for r in range(int(height / (cell * 1.3))):
+    for r in range(int(height * (1 - top) / (cell * 1.3))):
         for c in range(columns):
-            cx, cy = (c + 0.5) * cell, (r + 0.5) * cell * 1.3
+            cx, cy = (c + 0.5) * cell, top * height + (r + 0.5) * cell * 1.3
             draw.ellipse((cx - cell * 0.3, cy - cell * 0.3, cx + cell * 0.3, cy + cell * 0.3), fill=colours["ink"])
             draw.text((cx, cy + cell * 0.45), str(r * columns + c), font=_font(12), fill=colours["ink"], anchor="mm")
     return Drawn(np.asarray(image).copy(), None)

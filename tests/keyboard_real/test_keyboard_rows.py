@@ -37,7 +37,15 @@ def test_the_app_above_the_keyboard_stays_out():
     assert found is not None and found.y0 >= drawn.panel.y0 - 2
 
 
-@pytest.mark.parametrize("drawn", [icon_grid_screen(), icon_grid_screen(columns=12, colours=DARK), paragraph_screen()])
+@pytest.mark.parametrize(
+    "drawn",
+    [
+        icon_grid_screen(),
+        icon_grid_screen(columns=12, colours=DARK),
+        icon_grid_screen(columns=11, top=0.35),  # a grid that starts above the bottom part
+        paragraph_screen(),
+    ],
+)
 def test_a_grid_of_icons_or_a_page_of_text_is_no_keyboard(drawn):
     assert find_keyboard_rows(drawn.image) is None
 
