@@ -40,6 +40,18 @@ def without_glyph_ends(text: str) -> str:
     return _GLYPH_ENDS.sub("", text) if any(ch.isalnum() for ch in text) else text
 
 
+MAX_SLANT_DEG = 12.0  # a screen sets its text level; a line at an angle is drawn in a picture (a map's streets)
+
+
+def upright(points) -> bool:
+    """Whether a detected text quadrilateral (top-left, top-right, bottom-right, bottom-left) runs level."""
+    quad = np.asarray(points, dtype=np.float64).reshape(-1, 2)
+    if len(quad) < 2:
+        return True
+    dx, dy = quad[1] - quad[0]
+    return abs(np.degrees(np.arctan2(dy, dx))) <= MAX_SLANT_DEG
+
+
 def text_element(points, text: str, score: float, source: str, offset=(0, 0)) -> Element | None:
     quad = np.asarray(points, dtype=np.float64).reshape(-1, 2)
     x0, y0 = quad.min(axis=0)

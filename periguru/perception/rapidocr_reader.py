@@ -18,7 +18,7 @@ import numpy as np
 from .. import hookimpl
 from ..elements import Element
 from ..errors import PluginError
-from .ocr_boxes import text_element
+from .ocr_boxes import text_element, upright
 from .onnx_offline import polite_options, quiet_onnxruntime
 from .text_boxes import text_elements
 
@@ -125,10 +125,13 @@ class RapidOcrReader:
         found = self.engine.text_det(bgr)
         if found.boxes is None or len(found.boxes) == 0:
             return []
-        crops = self.engine.crop_text_regions(bgr, found.boxes)
+        boxes = [box for box in found.boxes if upright(box)]  # slanted lines belong to pictures: not read
+        if not boxes:
+            return []
+        crops = self.engine.crop_text_regions(bgr, np.asarray(boxes))
         words = [
             text_element(box, text, score, "rapidocr")
-            for box, (text, score) in zip(found.boxes, self._recognise(crops))
+            for box, (text, score) in zip(boxes, self._recognise(crops))
             if score >= self.text_score
         ]
         return text_elements(image, [w for w in words if w is not None], self.line_gap, self.paragraphs)

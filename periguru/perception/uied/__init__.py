@@ -6,6 +6,8 @@ icon, letters of a word), components nested, then each named by geometry. It wor
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
 from ... import hookimpl
@@ -118,9 +120,10 @@ class UiedDetector:
         indicators, parts = page_indicators(parts, 0.03 * width, 0.01 * width)
         found = [self._element("PageIndicator", c, edges, scale, image) for c in indicators]
         todo = nest(parts)
+        rules = replace(self.rules, faint_step=0) if grainy(steps) else self.rules  # a camera's faint blur
         while todo:
             comp = todo.pop()
-            cls, owns_insides = classify(comp, small, edges, screen_area, self.rules)
+            cls, owns_insides = classify(comp, small, edges, screen_area, rules)
             if cls is not None:
                 found.append(self._element(cls, comp, edges, scale, image))
             if not owns_insides:

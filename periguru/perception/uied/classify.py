@@ -13,6 +13,8 @@ from ..hints import BLOCK
 from .components import Component
 from .shape import fill_ratio, filled, glyph_like, peak_step, shading_share
 
+BAR_ASPECT = 0.2  # width over height: a stroke this thin is no icon (an "l" alone is OCR's)
+
 
 @dataclass(frozen=True)
 class Rules:
@@ -25,6 +27,7 @@ class Rules:
     min_step: int = 10  # the edge threshold the edge map was made with
     speck_max: float = 0.03  # a lone component this small (a share of the width) ...
     speck_step: int = 80  # ... whose ink steps less than this is a speck, not an icon
+    faint_step: int = 24  # a lone shape whose ink steps less than this is decoration (0: off)
 
 
 def _side_by_side(pieces: list[Box], height: float) -> bool:
@@ -123,6 +126,10 @@ def classify(
         # a grain of a camera's noise, a photo's texture or a blurred divider's fragment: what a
         # phone renders this small (a glyph, a dot) steps far more from its background
         return None, True
+    if not comp.inside and len(comp.pieces) == 1 and box.width <= BAR_ASPECT * box.height:
+        return None, True  # one upright stroke: a slider's thumb, a text cursor, a divider's piece
+    if not comp.inside and rules.faint_step and peak_step(image, box) < rules.faint_step:
+        return None, True  # a background's watermark: nothing a phone shows as a control is this faint
     if text_like(comp, width, rules):
         return "Text", True
     if _switch(comp, edges, width):
