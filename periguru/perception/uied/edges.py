@@ -1,9 +1,20 @@
-"""Gradient binarisation: a pixel is an edge where any colour channel jumps to its neighbour."""
+"""Gradient binarisation: a pixel is an edge where any colour channel jumps to its neighbour.
+
+A camera's picture of a screen (rectified) is told from a screenshot and its sensor grain
+flattened first: the grain shades every flat surface by a level or two, and would make a button's
+plain face read as a picture's shading."""
 
 from __future__ import annotations
 
 import cv2
 import numpy as np
+
+GRAIN_QUANTUM = 5  # grey levels a camera frame's flat surfaces are rounded to (its grain is 1-3 after the rectifier)
+QUIET_STEP = 6  # grey levels: a pixel stepping this much is by an edge; grain and shading step less
+GRAIN_TILE = 24  # work px: the tiles grain is looked for in (about 4% of the width)
+GRAIN_PIXELS = 0.08  # a flat tile with this share of its pixels stepping is grainy
+CAMERA_SPREAD = 0.55  # edge_spread below this: edges spread by a lens (screenshots measured >= 0.6)
+CAMERA_GRAIN = 0.6  # grain_share at least this: grain nearly everywhere (camera frames >= 0.73, screenshots <= 0.7)
 
 
 def step_map(image: np.ndarray) -> np.ndarray:
@@ -21,14 +32,77 @@ def edge_map(image: np.ndarray, min_step: int, steps: np.ndarray | None = None) 
     return ((steps >= min_step) * 255).astype(np.uint8)
 
 
-def work_copy(image: np.ndarray, work_width: int) -> tuple[np.ndarray, float]:
-    """A copy at most `work_width` pixels wide, and the factor from work pixels back to image pixels."""
+def work_copy(image: np.ndarray, work_width: int, grain_quantum: int = GRAIN_QUANTUM) -> tuple[np.ndarray, float]:
+    """A copy at most `work_width` pixels wide, and the factor from work pixels back to image pixels;
+    a camera's frame with its grain flattened (`grain_quantum` grey levels, 0: kept as it is)."""
     height, width = image.shape[:2]
-    if width <= work_width:
-        return image, 1.0
-    scale = work_width / width
-    small = cv2.resize(image, (work_width, max(1, round(height * scale))), interpolation=cv2.INTER_AREA)
-    return small, width / work_width
+    small, scale = image, 1.0
+    if width > work_width:
+        small = cv2.resize(
+            image, (work_width, max(1, round(height * work_width / width))), interpolation=cv2.INTER_AREA
+        )
+        scale = width / work_width
+    if grain_quantum > 1 and camera_frame(image, small):
+        small = without_grain(small, grain_quantum)
+    return small, scale
+
+
+def edge_spread(image: np.ndarray, strong: int = 60) -> float:
+    """How much of a strong edge's jump (at least `strong` grey levels over three pixels, across)
+    its steepest one-pixel step holds, the median over the image: about 1 on a rendered screen,
+    whose edges are crisp (antialiasing shares a jump between two pixels at most), near 0.45 on a
+    camera's frame, whose lens spreads every edge over several pixels."""
+    pixels = image[::3].astype(np.int16)  # every third row is plenty to measure edges across
+    one = np.abs(pixels[:, 1:] - pixels[:, :-1]).max(axis=2)
+    three = np.abs(pixels[:, 3:] - pixels[:, :-3]).max(axis=2)
+    steepest = np.maximum(np.maximum(one[:, :-2], one[:, 1:-1]), one[:, 2:])
+    jumps = three >= strong
+    if not jumps.any():
+        return 1.0
+    return float(np.median(steepest[jumps] / three[jumps]))
+
+
+def grain_share(small: np.ndarray, tile: int = GRAIN_TILE) -> float:
+    """Of the flat tiles of a work copy (`tile` px squares nearly all away from any edge), the share
+    whose flat pixels step by a level or more often (sensor grain lies on every flat surface; a
+    rendered screen's surfaces are flat, its gradients few)."""
+    steps = step_map(small)
+    quiet = _quiet(steps)
+    grain = quiet & (steps >= 1)
+    rows, cols = steps.shape[0] // tile, steps.shape[1] // tile
+    if not rows or not cols:
+        return 0.0
+    quiet_tiles = quiet[: rows * tile, : cols * tile].reshape(rows, tile, cols, tile).mean(axis=(1, 3))
+    grain_tiles = grain[: rows * tile, : cols * tile].reshape(rows, tile, cols, tile).mean(axis=(1, 3))
+    flat = quiet_tiles >= 0.9
+    if not flat.any():
+        return 0.0
+    return float(np.mean(grain_tiles[flat] / quiet_tiles[flat] >= GRAIN_PIXELS))
+
+
+def camera_frame(image: np.ndarray, small: np.ndarray) -> bool:
+    """A camera's (rectified) frame, not a screenshot: its edges spread by a lens and grain on its
+    flat surfaces nearly everywhere. Both are needed: an enlarged screenshot has soft edges but no
+    grain; a screenshot with gradients or a wallpaper shows 'grain' in places but crisp edges."""
+    return edge_spread(image) < CAMERA_SPREAD and grain_share(small) >= CAMERA_GRAIN
+
+
+def without_grain(small: np.ndarray, quantum: int, window: int = 3) -> np.ndarray:
+    """The pixels away from every edge set to the mean of the quiet pixels around them (`window`
+    px square), rounded to multiples of `quantum` grey levels: a flat surface seen through grain
+    becomes flat again (one colour), while every edge, which steps far more, stays as it was."""
+    quiet = _quiet(step_map(small))
+    weight = cv2.blur(quiet.astype(np.float32), (window, window))
+    mean = (
+        cv2.blur(small.astype(np.float32) * quiet[:, :, None], (window, window)) / np.maximum(weight, 1e-6)[:, :, None]
+    )
+    rounded = (np.round(mean / quantum) * quantum).clip(0, 255).astype(np.uint8)
+    return np.where(quiet[:, :, None], rounded, small)
+
+
+def _quiet(steps: np.ndarray) -> np.ndarray:
+    """Pixels with no neighbour within one pixel stepping QUIET_STEP or more: away from every edge."""
+    return cv2.dilate((steps >= QUIET_STEP).astype(np.uint8), np.ones((3, 3), np.uint8)) == 0
 
 
 def bar_tops(image: np.ndarray, depth: int) -> list[int]:
