@@ -2,6 +2,11 @@
 only): boxes a few pixels off are moved back onto the widgets' true bounds, the detector's boxes
 get tighter without losing a match, and a picture without evidence leaves boxes alone."""
 
+import json
+import subprocess
+import sys
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -95,3 +100,30 @@ def test_the_detector_refines_by_default_and_its_boxes_get_tighter(screens):
             loose[refine] += len(match(boxes, found, 0.5))
     assert loose[True] >= loose[False]
     assert tight[True] >= 1.5 * tight[False], tight
+
+
+@pytest.mark.skipif(not WEIGHTS.is_file(), reason="no trained model shipped")
+def test_the_detector_benchmark_scores_each_row_refined_and_unrefined():
+    root = Path(__file__).resolve().parents[2]
+    done = subprocess.run(
+        [
+            sys.executable,
+            str(root / "benchmarks" / "detector.py"),
+            "--screens",
+            "sim",
+            "--limit",
+            "2",
+            "--refine",
+            "both",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    assert done.returncode == 0, done.stderr[-2000:]
+    result = json.loads(done.stdout.strip().splitlines()[-1])
+    assert result["rows"] == ["yolov5", "yolov5 unrefined"]
+    assert result["refined"] == {"yolov5": True, "yolov5 unrefined": False}
+    refined_scores, plain = result["yolov5"], result["yolov5 unrefined"]
+    assert refined_scores["0.5"]["f1"] >= plain["0.5"]["f1"] - 0.01
+    assert refined_scores["0.95"]["f1"] > plain["0.95"]["f1"]
