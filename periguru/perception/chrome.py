@@ -125,6 +125,16 @@ def app_bar(elements: list[Element], size: tuple[int, int], top: float, scale: f
     return Element(0, "UpperTaskBar", Box(0, top, width, bottom), source="chrome")
 
 
+def without_bar_shape(elements: list[Element], toolbar: Element | None) -> list[Element]:
+    """A button the detector found where the toolbar is (a floating bar's rounded shape) is the
+    bar itself: it holds the bar's title and icons rather than being one button (a field there,
+    a search bar, stays a field)."""
+    if toolbar is None:
+        return elements
+    return [e for e in elements if not (e.cls == "TextButton" and e.box.iou(toolbar.box) >= BAR_SHAPE_IOU)]
+
+
+BAR_SHAPE_IOU = 0.7
 TABS_DP = 48
 
 

@@ -25,7 +25,6 @@ LINE_HEIGHT = 0.1  # of the shorter side: a line of text is never this tall (~40
 TEXT_BEARING = ("TextButton", "EditText", "CheckedTextView")
 SPREAD = 2.5  # line heights: a button's label and its icon sit closer than this
 TILE_LINES = 3  # a tile is this many of its label's line heights tall (a button ~2.4)
-CAPTION_BANDS = (0.2, 0.7)  # a picture's caption sits above or below these shares of its height
 
 
 def _reading_join(texts: list[Element]) -> str:
@@ -149,21 +148,8 @@ def merge_text_and_widgets(widgets: list[Element], texts: list[Element], size: t
                 widget.box, widget.text = widget.box.union(texts[label].box), texts[label].text
                 used.add(label)
         merged.append(widget)
-    pictures = [w for w in merged if w.cls == "Image"]
-    merged.extend(t for i, t in enumerate(texts) if i not in used and not _drawn_in(t, pictures))
+    merged.extend(t for i, t in enumerate(texts) if i not in used)
     return cards_of_many(drop_duplicates(merged))
-
-
-def _drawn_in(text: Element, pictures: list[Element]) -> bool:
-    """Text in the middle of a picture is part of what it shows (cover art, an ad's slogan); a
-    caption laid over a picture runs along its top or bottom."""
-    for picture in pictures:
-        p, t = picture.box, text.box
-        if p.ioa(t) >= 0.9 and t.area <= 0.25 * p.area:
-            at = (t.center.y - p.y0) / p.height
-            if CAPTION_BANDS[0] < at < CAPTION_BANDS[1]:
-                return True
-    return False
 
 
 def _far_apart(a: Box, b: Box, line: float) -> bool:

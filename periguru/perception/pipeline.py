@@ -16,7 +16,16 @@ from ..elements import Element
 from ..geometry import Box
 from ..screen import Screen
 from ..stages import Clusterer, Detector, IconLabeller, Ocr, Sorter
-from .chrome import app_bar, bar_scale, clock_row_bottom, nav_bar_top, status_bar_bottom, tab_row, within
+from .chrome import (
+    app_bar,
+    bar_scale,
+    clock_row_bottom,
+    nav_bar_top,
+    status_bar_bottom,
+    tab_row,
+    within,
+    without_bar_shape,
+)
 from .glued_icons import unglued
 from .hints import without_hints
 from .image_checks import checked_image
@@ -60,6 +69,7 @@ class Perception:
         top = clock_row_bottom(elements, size, top)
         elements = within(elements, top, bottom)
         toolbar = app_bar(elements, size, top, scale)
+        elements = without_bar_shape(elements, toolbar)
         body_top = tab_row(elements, size, toolbar.box.y1 if toolbar else top, scale)
         elements = promote_text_buttons(image, elements, size)
         elements = timed("icon_labeller", self.icon_labeller.label, image, elements)

@@ -51,13 +51,3 @@ def test_a_lone_field_with_a_leading_icon_stays_a_field():
     parts = [field, _e("Icon", (85, 247, 135, 297)), _e("Text", (170, 240, 330, 300), "Search")]
     cards_of_many(parts)
     assert field.cls == "EditText"
-
-
-def test_text_in_the_middle_of_a_picture_is_part_of_it_and_a_caption_is_not():
-    from periguru.perception.merge import merge_text_and_widgets
-
-    cover = _e("Image", (300, 1000, 540, 1400))
-    slogan = _e("Text", (330, 1150, 510, 1200), "GREEN HORNET")
-    caption = _e("Text", (320, 1340, 500, 1380), "Green Hornet")
-    kept = merge_text_and_widgets([cover], [slogan, caption], (1080, 2340))
-    assert caption in kept and slogan not in kept and cover in kept

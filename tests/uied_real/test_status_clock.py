@@ -49,3 +49,13 @@ def test_a_toolbar_under_a_blank_status_bar_is_still_found():
     search = _at("Icon", 290, 44, 314, 68)
     bar = app_bar([title, search], SIZE, 0.0)
     assert bar is not None and abs(bar.box.y0 - 24 * UNIT) < 1 and abs(bar.box.y1 - 88 * UNIT) < 1
+
+
+def test_a_button_shaped_like_the_toolbar_is_the_bar_itself():
+    from periguru.perception.chrome import without_bar_shape
+
+    bar = _at("UpperTaskBar", 0, 24, 411, 88)
+    pill = _at("TextButton", 6, 28, 405, 84)
+    field = _at("EditText", 6, 28, 405, 84, "Search")
+    title = _at("Text", 60, 46, 160, 66, "COUNTRIES")
+    assert without_bar_shape([pill, field, title], bar) == [field, title]
