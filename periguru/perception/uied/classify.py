@@ -81,7 +81,7 @@ def _switch(comp: Component, edges: np.ndarray, width: float) -> bool:
         return False
     thumb = comp.inside[0].box
     round_ = 0.8 <= thumb.width / max(thumb.height, 1.0) <= 1.25 and thumb.height >= 0.4 * box.height
-    at_end = abs(thumb.center.x - box.center.x) >= 0.2 * box.width
+    at_end = abs(thumb.center.x - box.center.x) >= 0.15 * box.width  # an off thumb (16 of 52 dp) too
     return round_ and at_end and fill_ratio(edges, thumb) >= 0.7
 
 
