@@ -157,19 +157,19 @@ def new_calibration(
     )
 
 
-def find_dots(screen: np.ndarray, shrink: int = 4) -> list[tuple[float, float]]:
-    """The dark round dots on a light calibration screen (a rectified camera view), as (u, v) screen
-    pixels: blobs darker than their surroundings by DOT_LEVEL, found at 1/`shrink` size, away from the
-    screen's edges (the rectified border may show a sliver of the bezel)."""
+def _small_grey(screen: np.ndarray, shrink: int) -> np.ndarray:
     grey = cv2.cvtColor(screen, cv2.COLOR_RGB2GRAY) if screen.ndim == 3 else screen
-    small = cv2.resize(
+    return cv2.resize(
         grey, (max(1, grey.shape[1] // shrink), max(1, grey.shape[0] // shrink)), interpolation=cv2.INTER_AREA
     )
-    kernel = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (31, 31))
-    background = cv2.morphologyEx(small, cv2.MORPH_CLOSE, kernel)  # the screen with its dots filled in
-    darker = cv2.subtract(background, small)
+
+
+def _blobs(darker: np.ndarray, shrink: int, least_px: float) -> list[tuple[float, float]]:
+    """Centres (screen px) of the round blobs where `darker` (at 1/`shrink` size) is >= DOT_LEVEL,
+    weighted by how much darker, away from the screen's edges (the rectified border may show a sliver
+    of the bezel)."""
     mask = (darker >= DOT_LEVEL).astype(np.uint8)
-    border = max(2, round(0.02 * small.shape[1]))
+    border = max(2, round(0.02 * darker.shape[1]))
     mask[:border, :], mask[-border:, :], mask[:, :border], mask[:, -border:] = 0, 0, 0, 0
     count, _, stats, _ = cv2.connectedComponentsWithStats(mask, connectivity=8)
     dots = []
@@ -178,7 +178,7 @@ def find_dots(screen: np.ndarray, shrink: int = 4) -> list[tuple[float, float]]:
             int(stats[i, k])
             for k in (cv2.CC_STAT_LEFT, cv2.CC_STAT_TOP, cv2.CC_STAT_WIDTH, cv2.CC_STAT_HEIGHT, cv2.CC_STAT_AREA)
         )
-        if area * shrink * shrink < DOT_MIN_AREA_PX or max(w, h) > 3 * min(w, h):
+        if area * shrink * shrink < least_px or max(w, h) > 3 * min(w, h):
             continue  # specks, and lines rather than dots
         weight = darker[y0 : y0 + h, x0 : x0 + w].astype(np.float64)
         ys, xs = np.mgrid[y0 : y0 + h, x0 : x0 + w]
@@ -188,13 +188,30 @@ def find_dots(screen: np.ndarray, shrink: int = 4) -> list[tuple[float, float]]:
     return dots
 
 
-def find_new_dot(before: np.ndarray, after: np.ndarray, separation: float = 30.0) -> tuple[float, float] | None:
+def find_dots(screen: np.ndarray, shrink: int = 4) -> list[tuple[float, float]]:
+    """The dark round dots on a light calibration screen (a rectified camera view), as (u, v) screen
+    pixels: blobs darker than their surroundings by DOT_LEVEL, found at 1/`shrink` size."""
+    small = _small_grey(screen, shrink)
+    kernel = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (31, 31))
+    background = cv2.morphologyEx(small, cv2.MORPH_CLOSE, kernel)  # the screen with its dots filled in
+    return _blobs(cv2.subtract(background, small), shrink, DOT_MIN_AREA_PX)
+
+
+def find_new_dot(
+    before: np.ndarray, after: np.ndarray, separation: float = 30.0, shrink: int = 4
+) -> tuple[float, float] | None:
     """The dot that is in `after` and not in `before` (no dot of `before` within `separation` px):
-    robust to the few pixels two rectified frames differ by. None when there is not exactly one."""
+    robust to the few pixels two rectified frames differ by. A dot that landed next to an old one
+    merges with it into one blob; then the new dot is what darkened between the two frames. None when
+    there is not exactly one."""
     if before.shape != after.shape:
         raise CalibrationError(f"two rectified screens of different sizes ({before.shape} and {after.shape})")
-    old = find_dots(before)
-    new = [d for d in find_dots(after) if all(np.hypot(d[0] - o[0], d[1] - o[1]) > separation for o in old)]
+    old = find_dots(before, shrink)
+    new = [d for d in find_dots(after, shrink) if all(np.hypot(d[0] - o[0], d[1] - o[1]) > separation for o in old)]
+    if len(new) == 1:
+        return new[0]
+    darkened = cv2.subtract(_small_grey(before, shrink), _small_grey(after, shrink))
+    new = _blobs(darkened, shrink, DOT_MIN_AREA_PX)
     return new[0] if len(new) == 1 else None
 
 
