@@ -127,3 +127,12 @@ def test_the_detector_benchmark_scores_each_row_refined_and_unrefined():
     refined_scores, plain = result["yolov5"], result["yolov5 unrefined"]
     assert refined_scores["0.5"]["f1"] >= plain["0.5"]["f1"] - 0.01
     assert refined_scores["0.95"]["f1"] > plain["0.95"]["f1"]
+
+
+def test_an_rgba_picture_refines_as_its_rgb_and_a_grey_one_is_left_alone(screens):
+    image, truths = screens[0]
+    rng = np.random.default_rng(2)
+    off = [Element(0, t.cls, _moved(t.box, rng, 3.0)) for t in truths]
+    rgba = np.dstack([image, np.full(image.shape[:2], 255, np.uint8)])
+    assert [e.box for e in refined(rgba, off)] == [e.box for e in refined(image, off)]
+    assert [e.box for e in refined(image[..., 0], off)] == [e.box for e in off]

@@ -148,7 +148,8 @@ def _line_fit(box: Box, ink: TextInk, lines_of: list[tuple[float, float, float]]
     nearest the model's box and the ink's capital height (cost: the two edges' distances, and
     the capital height's)."""
     best = (np.inf, box.y0, box.y1)
-    assert ink.under is not None
+    if ink.under is None:
+        return best
     for height, offset, cap in lines_of:
         for lines in range(1, 5):
             top = ink.under - offset - (lines - 1) * height
@@ -278,7 +279,11 @@ def frame_box(image: np.ndarray, box: Box) -> Box:
 
 
 def refined(image: np.ndarray, elements: list[Element]) -> list[Element]:
-    """`elements` with each box moved onto the picture's evidence (`image`: RGB, full resolution)."""
+    """`elements` with each box moved onto the picture's evidence (`image`: RGB, full resolution;
+    any other picture leaves them as they are)."""
+    if image.ndim != 3 or image.shape[2] < 3 or not elements:
+        return elements
+    image = image[..., :3]
     height, width = image.shape[:2]
     boxes = {k: e.box for k, e in enumerate(elements)}
     texts = {k: text_ink(image, e.box) for k, e in enumerate(elements) if e.cls == "Text"}
