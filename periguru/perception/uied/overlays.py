@@ -63,18 +63,20 @@ def split_overlays(found: list[Element], image: np.ndarray, rules: OverlayRules 
 
 
 def _smoothed(crop: np.ndarray) -> np.ndarray:
-    return cv2.GaussianBlur(crop, (3, 3), 0).astype(np.int16)
+    return cv2.GaussianBlur(np.ascontiguousarray(crop), (3, 3), 0)
 
 
 def _steps(pixels: np.ndarray) -> np.ndarray:
-    """Per pixel, the largest grey-level step to a 4-neighbour, over the colour channels."""
-    step = np.zeros(pixels.shape[:2], np.int16)
-    dx = np.abs(pixels[:, 1:] - pixels[:, :-1]).max(axis=2)
-    dy = np.abs(pixels[1:] - pixels[:-1]).max(axis=2)
-    step[:, 1:] = np.maximum(step[:, 1:], dx)
-    step[:, :-1] = np.maximum(step[:, :-1], dx)
-    step[1:] = np.maximum(step[1:], dy)
-    step[:-1] = np.maximum(step[:-1], dy)
+    """Per pixel, the largest grey-level step to a 4-neighbour, over the colour channels (uint8)."""
+    channels = cv2.split(pixels) if pixels.ndim == 3 else [pixels]
+    dx = np.zeros(pixels.shape[:2], np.uint8)
+    dy = np.zeros(pixels.shape[:2], np.uint8)
+    for c in channels:
+        cv2.max(dx[:, 1:], cv2.absdiff(c[:, 1:], c[:, :-1]), dst=dx[:, 1:])
+        cv2.max(dy[1:], cv2.absdiff(c[1:], c[:-1]), dst=dy[1:])
+    step = cv2.max(dx, dy)
+    cv2.max(step[:, :-1], dx[:, 1:], dst=step[:, :-1])  # the step to the right neighbour too
+    cv2.max(step[:-1], dy[1:], dst=step[:-1])  # and to the one below
     return step
 
 
@@ -97,8 +99,9 @@ def overlay_tiles(image: np.ndarray, box: Box, rules: OverlayRules = OverlayRule
     least, most = rules.min_side * width, rules.max_side * width
     if min(crop.shape[:2]) < least:
         return []
-    pixels = _smoothed(crop)
-    flat = (_steps(pixels) <= rules.flat_step).astype(np.uint8)
+    smooth = _smoothed(crop)
+    flat = (_steps(smooth) <= rules.flat_step).astype(np.uint8)
+    pixels = smooth.astype(np.int16)
     count, labels, stats, _ = cv2.connectedComponentsWithStats(flat, connectivity=4)
     tiles = []
     for i in range(1, count):
