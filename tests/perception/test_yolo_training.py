@@ -103,6 +103,8 @@ def test_a_short_training_run_lowers_the_loss_and_exports_a_model_the_plugin_run
             "32",
             "--seed",
             "1",
+            "--jitter",
+            "0",  # six steps of warm-up: the content's jitter would outweigh what they learn
             "--out",
             str(out),
         ]
