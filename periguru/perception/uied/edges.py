@@ -1,8 +1,9 @@
 """Gradient binarisation: a pixel is an edge where any colour channel jumps to its neighbour.
 
-A camera's picture of a screen (rectified) is told from a screenshot and its sensor grain
-flattened first: the grain shades every flat surface by a level or two, and would make a button's
-plain face read as a picture's shading."""
+A camera's picture of a screen (rectified) is told from a screenshot, its edges steepened and its
+sensor grain flattened first: the lens's blur halves a faint outline's step (a card on the page) and
+merges what lies close, and the grain shades every flat surface by a level or two, which would make
+a button's plain face read as a picture's shading."""
 
 from __future__ import annotations
 
@@ -34,7 +35,8 @@ def edge_map(image: np.ndarray, min_step: int, steps: np.ndarray | None = None) 
 
 def work_copy(image: np.ndarray, work_width: int, grain_quantum: int = GRAIN_QUANTUM) -> tuple[np.ndarray, float]:
     """A copy at most `work_width` pixels wide, and the factor from work pixels back to image pixels;
-    a camera's frame with its grain flattened (`grain_quantum` grey levels, 0: kept as it is)."""
+    a camera's frame with its edges steepened and its grain flattened (`grain_quantum` grey levels,
+    0: kept as it is)."""
     height, width = image.shape[:2]
     small, scale = image, 1.0
     if width > work_width:
@@ -43,7 +45,7 @@ def work_copy(image: np.ndarray, work_width: int, grain_quantum: int = GRAIN_QUA
         )
         scale = width / work_width
     if grain_quantum > 1 and camera_frame(image, small):
-        small = without_grain(small, grain_quantum)
+        small = without_grain(steepened(small), grain_quantum)
     return small, scale
 
 
@@ -85,6 +87,17 @@ def camera_frame(image: np.ndarray, small: np.ndarray) -> bool:
     flat surfaces nearly everywhere. Both are needed: an enlarged screenshot has soft edges but no
     grain; a screenshot with gradients or a wallpaper shows 'grain' in places but crisp edges."""
     return edge_spread(image) < CAMERA_SPREAD and grain_share(small) >= CAMERA_GRAIN
+
+
+def steepened(small: np.ndarray, amount: float = 1.0, sigma: float = 1.5) -> np.ndarray:
+    """A camera frame's edges, which the lens spread over a few pixels, made steep again: an unsharp
+    mask (`amount` of the difference from a `sigma` px blur) held within each pixel's 3x3 neighbours'
+    range, so that it draws no halo beside an edge (a halo would read as a picture's shading)."""
+    pixels = small.astype(np.float32)
+    around = np.ones((3, 3), np.uint8)
+    low, high = cv2.erode(small, around).astype(np.float32), cv2.dilate(small, around).astype(np.float32)
+    sharp = pixels + amount * (pixels - cv2.GaussianBlur(pixels, (0, 0), sigma))
+    return np.round(np.clip(sharp, low, high)).astype(np.uint8)
 
 
 def without_grain(small: np.ndarray, quantum: int, window: int = 3) -> np.ndarray:
