@@ -8,8 +8,9 @@ that screen with the soft keyboard open) is rendered in held-out themes; percept
 matched to the phone's hierarchy by IoU. `--screens real`: the hand-labelled real screenshots of
 data/real_screens (a development set, see its README), scored by the same code. Both report
 `max_prediction_ratio`, the most elements perception reported on one screen per labelled element,
-and with --verbose each screen's misses and false alarms, worst screens last. The last line of
-stdout is one JSON object.
+and with --verbose each screen's misses and false alarms (each with why: a loose box, absorbed
+into a larger element, split, in a picture, nothing there), worst screens last, and their counts.
+The last line of stdout is one JSON object.
 """
 
 from __future__ import annotations
@@ -103,6 +104,35 @@ def fits(screen, truths) -> list[tuple[str, float, float, float]]:
     ]
 
 
+def miss_kind(truth, predictions) -> str:
+    """Why a truth went unmatched at IoU 0.5: a box of another convention over it (IoU 0.3-0.5),
+    taken into a larger element, split into smaller ones, or nothing there."""
+    boxes = [e.box for e in predictions]
+    if any(truth.box.iou(b) >= 0.3 for b in boxes):
+        return "loose"
+    if any(b.ioa(truth.box) >= 0.8 and b.area > 2 * truth.box.area for b in boxes):
+        return "absorbed"
+    if any(truth.box.ioa(b) >= 0.8 and b.area < 0.5 * truth.box.area for b in boxes):
+        return "split"
+    return "nothing" if not any(truth.box.intersection(b) > 0 for b in boxes) else "overlap"
+
+
+def false_alarm_kind(element, truths) -> str:
+    """Why a prediction went unmatched: a loose box, one covering several truths, inside a
+    labelled picture (text or specks of an image), a part of a truth, or nothing labelled there."""
+    boxes = [t.box for t in truths]
+    if any(element.box.iou(b) >= 0.3 for b in boxes):
+        return "loose"
+    if sum(element.box.ioa(b) >= 0.7 and b.area < 0.7 * element.box.area for b in boxes) >= 2:
+        return "merged"
+    inside = [t for t in truths if t.box.ioa(element.box) >= 0.8 and t.box.area > 2 * element.box.area]
+    if any(t.cls == "Image" for t in inside):
+        return "in_picture"
+    if inside:
+        return "part"
+    return "nothing" if not any(element.box.intersection(b) > 0 for b in boxes) else "overlap"
+
+
 def print_fits(found: list[tuple[str, float, float, float]]) -> None:
     """How well matched boxes fit, class by class: why a screen set scores low at IoU 0.75."""
     print("box fit of the pairs matched at IoU 0.5 (ratios: perceived / true):", file=sys.stderr)
@@ -182,7 +212,16 @@ def main(argv=None) -> int:
             score = score_screen(screen, truths, items)
             scores.append(score)
             ratios.append((score.predictions / max(1, score.truths), name))
-            offenders.append((len(score.missed) + len(score.spurious), name, score, latencies[-1]))
+            offenders.append(
+                (
+                    len(score.missed) + len(score.spurious),
+                    name,
+                    score,
+                    latencies[-1],
+                    screen if args.verbose else None,
+                    truths,
+                )
+            )
             if args.verbose:
                 found += fits(screen, truths)
             if args.limit and len(scores) >= args.limit:
@@ -191,16 +230,25 @@ def main(argv=None) -> int:
         print(json.dumps({"error": str(exc)}))
         return 1
     if args.verbose:
-        for _, name, score, ms in sorted(offenders, key=lambda o: o[0]):
+        kinds: dict[str, int] = {}
+        for _, name, score, ms, screen, truths in sorted(offenders, key=lambda o: o[0]):
             print(
                 f"{name}: {score.matched[0.5]}/{score.truths} matched, {len(score.spurious)} spurious, "
                 f"{score.predictions} predicted, {ms:.0f} ms",
                 file=sys.stderr,
             )
+            elements = [e for e in screen.walk() if e.cls not in GROUPS]
             for t in score.missed:
-                print(f"   miss {t.cls} {t.text[:40]!r} {t.box.rounded()}", file=sys.stderr)
+                kind = f"miss {t.cls} {miss_kind(t, elements)}"
+                kinds[kind] = kinds.get(kind, 0) + 1
+                print(f"   {kind}: {t.text[:40]!r} {t.box.rounded()}", file=sys.stderr)
             for e in score.spurious:
-                print(f"   false {e.cls} {e.text[:40]!r} {e.box.rounded()}", file=sys.stderr)
+                kind = f"false {e.cls} {false_alarm_kind(e, truths)}"
+                kinds[kind] = kinds.get(kind, 0) + 1
+                print(f"   {kind}: {e.text[:40]!r} {e.box.rounded()}", file=sys.stderr)
+        print("losses by kind (loose: IoU 0.3-0.5, another box convention):", file=sys.stderr)
+        for kind, count in sorted(kinds.items(), key=lambda k: -k[1]):
+            print(f"   {count:5} {kind}", file=sys.stderr)
         if found:
             print_fits(found)
     if not scores:

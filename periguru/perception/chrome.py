@@ -41,7 +41,7 @@ def status_bar_bottom(elements: list[Element], size: tuple[int, int]) -> float:
     return min(34 * unit, max(18 * unit, 2 * median(b.center.y for b in inside)))
 
 
-CLOCK = re.compile(r"\d{1,2}:\d{2}(\D|$)")
+CLOCK = re.compile(r"(\S\s)?\d{1,2}:\d{2}(\D|$)")  # maybe after a glyph read as a letter ("E 1:50 PM")
 CLOCK_TOP_DP, CLOCK_BOTTOM_DP = 28, 56  # a status bar is 24 dp tall, up to ~52 dp beside a camera cutout
 
 

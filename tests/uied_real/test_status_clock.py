@@ -23,7 +23,7 @@ def test_a_tall_status_bar_ends_at_twice_its_clock_centre():
 
 
 def test_a_clock_with_an_am_pm_and_glued_glyphs_still_reads_as_the_clock():
-    for text in ("1:50 PM", "8:18會", "12:00"):
+    for text in ("1:50 PM", "8:18會", "12:00", "E 1:50 PM"):
         assert clock_row_bottom([_at("Text", 300, 8, 360, 30, text)], SIZE, 0.0) > 0
 
 
