@@ -14,6 +14,7 @@ from periguru.perception.uied.edges import (
     camera_frame,
     edge_spread,
     grain_share,
+    steepened,
     step_map,
     without_grain,
     work_copy,
@@ -53,6 +54,15 @@ def test_a_blurred_grainy_page_is_a_camera_frame_and_loses_its_grain_but_not_its
     page, face = flat[100:250, 50:500], flat[310:340, 110:430]
     assert np.ptp(page) == 0 and np.ptp(face) == 0  # each surface one colour again
     assert np.array_equal(step_map(flat)[295:355, 95:445] >= 10, step_map(raw)[295:355, 95:445] >= 10)
+
+
+def test_steepening_a_blurred_edge_draws_no_halo_beside_it():
+    image = page_with_a_button(noise=0, blur=1.5)
+    small = work_copy(image, 540, 0)[0]
+    steep = steepened(small)
+    row, steep_row = small[325, 90:110, 0].astype(int), steep[325, 90:110, 0].astype(int)
+    assert np.abs(np.diff(steep_row)).max() > np.abs(np.diff(row)).max()  # the edge is steeper
+    assert steep_row.min() >= row.min() and steep_row.max() <= row.max()  # and nothing overshoots
 
 
 @pytest.fixture(scope="module")
