@@ -30,6 +30,7 @@ from .glued_icons import unglued
 from .hints import without_hints
 from .image_checks import checked_image
 from .keyboard import find_keyboard, keyboard_element, outside_keyboard
+from .maps import map_pictures
 from .merge import absorb_labels, merge_text_and_widgets
 from .text_buttons import promote_text_buttons
 
@@ -70,6 +71,7 @@ class Perception:
         elements = within(elements, top, bottom)
         toolbar = app_bar(elements, size, top, scale)
         elements = without_bar_shape(elements, toolbar)
+        elements = map_pictures(image, elements, size, toolbar.box.y1 if toolbar else top)  # a map: one Image
         body_top = tab_row(elements, size, toolbar.box.y1 if toolbar else top, scale)
         elements = promote_text_buttons(image, elements, size)
         elements = timed("icon_labeller", self.icon_labeller.label, image, elements)
