@@ -103,14 +103,14 @@ def test_a_half_precision_export_is_fed_float16(tmp_path, shipped):
 def test_vins_names_are_mapped_and_an_unknown_one_is_kept_with_one_warning(tmp_path, shipped, caplog):
     model = v5_with_names(tmp_path / "vins.onnx", VINS_NAMES)
     with caplog.at_level(logging.WARNING):
-        detector = Yolov5Detector(model=str(model), padding="corner")  # as the shipped model was trained
+        detector = Yolov5Detector(model=str(model), padding="corner", refine=False)  # as the shipped model was trained
     warnings = [r.getMessage() for r in caplog.records if r.levelno == logging.WARNING]
     assert len(warnings) == 1 and "Slider" in warnings[0] and "unknown_classes=drop" in warnings[0]
     assert detector.classes[:4] == ["Text", "Icon", "BackgroundImage", "TextButton"]
     assert detector.classes[8] is None and detector.classes[9] == "Slider"
 
     image = screenshot()
-    theirs = {(cls, *box) for cls, *box in found(shipped, image)}
+    theirs = {(cls, *box) for cls, *box in found(Yolov5Detector(refine=False), image)}  # refinement goes by class
     renamed = {"Block": "Slider", "Image": "BackgroundImage"}
     for cls, *box in found(detector, image):
         assert (next(k for k, v in renamed.items() if v == cls) if cls in renamed.values() else cls, *box) in theirs
@@ -254,4 +254,5 @@ def test_the_agents_command_takes_the_same_parameters(tmp_path):
         "classes": str(names),
         "unknown_classes": "drop",
         "padding": "centre",
+        "refine": True,
     }
