@@ -37,6 +37,7 @@ class Drawn:
     image: np.ndarray
     map_box: Box | None  # the map as drawn (None: no map)
     zoom: Box | None = None  # the zoom button laid over the map
+    cards: tuple[Box, ...] = ()  # the pictures of a grid
 
 
 def _font(size: int) -> ImageFont.FreeTypeFont:
@@ -158,3 +159,19 @@ def settings_screen(width: int = 1080, height: int = 2340) -> Drawn:
         draw.text((56 * u, y + 24 * u), summary, font=_font(int(13 * u)), fill=(110, 110, 118))
         draw.ellipse((16 * u, y + 6 * u, 36 * u, y + 26 * u), outline=INK, width=int(2 * u))
     return Drawn(np.asarray(picture), None)
+
+
+def picture_grid_screen(width: int = 1080, height: int = 2340) -> Drawn:
+    """Four map-like drawings as cards of a 2 x 2 grid on a dark page, each with its own caption:
+    pictures boxed one by one, not one map."""
+    u = width / 360
+    whole = map_screen(width, height, seed=3).image
+    image = np.full((height, width, 3), 24, np.uint8)
+    card, gap, top = int(160 * u), int(12 * u), int(90 * u)
+    cards = []
+    for row in range(2):
+        for col in range(2):
+            x, y = int(gap + col * (card + gap)), int(top + row * (card + 40 * u))
+            image[y : y + card, x : x + card] = whole[int(260 * u) - card // 2 :][:card, x : x + card]
+            cards.append(Box(x, y, x + card, y + card))
+    return Drawn(image, None, cards=tuple(cards))

@@ -2,7 +2,7 @@
 and a plain screen of text rows that is left as it was."""
 
 import pytest
-from drawn_maps import map_screen, settings_screen
+from drawn_maps import map_screen, picture_grid_screen, settings_screen
 
 from periguru.perception import pipeline
 from periguru.perception.maps import map_pictures
@@ -45,4 +45,13 @@ def test_a_screen_of_text_rows_is_left_as_it_was(perception, monkeypatch):
     elements = list(perception.perceive(settings_screen().image).walk())
     ((before, after),) = seen
     assert after == before and len([e for e in before if e.text]) >= 15
+    assert not [e for e in elements if e.source == "maps"]
+
+
+@pytest.mark.slow
+def test_a_grid_of_pictures_stays_one_image_a_card_and_no_map_spans_two(perception):
+    drawn = picture_grid_screen()
+    elements = list(perception.perceive(drawn.image).walk())
+    for card in drawn.cards:
+        assert [e for e in elements if e.cls == "Image" and e.box.iou(card) > 0.8]
     assert not [e for e in elements if e.source == "maps"]
