@@ -49,12 +49,12 @@ def map_pictures(image: np.ndarray, elements: list[Element], size: tuple[int, in
         return elements
     gray = cv2.cvtColor(image[..., :3], cv2.COLOR_RGB2GRAY) if image.ndim == 3 else image
     seeds = [e for e in labels if _on_lines(gray, e.box, labels)]
+    if len(seeds) < MIN_LABELS:
+        return elements
     pieces = []  # clusters of labels on a map-like texture; one map's labels may part over water
-    for cluster in _clusters(seeds, size[0], LINK_GAP):
+    for cluster in (c for c in _clusters(seeds, size[0], LINK_GAP) if len(c) >= MIN_PIECE_LABELS):
         region = _snapped(image, Box.union_all(e.box for e in cluster), size, top)
-        if len(cluster) >= MIN_PIECE_LABELS and _looks_like_a_map(
-            gray, region, [e.box for e in _inside(elements, region)]
-        ):
+        if _looks_like_a_map(gray, region, [e.box for e in _inside(elements, region)]):
             pieces.append(cluster)
     for piece in _clusters([e for p in pieces for e in p], size[0], PIECE_GAP):
         if len(piece) < MIN_LABELS or _aligned_share(piece, size[0]) > MAX_ALIGNED_SHARE:
