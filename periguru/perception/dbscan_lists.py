@@ -685,6 +685,17 @@ def find_lists(
     return lists, members, blocks
 
 
+def _without_laid_on_icons(candidates: list[Element]) -> list[Element]:
+    """An icon laid on a picture (a product photo's heart) belongs to the picture's item: the
+    pictures make the list, the icons on them make none of their own."""
+    pictures = [e.box for e in candidates if e.cls == "Image"]
+    return [
+        e
+        for e in candidates
+        if e.cls != "Icon" or not any(p.area > 4 * e.box.area and p.ioa(e.box) >= 0.95 for p in pictures)
+    ]
+
+
 class DbscanClusterer:
     def __init__(
         self,
@@ -702,7 +713,7 @@ class DbscanClusterer:
         self.directions = list(directions)
 
     def group(self, elements: list[Element], size: tuple[int, int]) -> list[Element]:
-        candidates = [e for e in elements if e.cls in LIST_MEMBER_CLASSES]
+        candidates = _without_laid_on_icons([e for e in elements if e.cls in LIST_MEMBER_CLASSES])
         containers: list[Element] = []
         absorbed: set[int] = set()
         for direction in self.directions:
