@@ -14,23 +14,13 @@ import numpy as np
 
 from ..elements import Element
 from ..geometry import Box
-from .keyboard_rows import find_keyboard_rows, strip_top
+from .keyboard_rows import find_keyboard_rows, in_rows, strip_top
 
 MIN_KEYS_PER_ROW = 7
 MIN_ROWS = 3
 KEY_WIDTH = (0.025, 0.15)  # of the screen width: a letter glyph up to a wide key
 ROW_SPREAD = 0.6  # a key row spans at least this share of the width
 ROW_COVER = 0.7  # and its keys cover this share of their span: keys nearly touch
-
-
-def _rows(boxes: list[Box]) -> list[list[Box]]:
-    rows: list[list[Box]] = []
-    for box in sorted(boxes, key=lambda b: b.center.y):
-        if rows and abs(box.center.y - median(b.center.y for b in rows[-1])) < 0.35 * box.height:
-            rows[-1].append(box)
-        else:
-            rows.append([box])
-    return rows
 
 
 def _outermost(boxes: list[Box]) -> list[Box]:
@@ -70,7 +60,7 @@ def touching_keys(elements: list[Element], size: tuple[int, int]) -> Box | None:
         for e in elements
         if e.box.center.y > height / 2 and low <= e.box.width <= high and e.box.height <= high * 1.5
     ]
-    rows = [r for r in _rows(candidates) if _key_row(r, width)]
+    rows = [r for r in in_rows(candidates) if _key_row(r, width)]
     best: list[list[Box]] = []
     run: list[list[Box]] = []
     for row in rows:  # the longest run of key rows that follow one another closely

@@ -54,7 +54,9 @@ def _outermost(boxes: list[Box]) -> list[Box]:
     return kept
 
 
-def _rows(boxes: list[Box]) -> list[list[Box]]:
+def in_rows(boxes: list[Box]) -> list[list[Box]]:
+    """The boxes in rows, top to bottom: a box joins the row above it when its centre lies within
+    0.35 of its height of that row's median centre (shared by the key and the glyph finders)."""
     rows: list[list[Box]] = []
     for box in sorted(boxes, key=lambda b: b.center.y):
         if rows and abs(box.center.y - median(b.center.y for b in rows[-1])) < 0.35 * box.height:
@@ -155,7 +157,7 @@ def _key_rows_panel(gray: np.ndarray) -> tuple[float, float, float] | None:
     height, width = gray.shape[:2]
     found = marks(gray, int(SEARCH_FROM * height))
     small = [b for b in found if b.width <= PITCH[1] * width and 4 <= b.height <= 2 * PITCH[1] * width]
-    runs = [key_run(row, width) for row in _rows(_outermost(small))]
+    runs = [key_run(row, width) for row in in_rows(_outermost(small))]
     key_rows = sorted((r for r in runs if len(r[0]) >= MIN_RUN), key=lambda r: Box.union_all(r[0]).y0)
     stack = _key_stack(key_rows)
     if not MIN_ROWS <= len(stack) <= MAX_ROWS or sum(len(keys) >= FULL_RUN for keys, _ in stack) < 2:
