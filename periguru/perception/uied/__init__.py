@@ -79,7 +79,8 @@ class UiedDetector:
         steps = step_map(small)
         edges = edge_map(small, self.min_step, steps)
         cut = without_bar_tops(edges, small, max(2, round(BAR_DEPTH * width)))
-        texture = self._texture(steps, width)
+        camera_grain = grainy(steps)
+        texture = None if camera_grain else self._texture(steps, width)
         pictures: set[tuple] = set()
         if texture is not None:
             faint = texture.faint_edges(edges, self.texture_edge_step, max(3, round(0.08 * width)))
@@ -120,7 +121,7 @@ class UiedDetector:
         indicators, parts = page_indicators(parts, 0.03 * width, 0.01 * width)
         found = [self._element("PageIndicator", c, edges, scale, image) for c in indicators]
         todo = nest(parts)
-        rules = replace(self.rules, faint_step=0) if grainy(steps) else self.rules  # a camera's faint blur
+        rules = replace(self.rules, faint_step=0) if camera_grain else self.rules  # a camera's faint blur
         while todo:
             comp = todo.pop()
             cls, owns_insides = classify(comp, small, edges, screen_area, rules)
@@ -136,7 +137,7 @@ class UiedDetector:
         return [c for c in components(cut, self.min_side * width) if not is_separator(c.box, width, thin=thin)]
 
     def _texture(self, steps: np.ndarray, width: float) -> TextureContext | None:
-        if self.texture_density <= 0 or grainy(steps):
+        if self.texture_density <= 0:
             return None
         window = max(3, round(self.texture_window * width) | 1)
         texture = TextureContext(
