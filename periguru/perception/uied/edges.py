@@ -54,14 +54,20 @@ def edge_spread(image: np.ndarray, strong: int = 60) -> float:
     its steepest one-pixel step holds, the median over the image: about 1 on a rendered screen,
     whose edges are crisp (antialiasing shares a jump between two pixels at most), near 0.45 on a
     camera's frame, whose lens spreads every edge over several pixels."""
-    pixels = image[::3].astype(np.int16)  # every third row is plenty to measure edges across
-    one = np.abs(pixels[:, 1:] - pixels[:, :-1]).max(axis=2)
-    three = np.abs(pixels[:, 3:] - pixels[:, :-3]).max(axis=2)
-    steepest = np.maximum(np.maximum(one[:, :-2], one[:, 1:-1]), one[:, 2:])
+    rows = np.ascontiguousarray(image[::3])  # every third row is plenty to measure edges across
+    one = three = None
+    for channel in cv2.split(rows):  # OpenCV on uint8: the same steps as int16 arithmetic, ~20x faster
+        one = _larger(one, cv2.absdiff(channel[:, 1:], channel[:, :-1]))
+        three = _larger(three, cv2.absdiff(channel[:, 3:], channel[:, :-3]))
+    steepest = cv2.max(cv2.max(one[:, :-2], one[:, 1:-1]), one[:, 2:])
     jumps = three >= strong
     if not jumps.any():
         return 1.0
-    return float(np.median(steepest[jumps] / three[jumps]))
+    return float(np.median(steepest[jumps].astype(np.float64) / three[jumps]))
+
+
+def _larger(so_far: np.ndarray | None, steps: np.ndarray) -> np.ndarray:
+    return steps if so_far is None else cv2.max(so_far, steps)
 
 
 def grain_share(small: np.ndarray, tile: int = GRAIN_TILE) -> float:
